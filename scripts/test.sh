@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Runs every test suite in order and stops at the first failure:
+#   1. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
+#   2. vitest: TypeScript unit tests and Node tests that load the real wasm build
+#   3. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
+# Run `bash scripts/setup.sh --test` first (`npm test` does both).
+# Extra arguments are passed to Playwright, e.g. `bash scripts/test.sh --grep zoom`.
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+
+t_all=$SECONDS
+stage_no=0
+stage() {
+  stage_no=$((stage_no + 1))
+  printf '\n==================== [test %d/3] %s ====================\n' "$stage_no" "$*"
+  t_stage=$SECONDS
+}
+passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
+trap 'rc=$?; [ $rc -eq 0 ] || printf "\n[test] FAILED in stage %d (exit %d) after %d s\n" "$stage_no" "$rc" "$((SECONDS - t_all))" >&2' EXIT
+
+# --- 1. native ----------------------------------------------------------------------------------
+stage "native GoogleTest (build/native)"
+[ -x build/native/phago_tests ] || { echo "build/native/phago_tests missing: run 'bash scripts/setup.sh --test'" >&2; exit 1; }
+ctest --test-dir build/native --output-on-failure --no-tests=error -j "$(nproc)" --timeout 600
+passed "native tests"
+
+# --- 2. vitest ----------------------------------------------------------------------------------
+stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts)"
+node node_modules/vitest/vitest.mjs run
+passed "vitest"
+
+# --- 3. Playwright ------------------------------------------------------------------------------
+stage "Playwright e2e in /usr/bin/chromium (tests/e2e)"
+[ -f dist/index.html ] || { echo "dist/index.html missing: run 'bash scripts/setup.sh'" >&2; exit 1; }
+# A free port for the preview server Playwright starts (4173 unless taken, e.g. by another run).
+if [ -z "${PHAGO_E2E_PORT:-}" ]; then
+  PHAGO_E2E_PORT="$(node -e '
+    const net = require("net");
+    const tryPort = (p) => { const s = net.createServer();
+      s.once("error", () => tryPort(p === 4173 ? 0 : p));
+      s.listen(p, "127.0.0.1", () => { const port = s.address().port; s.close(() => console.log(port)); }); };
+    tryPort(4173);')"
+  export PHAGO_E2E_PORT
+fi
+node node_modules/@playwright/test/cli.js test "$@"
+passed "Playwright"
+
+printf '\n[test] all suites passed in %d s\n' "$((SECONDS - t_all))"
