@@ -1,0 +1,61 @@
+# One project, two builds: native (g++, GoogleTest tests and benchmarks) and Emscripten (the
+# browser module). scripts/build-native.sh and scripts/build-wasm.sh configure it.
+cmake_minimum_required(VERSION 3.20)
+project(phago_core CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3")
+
+set(LIQUIDFUN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../build/third_party/liquidfun-0.8.0/liquidfun-cpp"
+    CACHE PATH "LiquidFun sources, fetched by scripts/fetch-liquidfun.sh")
+if(NOT EXISTS "${LIQUIDFUN_DIR}/Box2D/Box2D.h")
+  message(FATAL_ERROR "LiquidFun sources not found in ${LIQUIDFUN_DIR}: run scripts/fetch-liquidfun.sh")
+endif()
+
+file(GLOB_RECURSE LIQUIDFUN_SOURCES CONFIGURE_DEPENDS "${LIQUIDFUN_DIR}/Box2D/*.cpp")
+add_library(liquidfun STATIC ${LIQUIDFUN_SOURCES})
+target_include_directories(liquidfun SYSTEM PUBLIC "${LIQUIDFUN_DIR}")
+target_compile_options(liquidfun PRIVATE -w)
+
+find_path(NLOHMANN_JSON_INCLUDE nlohmann/json.hpp PATHS /usr/include REQUIRED NO_CMAKE_FIND_ROOT_PATH)
+
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(phago OBJECT ${CORE_SOURCES})
+target_include_directories(phago PUBLIC include PRIVATE src)
+target_include_directories(phago SYSTEM PRIVATE "${NLOHMANN_JSON_INCLUDE}")
+target_compile_definitions(phago PRIVATE JSON_NOEXCEPTION=1)
+target_compile_options(phago PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-exceptions)
+target_link_libraries(phago PUBLIC liquidfun)
+
+if(EMSCRIPTEN)
+  set(PHAGO_EXPORTS "['_phago_api_version','_phago_world_create','_phago_world_destroy','_phago_world_set_input','_phago_world_step','_phago_world_state','_phago_last_error','_malloc','_free']")
+  # The core's objects go straight into the module so the linker keeps every exported symbol.
+  add_executable(phago_core $<TARGET_OBJECTS:phago>)
+  target_link_libraries(phago_core PRIVATE liquidfun)
+  set_target_properties(phago_core PROPERTIES SUFFIX ".js")
+  target_link_options(phago_core PRIVATE
+    -O3 -flto
+    -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
+    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sSTACK_SIZE=1048576
+    "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"
+    "-sEXPORTED_RUNTIME_METHODS=['HEAPU8','HEAPU32','HEAPF32','UTF8ToString','stringToUTF8','lengthBytesUTF8']")
+  target_compile_options(phago PRIVATE -flto)
+  target_compile_options(liquidfun PRIVATE -flto)
+else()
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
+  add_executable(phago_tests ${TEST_SOURCES})
+  target_include_directories(phago_tests PRIVATE src)
+  target_link_libraries(phago_tests PRIVATE phago GTest::gtest GTest::gtest_main)
+  target_compile_definitions(phago_tests PRIVATE PHAGO_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../public/scenes")
+  add_executable(phago_crawl_bench bench/crawl_bench.cpp)
+  target_include_directories(phago_crawl_bench PRIVATE src)
+  target_link_libraries(phago_crawl_bench PRIVATE phago)
+  include(GoogleTest)
+  gtest_discover_tests(phago_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,60 @@
+/* phago.h: the whole public face of the Phago physics core.
+ *
+ * One world per handle. Every function validates its arguments and returns a status
+ * (PHAGO_OK or a negative PHAGO_E_* code) instead of crashing; phago_last_error() then says why.
+ * The state buffer layout is documented in docs/state-buffer.md and mirrored by
+ * web/src/core/state_buffer.ts; bump PHAGO_STATE_VERSION on any change to it. */
+#ifndef PHAGO_H
+#define PHAGO_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PHAGO_API_VERSION 1u
+#define PHAGO_STATE_MAGIC 0x47414850u /* "PHAG" read as little-endian bytes */
+#define PHAGO_STATE_VERSION 1u
+
+typedef enum phago_status {
+  PHAGO_OK = 0,
+  PHAGO_E_INVALID_ARGUMENT = -1, /* NaN, infinity, out of range, null pointer */
+  PHAGO_E_UNKNOWN_HANDLE = -2,   /* never created, or already destroyed */
+  PHAGO_E_SCENE = -3,            /* scene JSON invalid; the message names the field */
+  PHAGO_E_LIMIT = -4,            /* a count or size beyond what the core accepts */
+  PHAGO_E_INTERNAL = -5
+} phago_status;
+
+/* Input buttons, a bit set. */
+#define PHAGO_BUTTON_MOVE 1u    /* crawl toward the goal (left mouse, touch hold) */
+#define PHAGO_BUTTON_CONSUME 2u /* consume absorbed objects (Q) */
+
+uint32_t phago_api_version(void);
+
+/* Builds a world from a scene (UTF-8 JSON, `length` bytes) and a seed for all randomness.
+ * Returns a handle > 0, or a negative phago_status. */
+int32_t phago_world_create(const char *scene_json, uint32_t length, uint32_t seed);
+
+/* Frees the world; the handle becomes unknown. */
+int32_t phago_world_destroy(int32_t world);
+
+/* Sets the player's input, held until the next call: goal point in world units and buttons. */
+int32_t phago_world_set_input(int32_t world, float goal_x, float goal_y, uint32_t buttons);
+
+/* Advances `steps` fixed time steps (0..PHAGO_MAX_STEPS_PER_CALL) and rewrites the state buffer. */
+#define PHAGO_MAX_STEPS_PER_CALL 16
+int32_t phago_world_step(int32_t world, int32_t steps);
+
+/* Address of the world's state buffer (32-bit words, little-endian), or 0 on error.
+ * Valid until the next step or destroy; its size in bytes is header word 3 times 4. */
+const uint32_t *phago_world_state(int32_t world);
+
+/* Message for the last failed call on this thread ("" if none). */
+const char *phago_last_error(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,26 @@
+#include "agar.h"
+
+#include "collision.h"
+
+namespace phago {
+
+Agar createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius,
+                uint32_t id) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = at;
+  def.linearDamping = physics.linearDamping;
+  def.angularDamping = physics.linearDamping;
+  b2Body* body = world.CreateBody(&def);
+  b2CircleShape circle;
+  circle.m_radius = radius;
+  b2FixtureDef fixture;
+  fixture.shape = &circle;
+  fixture.density = spec.density;
+  fixture.friction = 0.2f;
+  fixture.filter.categoryBits = kAgar;
+  body->CreateFixture(&fixture);
+  return {id, body, radius};
+}
+
+} // namespace phago

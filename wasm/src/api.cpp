@@ -1,0 +1,97 @@
+// The flat C API (include/phago.h): handles, argument checks and the last error.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "phago.h"
+#include "scene.h"
+#include "world.h"
+
+namespace {
+
+using phago::World;
+
+std::string g_error;
+// Handles index this table (handle = index + 1); a destroyed slot stays null, so a stale
+// handle is reported as unknown rather than reaching another world.
+std::vector<std::unique_ptr<World>> g_worlds;
+constexpr size_t kMaxWorlds = 1024;
+
+int32_t fail(phago_status status, std::string message) {
+  g_error = std::move(message);
+  return status;
+}
+
+World* find(int32_t handle) {
+  if (handle <= 0 || size_t(handle) > g_worlds.size()) return nullptr;
+  return g_worlds[size_t(handle) - 1].get();
+}
+
+int32_t unknown(int32_t handle) {
+  return fail(PHAGO_E_UNKNOWN_HANDLE, "unknown world handle " + std::to_string(handle));
+}
+
+constexpr float kMaxCoordinate = 1e7f;
+
+} // namespace
+
+extern "C" {
+
+uint32_t phago_api_version(void) { return PHAGO_API_VERSION; }
+
+const char* phago_last_error(void) { return g_error.c_str(); }
+
+int32_t phago_world_create(const char* scene_json, uint32_t length, uint32_t seed) {
+  if (!scene_json) return fail(PHAGO_E_INVALID_ARGUMENT, "scene_json is null");
+  if (g_worlds.size() >= kMaxWorlds)
+    return fail(PHAGO_E_LIMIT, "more than " + std::to_string(kMaxWorlds) + " worlds created");
+  phago::SceneResult parsed = phago::parseScene(scene_json, length);
+  if (!parsed.ok) return fail(parsed.limit ? PHAGO_E_LIMIT : PHAGO_E_SCENE, parsed.error);
+  std::string error;
+  std::unique_ptr<World> world = World::create(parsed.scene, seed, error);
+  if (!world) return fail(PHAGO_E_SCENE, error);
+  g_worlds.push_back(std::move(world));
+  g_error.clear();
+  return int32_t(g_worlds.size());
+}
+
+int32_t phago_world_destroy(int32_t handle) {
+  if (!find(handle)) return unknown(handle);
+  g_worlds[size_t(handle) - 1].reset();
+  return PHAGO_OK;
+}
+
+int32_t phago_world_set_input(int32_t handle, float goal_x, float goal_y, uint32_t buttons) {
+  World* w = find(handle);
+  if (!w) return unknown(handle);
+  if (!std::isfinite(goal_x) || !std::isfinite(goal_y))
+    return fail(PHAGO_E_INVALID_ARGUMENT, "goal must be finite");
+  if (std::fabs(goal_x) > kMaxCoordinate || std::fabs(goal_y) > kMaxCoordinate)
+    return fail(PHAGO_E_INVALID_ARGUMENT, "goal must be within 1e7 world units of the origin");
+  if (buttons & ~(PHAGO_BUTTON_MOVE | PHAGO_BUTTON_CONSUME))
+    return fail(PHAGO_E_INVALID_ARGUMENT, "unknown button bits " + std::to_string(buttons));
+  w->setInput(b2Vec2(goal_x, goal_y), buttons);
+  return PHAGO_OK;
+}
+
+int32_t phago_world_step(int32_t handle, int32_t steps) {
+  World* w = find(handle);
+  if (!w) return unknown(handle);
+  if (steps < 0 || steps > PHAGO_MAX_STEPS_PER_CALL)
+    return fail(PHAGO_E_INVALID_ARGUMENT,
+                "steps must be between 0 and " + std::to_string(PHAGO_MAX_STEPS_PER_CALL));
+  w->step(steps);
+  return PHAGO_OK;
+}
+
+const uint32_t* phago_world_state(int32_t handle) {
+  World* w = find(handle);
+  if (!w) {
+    unknown(handle);
+    return nullptr;
+  }
+  return w->state().data();
+}
+
+} // extern "C"

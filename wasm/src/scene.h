@@ -1,0 +1,111 @@
+// A scene as validated data: what the world builds, nothing more. Parsed from JSON by
+// scene.cpp, which names the field and the reason for every rejection.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phago {
+
+struct Range {
+  float min = 0, max = 0;
+};
+
+struct PhysicsSpec {
+  float timeStep = 1.0f / 60.0f;
+  int velocityIterations = 8;
+  int positionIterations = 4;
+  int particleIterations = 4;
+  float linearDamping = 2.5f; // low Reynolds number: nothing coasts
+};
+
+struct DishSpec {
+  float width = 170, height = 120, wallThickness = 2;
+};
+
+struct ChainSpec {
+  float linkRadius = 0.78f;  // thesis 3.1.2: the most reasonable chain circle radius
+  float linkSpacing = 1.2f;  // rest distance between neighbouring circle centres
+  float maxStretch = 1.25f;  // rope cap on a link, as a multiple of its rest length
+  float density = 1.0f;
+};
+
+struct CytoplasmSpec {
+  float particleRadius = 0.35f;
+  float fill = 0.92f; // fraction of the inner area filled at creation
+  float damping = 0.5f;
+  float viscosity = 0.25f;
+};
+
+struct PartitionSpec {
+  float front = 0.25f; // fraction of links in the front part
+  float rear = 0.3f;
+};
+
+struct AmoebaSpec {
+  float x = 0, y = 0, radius = 9;
+  bool player = false;
+  float speed = 4;
+  ChainSpec chain;
+  CytoplasmSpec cytoplasm;
+  PartitionSpec partition;
+};
+
+struct SpringSpec {
+  float frequencyHz = 3, dampingRatio = 0.6f;
+};
+
+struct AnchorSpec {
+  float maxDistance = 4, pull = 6;
+};
+
+struct PlateletGroupSpec {
+  int count = 0;
+  std::vector<std::pair<float, float>> at; // explicit centres; else seeded placement
+  Range radius{4.4f, 5.4f};
+  float clearance = 1.6f; // least gap between placed objects
+  float keepClear = 14;   // least distance from any amoeba's centre
+  int satellites = 20;
+  float satelliteRadius = 0.6f;
+  float kernelRadius = 1.3f;
+  float interlayer = 0.72f; // interlayer radius as a fraction of the rest radius
+  float density = 1, kernelDensity = 6;
+  SpringSpec spring;
+  AnchorSpec anchor;
+};
+
+struct AgarGroupSpec {
+  int count = 0;
+  std::vector<std::pair<float, float>> at;
+  Range radius{0.45f, 0.75f};
+  float density = 0.8f;
+};
+
+struct SceneSpec {
+  std::string name;
+  DishSpec dish;
+  PhysicsSpec physics;
+  std::vector<AmoebaSpec> amoebas;
+  std::vector<PlateletGroupSpec> platelets;
+  std::vector<AgarGroupSpec> agar;
+};
+
+// Limits that keep a scene inside memory and frame budgets; exceeding one is a limit error.
+struct SceneLimits {
+  static constexpr int maxAmoebas = 16;
+  static constexpr int maxPlatelets = 5000;
+  static constexpr int maxAgar = 20000;
+  static constexpr int maxGroups = 64;
+  static constexpr uint32_t maxBytes = 4u << 20;
+};
+
+struct SceneResult {
+  bool ok = false;
+  bool limit = false; // the failure was a limit, not a malformed field
+  std::string error;  // "scene: <field path>: <reason>"
+  SceneSpec scene;
+};
+
+SceneResult parseScene(const char* json, uint32_t length);
+
+} // namespace phago

@@ -1,0 +1,67 @@
+// A world: one Box2D world and the objects a scene lists, stepped at a fixed time step.
+// Only the subsystems a scene needs are built (no particle system without an amoeba).
+#pragma once
+#include <Box2D/Box2D.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agar.h"
+#include "amoeba.h"
+#include "dish.h"
+#include "events.h"
+#include "platelet.h"
+#include "scene.h"
+#include "state_buffer.h"
+
+namespace phago {
+
+class World {
+public:
+  // Returns null and sets `error` when the scene cannot be built (e.g. objects do not fit).
+  static std::unique_ptr<World> create(const SceneSpec& scene, uint32_t seed, std::string& error);
+  ~World();
+
+  void setInput(b2Vec2 goal, uint32_t buttons);
+  // Advances `steps` fixed steps, then rewrites the state buffer.
+  void step(int steps);
+  const std::vector<uint32_t>& state() const { return state_.words(); }
+
+  uint32_t frame() const { return frame_; }
+  double time() const { return frame_ * double(scene_.physics.timeStep); }
+  const SceneSpec& scene() const { return scene_; }
+  const Dish& dish() const { return dish_; }
+  b2World& box2d() { return world_; }
+  const std::vector<std::unique_ptr<Amoeba>>& amoebas() const { return amoebas_; }
+  const std::vector<std::unique_ptr<Platelet>>& platelets() const { return platelets_; }
+  const std::vector<Agar>& agar() const { return agar_; }
+  Amoeba* player() const { return player_; }
+  int dynamicBodies() const;
+  uint32_t particlesOutside() const;
+  int32_t particleCount() const;
+  const EventList& events() const { return events_; }
+
+private:
+  explicit World(const SceneSpec& scene);
+  bool populate(uint32_t seed, std::string& error);
+  void stepOnce();
+  void writeState();
+
+  SceneSpec scene_; // owned: objects keep references into it
+  b2World world_;
+  Dish dish_{};
+  std::vector<std::unique_ptr<Amoeba>> amoebas_;
+  std::vector<std::unique_ptr<Platelet>> platelets_;
+  std::vector<Agar> agar_;
+  Amoeba* player_ = nullptr;
+  b2Vec2 goal_{0, 0};
+  uint32_t buttons_ = 0;
+  uint32_t frame_ = 0;
+  uint32_t nextId_ = 1;
+  EventList events_;
+  StateBuffer state_;
+};
+
+} // namespace phago
