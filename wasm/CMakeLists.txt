@@ -21,7 +21,11 @@ add_library(liquidfun STATIC ${LIQUIDFUN_SOURCES})
 target_include_directories(liquidfun SYSTEM PUBLIC "${LIQUIDFUN_DIR}")
 target_compile_options(liquidfun PRIVATE -w)
 
-find_path(NLOHMANN_JSON_INCLUDE nlohmann/json.hpp PATHS /usr/include REQUIRED NO_CMAKE_FIND_ROOT_PATH)
+# nlohmann/json from Debian's nlohmann-json3-dev. Copied on its own so the Emscripten build does not
+# see the rest of /usr/include (glibc headers).
+find_path(NLOHMANN_JSON_SYSTEM nlohmann/json.hpp PATHS /usr/include REQUIRED NO_CMAKE_FIND_ROOT_PATH)
+set(NLOHMANN_JSON_INCLUDE "${CMAKE_BINARY_DIR}/nlohmann-json")
+file(COPY "${NLOHMANN_JSON_SYSTEM}/nlohmann" DESTINATION "${NLOHMANN_JSON_INCLUDE}")
 
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(phago OBJECT ${CORE_SOURCES})
@@ -40,7 +44,7 @@ if(EMSCRIPTEN)
   target_link_options(phago_core PRIVATE
     -O3 -flto
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
-    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sSTACK_SIZE=1048576
+    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
     "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"
     "-sEXPORTED_RUNTIME_METHODS=['HEAPU8','HEAPU32','HEAPF32','UTF8ToString','stringToUTF8','lengthBytesUTF8']")
   target_compile_options(phago PRIVATE -flto)

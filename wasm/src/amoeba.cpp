@@ -44,7 +44,7 @@ float particleSizeFactor(uint32_t particleId) {
 }
 
 Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng)
-    : spec_(spec), id_(id), world_(world) {
+    : spec_(spec), id_(id), world_(world), timeStep_(physics.timeStep), linearDamping_(physics.linearDamping) {
   goal_ = b2Vec2(spec.x, spec.y);
   buildChain(world, physics);
   b2ParticleSystemDef def;
@@ -143,6 +143,12 @@ void Amoeba::partition(b2Vec2 goal) {
 }
 
 void Amoeba::drive(b2Vec2 goal, bool moving) {
+  // LiquidFun particles have no linear damping; without it the cytoplasm coasts and carries
+  // the cell on after the push ends. Same form as Box2D's body damping.
+  const float keep = 1.0f / (1.0f + timeStep_ * linearDamping_);
+  b2Vec2* v = particles_->GetVelocityBuffer();
+  for (int32 i = 0, n = particles_->GetParticleCount(); i < n; ++i) v[i] *= keep;
+
   goal_ = goal;
   moving_ = false;
   if (!moving) return;

@@ -54,6 +54,7 @@ private:
   AmoebaSpec spec_;
   uint32_t id_;
   b2World& world_;
+  float timeStep_, linearDamping_;
   b2ParticleSystem* particles_ = nullptr;
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;

@@ -1,0 +1,105 @@
+#include <cmath>
+
+#include "polygon.h"
+#include "test_support.h"
+
+using namespace phago;
+using namespace phago::test;
+
+TEST(Amoeba, ChainIsClosedByOneDistanceAndOneRopeJointPerLink) {
+  auto world = makeWorld(lonePlayerScene());
+  const Amoeba& a = *world->player();
+  const size_t n = a.links().size();
+  ASSERT_GE(n, 8u);
+  for (size_t i = 0; i < n; ++i) {
+    b2Body* self = a.links()[i];
+    b2Body* next = a.links()[(i + 1) % n];
+    int distance = 0, rope = 0;
+    for (b2JointEdge* e = self->GetJointList(); e; e = e->next) {
+      if (e->other != next) continue;
+      distance += e->joint->GetType() == e_distanceJoint;
+      rope += e->joint->GetType() == e_ropeJoint;
+    }
+    EXPECT_EQ(distance, 1) << "link " << i;
+    EXPECT_EQ(rope, 1) << "link " << i;
+  }
+  // Neighbouring circles overlap, so no gap exists for a particle centre to pass.
+  EXPECT_LT(a.restLength(), 2 * a.spec().chain.linkRadius);
+  EXPECT_GT(polygonArea(a.outline().data(), n), 0) << "outline must be counter-clockwise";
+}
+
+TEST(Amoeba, StartsFilledWithParticlesAllInside) {
+  auto world = makeWorld(lonePlayerScene());
+  const Amoeba& a = *world->player();
+  EXPECT_GT(a.particleCount(), 300);
+  EXPECT_EQ(a.outside(), 0u);
+  const float r = a.spec().cytoplasm.particleRadius;
+  EXPECT_FLOAT_EQ(a.area(), a.particleCount() * b2_pi * r * r);
+}
+
+TEST(Amoeba, FrontFacesTheGoalAndRearIsOpposite) {
+  auto world = makeWorld(lonePlayerScene());
+  world->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE);
+  world->step(1);
+  const Amoeba& a = *world->player();
+  const size_t n = a.links().size();
+  b2Vec2 front(0, 0), rear(0, 0);
+  int nf = 0, nr = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (a.parts()[i] == Part::Front) front += a.links()[i]->GetPosition(), ++nf;
+    if (a.parts()[i] == Part::Rear) rear += a.links()[i]->GetPosition(), ++nr;
+  }
+  ASSERT_GT(nf, 0);
+  ASSERT_GT(nr, 0);
+  EXPECT_NEAR(float(nf) / n, a.spec().partition.front, 0.08);
+  EXPECT_GT(front.x / nf, 6) << "front centre lies toward +x";
+  EXPECT_LT(rear.x / nr, -6) << "rear centre lies toward -x";
+  // The partition follows the goal each step.
+  world->setInput(b2Vec2(0, 40), PHAGO_BUTTON_MOVE);
+  world->step(1);
+  front.SetZero();
+  nf = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (a.parts()[i] == Part::Front) front += a.links()[i]->GetPosition(), ++nf;
+  EXPECT_GT(front.y / nf, 6);
+}
+
+TEST(Amoeba, CrawlsTowardTheGoalAtAConstantSpeedWhateverItsDistance) {
+  float travelled[2];
+  const float goals[2] = {20, 2000};
+  for (int k = 0; k < 2; ++k) {
+    auto world = makeWorld(lonePlayerScene());
+    const b2Vec2 start = world->player()->centroid();
+    world->setInput(b2Vec2(goals[k], 0), PHAGO_BUTTON_MOVE);
+    for (int i = 0; i < 120; ++i) world->step(1); // 2 s
+    const b2Vec2 end = world->player()->centroid();
+    travelled[k] = end.x - start.x;
+    EXPECT_LT(std::fabs(end.y - start.y), 1.0f);
+  }
+  EXPECT_GT(travelled[0], 2.0f);
+  EXPECT_NEAR(travelled[0], travelled[1], 0.15f * travelled[1]);
+}
+
+TEST(Amoeba, StopsWhenTheButtonIsReleased) {
+  auto world = makeWorld(lonePlayerScene());
+  world->setInput(b2Vec2(50, 0), PHAGO_BUTTON_MOVE);
+  for (int i = 0; i < 60; ++i) world->step(1);
+  world->setInput(b2Vec2(50, 0), 0);
+  for (int i = 0; i < 120; ++i) world->step(1);
+  const float x = world->player()->centroid().x;
+  for (int i = 0; i < 60; ++i) world->step(1);
+  EXPECT_NEAR(world->player()->centroid().x, x, 0.2f) << "low Reynolds number: no coasting";
+}
+
+TEST(Amoeba, GoalOnTheCentroidProducesNoNaN) {
+  auto world = makeWorld(lonePlayerScene());
+  for (int i = 0; i < 120; ++i) {
+    const b2Vec2 c = world->player()->centroid();
+    world->setInput(c, PHAGO_BUTTON_MOVE);
+    world->step(1);
+  }
+  for (b2Body* b : world->player()->links()) {
+    ASSERT_TRUE(std::isfinite(b->GetPosition().x) && std::isfinite(b->GetPosition().y));
+  }
+  EXPECT_EQ(world->particlesOutside(), 0u);
+}

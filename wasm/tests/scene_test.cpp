@@ -1,0 +1,83 @@
+#include "test_support.h"
+
+using namespace phago;
+using namespace phago::test;
+
+namespace {
+SceneResult parse(const std::string& json) { return parseScene(json.data(), uint32_t(json.size())); }
+} // namespace
+
+TEST(Scene, DemoSceneIsValidAndBuildsWhatItLists) {
+  SceneResult r = parse(readScene("demo"));
+  ASSERT_TRUE(r.ok) << r.error;
+  auto world = makeWorld(readScene("demo"));
+  EXPECT_EQ(world->amoebas().size(), 1u);
+  EXPECT_EQ(int(world->platelets().size()), r.scene.platelets[0].count);
+  EXPECT_EQ(int(world->agar().size()), r.scene.agar[0].count);
+}
+
+TEST(Scene, SameSeedSameWorldOtherSeedOtherWorld) {
+  auto a = makeWorld(readScene("demo"), 5), b = makeWorld(readScene("demo"), 5), c = makeWorld(readScene("demo"), 6);
+  EXPECT_EQ(a->state(), b->state());
+  EXPECT_NE(a->state(), c->state());
+  for (int i = 0; i < 30; ++i) {
+    a->setInput(b2Vec2(10, 10), PHAGO_BUTTON_MOVE);
+    b->setInput(b2Vec2(10, 10), PHAGO_BUTTON_MOVE);
+    a->step(2);
+    b->step(2);
+  }
+  EXPECT_EQ(a->state(), b->state());
+}
+
+struct BadScene {
+  const char* json;
+  const char* error;
+  bool limit;
+};
+
+class SceneRejects : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(SceneRejects, WithAnErrorNamingTheField) {
+  SceneResult r = parse(GetParam().json);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error, GetParam().error);
+  EXPECT_EQ(r.limit, GetParam().limit);
+}
+
+#define HEAD R"({"format":"phago-scene","version":1,)"
+INSTANTIATE_TEST_SUITE_P(
+    Scene, SceneRejects,
+    ::testing::Values(
+        BadScene{"{", "scene: (document): not valid JSON", false},
+        BadScene{"[]", "scene: : must be an object", false},
+        BadScene{R"({"format":"other","version":1})", "scene: format: must be \"phago-scene\"", false},
+        BadScene{R"({"format":"phago-scene","version":2})",
+                 "scene: version: must be 1 (the only scene format version this core reads)", false},
+        BadScene{HEAD R"("colour":1})", "scene: colour: unknown field", false},
+        BadScene{HEAD R"("platelets":[{"count":-1}]})",
+                 "scene: platelets[0].count: must be an integer between 0 and 5000", false},
+        BadScene{HEAD R"("platelets":[{"count":1000000}]})",
+                 "scene: platelets[0].count: must be an integer between 0 and 5000", true},
+        BadScene{HEAD R"("platelets":[{"count":"ten"}]})", "scene: platelets[0].count: must be an integer", false},
+        BadScene{HEAD R"("platelets":[{"count":2.5}]})", "scene: platelets[0].count: must be an integer", false},
+        BadScene{HEAD R"("platelets":{}})", "scene: platelets: must be an array", false},
+        BadScene{HEAD R"("physics":{"timeStep":0}})", "scene: physics.timeStep: must be between 0.001 and 0.1",
+                 false},
+        BadScene{HEAD R"("amoebas":[{"radius":9,"chain":{"linkSpacing":1.6}}]})",
+                 "scene: amoebas[0].chain.linkSpacing: must be below twice linkRadius so neighbouring circles "
+                 "overlap",
+                 false},
+        BadScene{HEAD R"("amoebas":[{"x":1000}]})", "scene: amoebas[0]: lies outside the dish", false},
+        BadScene{HEAD R"("amoebas":[{"player":true},{"player":true,"x":20}]})",
+                 "scene: amoebas: at most one amoeba may be the player", false},
+        BadScene{HEAD R"("agar":[{"at":[[1,"x"]]}]})", "scene: agar[0].at[0]: must be [x, y]", false},
+        BadScene{HEAD R"("agar":[{"radius":[2,1]}]})",
+                 "scene: agar[0].radius: must be [min, max] with 0.1 <= min <= max <= 5", false}));
+
+TEST(Scene, ObjectsThatDoNotFitAreAnErrorNotACrash) {
+  std::string error;
+  auto scene = parseOrFail(HEAD R"("dish":{"width":20,"height":20},"platelets":[{"count":50}]})");
+  auto world = World::create(scene, 1, error);
+  EXPECT_FALSE(world);
+  EXPECT_EQ(error, "scene: platelets[0].count: only 1 of 50 fit in the dish");
+}

@@ -1,0 +1,43 @@
+// Shared helpers for the core's tests: scenes from files or inline JSON.
+#pragma once
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "phago.h"
+#include "scene.h"
+#include "world.h"
+
+namespace phago::test {
+
+inline std::string readScene(const std::string& name) {
+  std::ifstream in(std::string(PHAGO_SCENES_DIR) + "/" + name + ".json");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline SceneSpec parseOrFail(const std::string& json) {
+  SceneResult r = parseScene(json.data(), uint32_t(json.size()));
+  EXPECT_TRUE(r.ok) << r.error;
+  return r.scene;
+}
+
+inline std::unique_ptr<World> makeWorld(const std::string& json, uint32_t seed = 1) {
+  std::string error;
+  auto w = World::create(parseOrFail(json), seed, error);
+  EXPECT_TRUE(w) << error;
+  return w;
+}
+
+// A bare dish with one player amoeba at the origin, for tests that need nothing else.
+inline std::string lonePlayerScene(const std::string& extra = "") {
+  return R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":120},
+    "amoebas":[{"x":0,"y":0,"radius":9,"player":true,"speed":4}])" +
+         extra + "}";
+}
+
+} // namespace phago::test
