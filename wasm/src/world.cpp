@@ -9,6 +9,8 @@
 
 namespace phago {
 
+constexpr size_t kMaxEventsPerCall = 1024;
+
 World::World(const SceneSpec& scene) : scene_(scene), world_(b2Vec2(0, 0)) {}
 
 World::~World() {
@@ -217,7 +219,10 @@ void World::writeState() {
   }
 
   s.open(kEvents);
-  for (const Event& e : events_) {
+  // A storm of events (thousands of leaks in a broken scene) must not balloon the buffer.
+  const size_t shown = std::min(events_.size(), kMaxEventsPerCall);
+  for (size_t i = 0; i < shown; ++i) {
+    const Event& e = events_[i];
     uint32_t* r = s.record();
     r[0] = uint32_t(e.type);
     r[1] = e.subject;
