@@ -1,0 +1,88 @@
+// One frame, one direction: input in → one step(n) call → state buffer out → draw.
+import type { PhagoWorld } from '../core/phago_core';
+import type { StateBuffer } from '../core/state_buffer';
+import type { InputController } from '../input/input_controller';
+import type { Camera, Point } from '../render/camera';
+import type { SceneRenderer } from '../render/scene_renderer';
+import { FixedStepClock } from './fixed_step';
+
+/** CPU time of the last frame's parts, milliseconds (exponential moving averages). */
+export interface FrameTimings {
+  stepMs: number;
+  drawMs: number;
+  frameMs: number;
+}
+
+export class FrameLoop {
+  readonly timings: FrameTimings = { stepMs: 0, drawMs: 0, frameMs: 0 };
+  private readonly clock: FixedStepClock;
+  private readonly goal: Point = { x: 0, y: 0 };
+  private last = -1;
+  private handle = 0;
+  private state: StateBuffer;
+  private first = true;
+
+  constructor(
+    private readonly world: PhagoWorld,
+    private readonly input: InputController,
+    private readonly camera: Camera,
+    private readonly renderer: SceneRenderer,
+    private readonly onError: (error: unknown) => void,
+  ) {
+    this.state = world.state(); // the caller has stepped the world at least once (step(0) is enough)
+    this.clock = new FixedStepClock(this.state.timeStep);
+  }
+
+  /** The latest decoded state (valid until the next frame's step). */
+  get latest(): StateBuffer {
+    return this.state;
+  }
+
+  start(): void {
+    const tick = (now: number) => {
+      try {
+        this.frame(now);
+        this.handle = requestAnimationFrame(tick);
+      } catch (e) {
+        this.onError(e);
+      }
+    };
+    this.handle = requestAnimationFrame(tick);
+  }
+
+  stop(): void {
+    cancelAnimationFrame(this.handle);
+  }
+
+  private frame(now: number): void {
+    const elapsed = this.last < 0 ? 0 : Math.min(1, (now - this.last) / 1000);
+    this.last = now;
+    const t0 = performance.now();
+
+    // Input in: the cursor is converted every frame, since the camera moves under a still mouse.
+    const camera = this.camera;
+    camera.setViewport(this.renderer.width, this.renderer.height);
+    camera.zoomBy(this.input.takeZoom(elapsed));
+    camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
+    this.world.setInput(this.goal.x, this.goal.y, this.input.buttons);
+
+    this.world.step(this.clock.advance(elapsed));
+    const s = (this.state = this.world.state());
+    if (s.timeStep > 0) this.clock.timeStep = s.timeStep;
+    const t1 = performance.now();
+
+    const p = s.playerIndex;
+    if (p >= 0 && p < s.amoebaCount) {
+      if (this.first) camera.snap(s.amoebaCentroidX(p), s.amoebaCentroidY(p));
+      else camera.follow(s.amoebaCentroidX(p), s.amoebaCentroidY(p), elapsed);
+    }
+    this.first = false;
+    this.renderer.draw(s, camera, s.time, elapsed);
+    const t2 = performance.now();
+
+    const k = 0.1, tm = this.timings;
+    tm.stepMs += (t1 - t0 - tm.stepMs) * k;
+    tm.drawMs += (t2 - t1 - tm.drawMs) * k;
+    tm.frameMs += (t2 - t0 - tm.frameMs) * k;
+  }
+}

@@ -1,0 +1,131 @@
+// The one typed layer over the Emscripten module (wasm/include/phago.h). Nothing else in the
+// front end touches `_phago_*`, the heap or wasm pointers.
+import { StateBuffer } from './state_buffer';
+
+/** Input button bits (PHAGO_BUTTON_*). */
+export const Buttons = { MOVE: 1, CONSUME: 2 } as const;
+
+/** The most steps one phago_world_step call accepts (PHAGO_MAX_STEPS_PER_CALL). */
+export const MAX_STEPS_PER_CALL = 16;
+
+const STATUS_NAMES: Record<number, string> = {
+  [-1]: 'invalid argument',
+  [-2]: 'unknown handle',
+  [-3]: 'scene error',
+  [-4]: 'limit exceeded',
+  [-5]: 'internal error',
+};
+
+/** What the glue exports (see scripts/build-wasm.sh for the export lists). */
+interface PhagoModule {
+  _phago_api_version(): number;
+  _phago_world_create(json: number, length: number, seed: number): number;
+  _phago_world_destroy(world: number): number;
+  _phago_world_set_input(world: number, goalX: number, goalY: number, buttons: number): number;
+  _phago_world_step(world: number, steps: number): number;
+  _phago_world_state(world: number): number;
+  _phago_last_error(): number;
+  _malloc(bytes: number): number;
+  _free(pointer: number): void;
+  HEAPU8: Uint8Array;
+  HEAPU32: Uint32Array;
+  UTF8ToString(pointer: number): string;
+  stringToUTF8(text: string, pointer: number, maxBytes: number): void;
+  lengthBytesUTF8(text: string): number;
+}
+type ModuleFactory = (options: { wasmBinary?: Uint8Array }) => Promise<PhagoModule>;
+
+/** A failed core call: `status` is the negative PHAGO_E_* code, the message phago_last_error(). */
+export class PhagoError extends Error {
+  override name = 'PhagoError';
+  constructor(readonly status: number, message: string) {
+    super(message);
+  }
+}
+
+// A glob, not a static import: the glue is a build product, so type-checking and a clear
+// "not built" error must work before it exists; Vite still bundles it and its .wasm asset.
+const glue = import.meta.glob<{ default: ModuleFactory }>('./generated/phago_core.js');
+
+export interface LoadOptions {
+  /** The .wasm bytes, for Node (the glue is built for the web and would fetch a URL). */
+  wasmBinary?: Uint8Array;
+}
+
+export async function loadPhagoCore(options: LoadOptions = {}): Promise<PhagoCore> {
+  const load = glue['./generated/phago_core.js'];
+  if (!load) throw new Error('the wasm core is not built: run `bash scripts/build-wasm.sh`');
+  const factory = (await load()).default;
+  const module = await factory(options.wasmBinary ? { wasmBinary: options.wasmBinary } : {});
+  return new PhagoCore(module);
+}
+
+export class PhagoCore {
+  constructor(private readonly module: PhagoModule) {}
+
+  get apiVersion(): number {
+    return this.module._phago_api_version() >>> 0;
+  }
+
+  /** Builds a world from scene JSON text; throws a PhagoError naming the bad field. */
+  createWorld(sceneJson: string, seed: number): PhagoWorld {
+    const m = this.module;
+    const length = m.lengthBytesUTF8(sceneJson);
+    const pointer = m._malloc(length + 1);
+    if (pointer === 0) throw new PhagoError(-4, 'out of wasm memory for the scene text');
+    let handle: number;
+    try {
+      m.stringToUTF8(sceneJson, pointer, length + 1);
+      handle = m._phago_world_create(pointer, length, seed >>> 0);
+    } finally {
+      m._free(pointer);
+    }
+    check(m, handle, 'phago_world_create');
+    return new PhagoWorld(m, handle);
+  }
+}
+
+export class PhagoWorld {
+  private readonly decoder: StateBuffer;
+  private destroyed = false;
+
+  constructor(private readonly module: PhagoModule, readonly handle: number) {
+    this.decoder = new StateBuffer({
+      // Growth replaces the ArrayBuffer; the glue refreshes HEAPU32 when it does.
+      memory: () => module.HEAPU32.buffer as ArrayBuffer,
+      address: () => module._phago_world_state(this.handle),
+    });
+  }
+
+  setInput(goalX: number, goalY: number, buttons: number): void {
+    check(this.module, this.module._phago_world_set_input(this.live(), goalX, goalY, buttons >>> 0), 'phago_world_set_input');
+  }
+
+  /** Advances `steps` fixed steps (0..MAX_STEPS_PER_CALL); 0 only rewrites the state buffer. */
+  step(steps: number): void {
+    check(this.module, this.module._phago_world_step(this.live(), steps | 0), 'phago_world_step');
+  }
+
+  /** The decoded state of the last step; valid until the next step or destroy. */
+  state(): StateBuffer {
+    this.live();
+    return this.decoder.sync();
+  }
+
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    check(this.module, this.module._phago_world_destroy(this.handle), 'phago_world_destroy');
+  }
+
+  private live(): number {
+    if (this.destroyed) throw new PhagoError(-2, 'the world was destroyed');
+    return this.handle;
+  }
+}
+
+function check(m: PhagoModule, status: number, call: string): void {
+  if (status >= 0) return;
+  const detail = m.UTF8ToString(m._phago_last_error());
+  throw new PhagoError(status, `${call}: ${detail || STATUS_NAMES[status] || `status ${status}`}`);
+}

@@ -1,0 +1,13 @@
+// The input bit set sent to the core each frame (PHAGO_BUTTON_* in phago.h).
+import { Buttons } from '../core/phago_core';
+
+export interface HeldControls {
+  /** Left mouse, touch or pen held down. */
+  move: boolean;
+  /** Q held. */
+  consume: boolean;
+}
+
+export function buttonBits(held: HeldControls): number {
+  return (held.move ? Buttons.MOVE : 0) | (held.consume ? Buttons.CONSUME : 0);
+}

@@ -1,0 +1,116 @@
+// Input mapping: screen → world through the camera, the button bit set, the key map, zoom steps.
+import { describe, expect, it } from 'vitest';
+import { FixedStepClock, MAX_STEPS_PER_FRAME } from '../app/fixed_step';
+import { parseLaunchParams } from '../app/url_params';
+import { Buttons } from '../core/phago_core';
+import { Camera, DEFAULT_LIMITS } from '../render/camera';
+import { buttonBits } from './buttons';
+import { keyAction, KEY_ZOOM_STEP, wheelZoomFactor } from './key_map';
+
+describe('screen to world through the camera', () => {
+  const cam = () => {
+    const c = new Camera(10);
+    c.setViewport(800, 600);
+    c.x = 5;
+    c.y = -3;
+    return c;
+  };
+
+  it('maps the screen centre to the camera centre and flips y (world y is up)', () => {
+    const c = cam();
+    expect(c.screenToWorld(400, 300)).toEqual({ x: 5, y: -3 });
+    expect(c.screenToWorld(500, 300)).toEqual({ x: 15, y: -3 });
+    expect(c.screenToWorld(400, 200)).toEqual({ x: 5, y: 7 });
+  });
+
+  it('round-trips with worldToScreen at any zoom', () => {
+    const c = cam();
+    for (const z of [3, 7.5, 41]) {
+      c.zoom = z;
+      const w = c.screenToWorld(123, 456);
+      const s = c.worldToScreen(w.x, w.y);
+      expect(s.x).toBeCloseTo(123, 9);
+      expect(s.y).toBeCloseTo(456, 9);
+    }
+  });
+
+  it('gives a new goal for a still cursor when the camera moves', () => {
+    const c = cam();
+    const before = c.screenToWorld(600, 300);
+    c.follow(25, -3, 0.5);
+    const after = c.screenToWorld(600, 300);
+    expect(after.x).toBeGreaterThan(before.x);
+  });
+
+  it('clamps zoom to its limits and eases toward the target', () => {
+    const c = cam();
+    c.zoomBy(1e6);
+    expect(c.targetZoom).toBe(DEFAULT_LIMITS.maxZoom);
+    c.zoomBy(1e-9);
+    expect(c.targetZoom).toBe(DEFAULT_LIMITS.minZoom);
+    c.zoomBy(NaN);
+    expect(c.targetZoom).toBe(DEFAULT_LIMITS.minZoom);
+    c.zoom = 10;
+    c.follow(c.x, c.y, 0.05);
+    expect(c.zoom).toBeLessThan(10);
+    expect(c.zoom).toBeGreaterThan(DEFAULT_LIMITS.minZoom);
+  });
+});
+
+describe('buttons and keys', () => {
+  it('packs held controls into the core bit set', () => {
+    expect(buttonBits({ move: false, consume: false })).toBe(0);
+    expect(buttonBits({ move: true, consume: false })).toBe(Buttons.MOVE);
+    expect(buttonBits({ move: false, consume: true })).toBe(Buttons.CONSUME);
+    expect(buttonBits({ move: true, consume: true })).toBe(3);
+    expect([Buttons.MOVE, Buttons.CONSUME]).toEqual([1, 2]);
+  });
+
+  it('binds A to zoom out, D to zoom in and Q to consume, by physical key', () => {
+    expect(keyAction('KeyA')).toBe('zoomOut');
+    expect(keyAction('KeyD')).toBe('zoomIn');
+    expect(keyAction('KeyQ')).toBe('consume');
+    expect(keyAction('KeyW')).toBeNull();
+    expect(KEY_ZOOM_STEP).toBeGreaterThan(1);
+  });
+
+  it('zooms out when the wheel scrolls down, in when up, bounded per event', () => {
+    expect(wheelZoomFactor(100, 0)).toBeLessThan(1);
+    expect(wheelZoomFactor(-100, 0)).toBeGreaterThan(1);
+    expect(wheelZoomFactor(3, 1)).toBeCloseTo(wheelZoomFactor(48, 0), 9);
+    expect(wheelZoomFactor(1e9, 0)).toBeGreaterThan(0.4);
+  });
+});
+
+describe('fixed-step clock', () => {
+  it('turns real time into whole steps and carries the remainder', () => {
+    const c = new FixedStepClock(1 / 60);
+    expect(c.advance(1 / 120)).toBe(0);
+    expect(c.advance(1 / 120 + 1e-9)).toBe(1);
+    expect(c.advance(2.5 / 60)).toBe(2);
+    expect(c.advance(0.6 / 60)).toBe(1);
+  });
+
+  it('caps the steps per frame and drops the backlog of a stalled tab', () => {
+    const c = new FixedStepClock(1 / 60);
+    expect(c.advance(10)).toBe(MAX_STEPS_PER_FRAME);
+    expect(c.advance(0)).toBe(0);
+    expect(c.advance(-1)).toBe(0);
+  });
+});
+
+describe('URL parameters', () => {
+  it('defaults to the demo scene and accepts plain names and integer seeds', () => {
+    expect(parseLaunchParams('')).toEqual({ scene: 'demo', seed: 1 });
+    expect(parseLaunchParams('?scene=test-invalid&seed=4242')).toEqual({ scene: 'test-invalid', seed: 4242 });
+  });
+
+  it('refuses path characters and non-integer seeds, naming the value', () => {
+    expect(() => parseLaunchParams('?scene=..%2Findex')).toThrow(/scene/);
+    expect(() => parseLaunchParams('?scene=Demo')).toThrow(/scene/);
+    expect(() => parseLaunchParams('?seed=abc')).toThrow(/seed.*abc/);
+    expect(() => parseLaunchParams('?seed=-1')).toThrow(/seed/);
+    expect(() => parseLaunchParams('?seed=1.5')).toThrow(/seed/);
+    expect(() => parseLaunchParams('?seed=99999999999')).toThrow(/seed/);
+  });
+});

@@ -1,0 +1,126 @@
+// Platelets (red blood cells, thesis 3.2.1): every platelet is a fan of triangles around its
+// kernel, one vertex per outer satellite pushed outward by the satellite radius (Fig. 3.8), mapped
+// onto the inscribed circle of a square texture. All platelets share one geometry and one atlas,
+// so they cost one draw call; the kernels add one more (a batch of sprites).
+import { Container, Mesh, MeshGeometry, Sprite, Texture } from 'pixi.js';
+import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
+import { hash01 } from './rng';
+import { kernelGlow, plateletAtlas } from './textures';
+
+/** How far the outline's push-out varies around a platelet, as a fraction of the satellite radius:
+ * the thesis (4.1.1) found perfectly round platelets too regular. */
+const IRREGULARITY = 0.45;
+
+export class PlateletLayer {
+  readonly view = new Container();
+  private readonly atlas: Texture[];
+  private readonly whole: Texture;
+  private readonly glow = kernelGlow();
+  private mesh: Mesh<MeshGeometry> | null = null;
+  private positions = new Float32Array(0);
+  /** Per vertex: the push-out factor that makes each platelet slightly irregular. */
+  private push = new Float32Array(0);
+  private readonly kernels = new Container();
+  /** Soft-body record index of each drawn platelet; rebuilt when the topology changes. */
+  private records: number[] = [];
+  private signature: number | null = null;
+
+  constructor(seed: number) {
+    this.atlas = plateletAtlas(seed);
+    this.whole = new Texture({ source: this.atlas[0]!.source });
+    this.kernels.blendMode = 'normal';
+    this.view.addChild(this.kernels);
+  }
+
+  update(s: StateBuffer): void {
+    this.ensureTopology(s);
+    const f = s.f32, u = s.u32, pos = this.positions, push = this.push;
+    const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
+    let p = 0;
+    for (let k = 0; k < this.records.length; k++) {
+      const r = s.record(Section.SoftBodies, this.records[k]!);
+      const first = u[r + 2]!, n = u[r + 3]!;
+      const kx = f[r + 4]!, ky = f[r + 5]!, satR = f[r + 7]!;
+      pos[p * 2] = kx;
+      pos[p * 2 + 1] = ky;
+      p++;
+      for (let i = 0; i < n; i++, p++) {
+        const w = vOff + (first + i) * vStride;
+        const x = f[w]!, y = f[w + 1]!;
+        const dx = x - kx, dy = y - ky;
+        const len = Math.hypot(dx, dy) || 1;
+        const out = satR * push[p]! / len;
+        pos[p * 2] = x + dx * out;
+        pos[p * 2 + 1] = y + dy * out;
+      }
+      const glow = this.kernels.children[k] as Sprite;
+      glow.position.set(kx, ky);
+      glow.rotation = f[r + 8]!;
+      glow.width = glow.height = f[r + 11]! * 1.1;
+    }
+    this.mesh?.geometry.getBuffer('aPosition').update();
+  }
+
+  /** (Re)builds the shared geometry when platelets or their satellite counts change. */
+  private ensureTopology(s: StateBuffer): void {
+    // A hash of ids and vertex counts, so the per-frame check allocates nothing.
+    let sig = 0x811c9dc5, m = 0;
+    for (let i = 0; i < s.softBodyCount; i++) {
+      if (s.softBodyKind(i) !== SOFT_BODY_PLATELET) continue;
+      this.records[m++] = i;
+      sig = Math.imul(sig ^ s.softBodyId(i), 16777619);
+      sig = Math.imul(sig ^ s.softBodyVertexCount(i), 16777619);
+    }
+    this.records.length = m;
+    sig = Math.imul(sig ^ m, 16777619);
+    if (sig === this.signature) return;
+    this.signature = sig;
+
+    let verts = 0, tris = 0;
+    for (const i of this.records) {
+      verts += s.softBodyVertexCount(i) + 1;
+      tris += s.softBodyVertexCount(i);
+    }
+    this.positions = new Float32Array(verts * 2);
+    this.push = new Float32Array(verts);
+    const uvs = new Float32Array(verts * 2);
+    const indices = new Uint32Array(tris * 3);
+    const aw = this.whole.source.width, ah = this.whole.source.height;
+    let v = 0, t = 0;
+    for (const i of this.records) {
+      const id = s.softBodyId(i), n = s.softBodyVertexCount(i);
+      const frame = this.atlas[Math.floor(hash01(id) * this.atlas.length)]!.frame;
+      const cu = (frame.x + frame.width / 2) / aw, cv = (frame.y + frame.height / 2) / ah;
+      const ru = frame.width / 2 / aw, rv = frame.height / 2 / ah;
+      const phase2 = hash01(id * 7 + 1) * Math.PI * 2, phase3 = hash01(id * 13 + 5) * Math.PI * 2;
+      const centre = v;
+      uvs[v * 2] = cu;
+      uvs[v * 2 + 1] = cv;
+      v++;
+      for (let k = 0; k < n; k++, v++) {
+        // Satellite k sits at texture angle 2πk/n (counter-clockwise); texture v runs downward.
+        const a = (k / n) * Math.PI * 2;
+        uvs[v * 2] = cu + ru * Math.cos(a);
+        uvs[v * 2 + 1] = cv - rv * Math.sin(a);
+        this.push[v] = 1 + IRREGULARITY * (0.6 * Math.sin(2 * a + phase2) + 0.4 * Math.sin(3 * a + phase3));
+        indices[t++] = centre;
+        indices[t++] = centre + 1 + k;
+        indices[t++] = centre + 1 + ((k + 1) % n);
+      }
+    }
+
+    this.mesh?.destroy();
+    const geometry = new MeshGeometry({ positions: this.positions, uvs, indices });
+    this.mesh = new Mesh({ geometry, texture: this.whole });
+    // Transmission, not paint: overlapping cells darken, the background shows through.
+    this.mesh.blendMode = 'multiply';
+    this.view.addChildAt(this.mesh, 0);
+
+    this.kernels.removeChildren().forEach((c) => c.destroy());
+    for (let k = 0; k < this.records.length; k++) {
+      const glow = new Sprite(this.glow);
+      glow.anchor.set(0.5);
+      this.kernels.addChild(glow);
+    }
+  }
+}
