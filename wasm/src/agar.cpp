@@ -4,7 +4,7 @@
 
 namespace phago {
 
-Agar createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius,
+std::unique_ptr<Agar> createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius,
                 uint32_t id) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
@@ -20,7 +20,14 @@ Agar createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& ph
   fixture.friction = 0.2f;
   fixture.filter.categoryBits = kAgar;
   body->CreateFixture(&fixture);
-  return {id, body, radius};
+  tag(body, Kind::Agar, id);
+  return std::make_unique<Agar>(id, body, radius);
+}
+
+void Agar::setScale(float s) {
+  scale_ = s;
+  static_cast<b2CircleShape*>(body->GetFixtureList()->GetShape())->m_radius = radius * s;
+  body->ResetMassData();
 }
 
 } // namespace phago

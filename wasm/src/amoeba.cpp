@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body_tag.h"
 #include "collision.h"
 #include "polygon.h"
-#include "rng.h"
 
 namespace phago {
 
@@ -36,6 +36,14 @@ b2ParticleColor cytoplasmTint(Rng& rng) {
   return b2ParticleColor(uint8(v), uint8(v - warm / 2), uint8(v - warm), 255);
 }
 
+// Cytoplasm added by growth is drawn in another tint, so the player sees how much it grew (B.2).
+b2ParticleColor grownTint(Rng& rng) {
+  const int v = int(rng.uniform(176, 206));
+  return b2ParticleColor(uint8(v - 14), uint8(v + 6), uint8(v - 34), 255);
+}
+
+constexpr int kParticlesPerGrowthStep = 6;
+
 } // namespace
 
 float particleSizeFactor(uint32_t particleId) {
@@ -44,9 +52,10 @@ float particleSizeFactor(uint32_t particleId) {
 }
 
 Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng)
-    : spec_(spec), id_(id), world_(world), timeStep_(physics.timeStep), linearDamping_(physics.linearDamping) {
+    : spec_(spec), id_(id), world_(world), rng_(rng.next() | uint64_t(rng.next()) << 32), timeStep_(physics.timeStep),
+      linearDamping_(physics.linearDamping) {
   goal_ = b2Vec2(spec.x, spec.y);
-  buildChain(world, physics);
+  buildChain();
   b2ParticleSystemDef def;
   def.radius = spec.cytoplasm.particleRadius;
   def.dampingStrength = spec.cytoplasm.damping;
@@ -54,6 +63,8 @@ Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physic
   def.gravityScale = 0;
   particles_ = world.CreateParticleSystem(&def);
   fill(rng);
+  initialLinks_ = int(links_.size());
+  initialParticles_ = particles_->GetParticleCount();
   updateOutline();
 }
 
@@ -62,48 +73,117 @@ Amoeba::~Amoeba() {
   world_.DestroyParticleSystem(particles_);
 }
 
-void Amoeba::buildChain(b2World& world, const PhysicsSpec& physics) {
-  const ChainSpec& c = spec_.chain;
-  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / c.linkSpacing)));
+void Amoeba::buildChain() {
+  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / spec_.chain.linkSpacing)));
   restLength_ = 2 * spec_.radius * std::sin(b2_pi / n);
+  for (int i = 0; i < n; ++i) {
+    const float a = 2 * b2_pi * i / n;
+    links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * std::cos(a), spec_.y + spec_.radius * std::sin(a))));
+  }
+  for (int i = 0; i < n; ++i) joinLinks(links_[i], links_[(i + 1) % n]);
+  parts_.assign(n, Part::Wing);
+}
 
-  b2CircleShape circle;
-  circle.m_radius = c.linkRadius;
-  b2FixtureDef fixture;
-  fixture.shape = &circle;
-  fixture.density = c.density;
-  fixture.friction = 0.1f;
-  fixture.filter.categoryBits = kChain;
-  fixture.filter.maskBits = kEverything;
-
+b2Body* Amoeba::createLink(b2Vec2 at) {
   b2BodyDef body;
   body.type = b2_dynamicBody;
   body.fixedRotation = true;
-  body.linearDamping = physics.linearDamping;
-  for (int i = 0; i < n; ++i) {
-    const float a = 2 * b2_pi * i / n;
-    body.position.Set(spec_.x + spec_.radius * std::cos(a), spec_.y + spec_.radius * std::sin(a));
-    b2Body* b = world.CreateBody(&body);
-    b->CreateFixture(&fixture);
-    links_.push_back(b);
+  body.linearDamping = linearDamping_;
+  body.position = at;
+  b2CircleShape circle;
+  circle.m_radius = spec_.chain.linkRadius;
+  b2FixtureDef fixture;
+  fixture.shape = &circle;
+  fixture.density = spec_.chain.density;
+  fixture.friction = 0.1f;
+  fixture.filter.categoryBits = kChain;
+  fixture.filter.maskBits = kEverything;
+  b2Body* b = world_.CreateBody(&body);
+  b->CreateFixture(&fixture);
+  tag(b, Kind::Chain, id_);
+  return b;
+}
+
+void Amoeba::joinLinks(b2Body* a, b2Body* b) {
+  b2DistanceJointDef link;
+  link.Initialize(a, b, a->GetPosition(), b->GetPosition());
+  link.length = restLength_;
+  world_.CreateJoint(&link);
+  // Thesis 4.2.2: a distance joint alone stretches under load and opens gaps; a rope caps it.
+  b2RopeJointDef cap;
+  cap.bodyA = a;
+  cap.bodyB = b;
+  cap.localAnchorA.SetZero();
+  cap.localAnchorB.SetZero();
+  cap.maxLength = restLength_ * spec_.chain.maxStretch;
+  world_.CreateJoint(&cap);
+}
+
+void Amoeba::grow(float area) {
+  const float r = particles_->GetRadius();
+  pendingParticles_ += int(std::lround(area / (b2_pi * r * r)));
+}
+
+b2Vec2 Amoeba::spawnPoint() {
+  // The centroid, as in the thesis, unless the outline is so concave that it lies outside;
+  // then beside a particle that is inside.
+  if (pointInPolygon(outline_.data(), outline_.size(), centroid_)) return centroid_;
+  const b2Vec2* pos = particles_->GetPositionBuffer();
+  const int32 n = particles_->GetParticleCount();
+  for (int attempt = 0; attempt < 16 && n > 0; ++attempt) {
+    const b2Vec2 p = pos[rng_.next() % uint32_t(n)];
+    if (pointInPolygon(outline_.data(), outline_.size(), p)) return p;
   }
-  for (int i = 0; i < n; ++i) {
-    b2Body* a = links_[i];
-    b2Body* b = links_[(i + 1) % n];
-    b2DistanceJointDef link;
-    link.Initialize(a, b, a->GetPosition(), b->GetPosition());
-    link.length = restLength_;
-    world.CreateJoint(&link);
-    // Thesis 4.2.2: a distance joint alone stretches under load and opens gaps; a rope caps it.
-    b2RopeJointDef cap;
-    cap.bodyA = a;
-    cap.bodyB = b;
-    cap.localAnchorA.SetZero();
-    cap.localAnchorB.SetZero();
-    cap.maxLength = restLength_ * c.maxStretch;
-    world.CreateJoint(&cap);
+  return centroid_;
+}
+
+void Amoeba::applyGrowth() {
+  if (pendingParticles_ <= 0) return;
+  const int batch = std::min(pendingParticles_, kParticlesPerGrowthStep);
+  const b2Vec2 at = spawnPoint();
+  const float jitter = particles_->GetRadius();
+  for (int i = 0; i < batch; ++i) {
+    b2ParticleDef def;
+    def.flags = b2_waterParticle | b2_viscousParticle;
+    def.position = at + b2Vec2(rng_.uniform(-jitter, jitter), rng_.uniform(-jitter, jitter));
+    def.color = grownTint(rng_);
+    def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+    particles_->CreateParticle(def);
   }
-  parts_.assign(n, Part::Wing);
+  pendingParticles_ -= batch;
+  // Chain length grows with the square root of the cytoplasm, as a circle's perimeter with its area.
+  const float target = initialLinks_ * std::sqrt(float(particles_->GetParticleCount()) / float(initialParticles_));
+  if (float(links_.size()) < target) insertLink();
+}
+
+void Amoeba::insertLink() {
+  // Between the two most distant neighbours: the old joints are replaced by two of the same length.
+  const size_t n = links_.size();
+  size_t at = 0;
+  float longest = -1;
+  for (size_t i = 0; i < n; ++i) {
+    const float d = (links_[(i + 1) % n]->GetPosition() - links_[i]->GetPosition()).LengthSquared();
+    if (d > longest) longest = d, at = i;
+  }
+  b2Body* a = links_[at];
+  b2Body* b = links_[(at + 1) % n];
+  for (b2JointEdge* e = a->GetJointList(); e;) {
+    b2JointEdge* next = e->next;
+    if (e->other == b) world_.DestroyJoint(e->joint);
+    e = next;
+  }
+  const b2Vec2 pa = a->GetPosition(), pb = b->GetPosition();
+  b2Vec2 edge = pb - pa;
+  const float len = edge.Normalize();
+  // Outward (the chain is counter-clockwise), where both new joints start at their rest length.
+  const float out = std::sqrt(std::fmax(0.0f, restLength_ * restLength_ - 0.25f * len * len));
+  b2Body* c = createLink(0.5f * (pa + pb) + out * b2Vec2(edge.y, -edge.x));
+  c->SetLinearVelocity(0.5f * (a->GetLinearVelocity() + b->GetLinearVelocity()));
+  joinLinks(a, c);
+  joinLinks(c, b);
+  links_.insert(links_.begin() + long(at + 1), c);
+  parts_.insert(parts_.begin() + long(at + 1), Part::Wing);
+  updateOutline();
 }
 
 void Amoeba::fill(Rng& rng) {
@@ -122,7 +202,7 @@ void Amoeba::fill(Rng& rng) {
   void** user = particles_->GetUserDataBuffer();
   for (int32 i = 0; i < count; ++i) {
     colors[i] = cytoplasmTint(rng);
-    user[i] = reinterpret_cast<void*>(uintptr_t((id_ << 20) | uint32_t(i)));
+    user[i] = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
   }
 }
 
@@ -142,7 +222,7 @@ void Amoeba::partition(b2Vec2 goal) {
   for (int k = -frontHalf; k <= frontHalf; ++k) parts_[((nearest + k) % n + n) % n] = Part::Front;
 }
 
-void Amoeba::drive(b2Vec2 goal, bool moving) {
+void Amoeba::drive(b2Vec2 goal, bool moving, float speedFactor) {
   // LiquidFun particles have no linear damping; without it the cytoplasm coasts and carries
   // the cell on after the push ends. Same form as Box2D's body damping.
   const float keep = 1.0f / (1.0f + timeStep_ * linearDamping_);
@@ -151,14 +231,14 @@ void Amoeba::drive(b2Vec2 goal, bool moving) {
 
   goal_ = goal;
   moving_ = false;
-  if (!moving) return;
+  if (!moving || frozen) return;
   b2Vec2 heading = goal - centroid_;
   const float distance = heading.Normalize();
   // A goal on the centroid has no direction; standing still is the only sensible answer.
   if (distance < 1e-3f) return;
   moving_ = true;
   partition(goal);
-  const float speed = spec_.speed;
+  const float speed = spec_.speed * speedFactor;
   for (size_t i = 0; i < links_.size(); ++i) {
     b2Body* b = links_[i];
     if (parts_[i] == Part::Front) {
@@ -193,7 +273,7 @@ void Amoeba::measure(EventList& events) {
     const uint32_t pid = particleId(*particles_, i);
     now.push_back(pid);
     if (!std::binary_search(outsideIds_.begin(), outsideIds_.end(), pid))
-      events.push_back({EventType::ParticleLeaked, id_, pos[i].x, pos[i].y});
+      events.push_back({EventType::ParticleLeaked, pid, pos[i].x, pos[i].y, ObjectKind::Particle, 0, id_});
   }
   std::sort(now.begin(), now.end());
   outsideIds_.swap(now);

@@ -8,11 +8,10 @@
 #include <vector>
 
 #include "events.h"
+#include "rng.h"
 #include "scene.h"
 
 namespace phago {
-
-class Rng;
 
 enum class Part : uint8_t { Front, Rear, Wing };
 
@@ -23,8 +22,15 @@ public:
   Amoeba(const Amoeba&) = delete;
   Amoeba& operator=(const Amoeba&) = delete;
 
-  // Before the physics step: partition the chain and set the crawl velocities.
-  void drive(b2Vec2 goal, bool moving);
+  // Before the physics step: partition the chain and set the crawl velocities, at
+  // `speedFactor` of the cell's speed (consumption slows it).
+  void drive(b2Vec2 goal, bool moving, float speedFactor = 1);
+  // Thesis 3.1.2 dynamic scalability: queues particles worth `area` of new cytoplasm; they are
+  // added a few per step at the centroid, and chain links are inserted to keep the chain's
+  // length in proportion. Call between steps.
+  void grow(float area);
+  void applyGrowth();
+  bool growing() const { return pendingParticles_ > 0; }
   // After the physics step: outline, centroid, link stretch and particles outside the chain.
   void measure(EventList& events);
 
@@ -44,17 +50,29 @@ public:
   float area() const;
   b2ParticleSystem& particles() const { return *particles_; }
   int32_t particleCount() const { return particles_->GetParticleCount(); }
+  int32_t initialParticles() const { return initialParticles_; }
+  // While it swallows a rigid cell the amoeba ignores input (thesis 3.1.3).
+  bool frozen = false;
+  uint32_t consumedAgar = 0, consumedRigid = 0;
+  float consumedArea = 0;
 
 private:
-  void buildChain(b2World& world, const PhysicsSpec& physics);
+  void buildChain();
   void fill(Rng& rng);
   void partition(b2Vec2 goal);
   void updateOutline();
+  void insertLink();
+  b2Body* createLink(b2Vec2 at);
+  void joinLinks(b2Body* a, b2Body* b);
+  b2Vec2 spawnPoint();
 
   AmoebaSpec spec_;
   uint32_t id_;
   b2World& world_;
+  Rng rng_;
   float timeStep_, linearDamping_;
+  int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
+  uint32_t nextParticleId_ = 0;
   b2ParticleSystem* particles_ = nullptr;
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;

@@ -7,12 +7,23 @@ namespace phago {
 
 enum class EventType : uint32_t {
   ParticleLeaked = 1,
+  AbsorptionStarted = 2,
+  Absorbed = 3,
+  Consumed = 4,
+  ImproperEntry = 5,
+  AbsorptionFailed = 6,
 };
+
+// Object kinds as the state buffer names them.
+enum class ObjectKind : uint32_t { None = 0, Agar = 1, RigidCell = 2, Particle = 3 };
 
 struct Event {
   EventType type;
   uint32_t subject; // object id
   float x, y;
+  ObjectKind kind = ObjectKind::None;
+  float size = 0;     // the object's area (full size)
+  uint32_t cell = 0;  // the amoeba involved
 };
 
 using EventList = std::vector<Event>;

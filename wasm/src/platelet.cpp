@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "body_tag.h"
 #include "collision.h"
 #include "rng.h"
 
@@ -29,6 +30,7 @@ Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsS
   fixture.filter.categoryBits = kKernel;
   fixture.filter.maskBits = uint16_t(kEverything & ~kInterlayer);
   kernel_->CreateFixture(&fixture);
+  tag(kernel_, Kind::Platelet, id);
 
   interlayer_ = world.CreateBody(&body);
   circle.m_radius = std::max(spec.kernelRadius, spec.interlayer * restRadius_);
@@ -36,6 +38,7 @@ Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsS
   fixture.filter.categoryBits = kInterlayer;
   fixture.filter.maskBits = kSatellite;
   interlayer_->CreateFixture(&fixture);
+  tag(interlayer_, Kind::Platelet, id);
 
   // Slightly distorted, not perfect circles (thesis 4.1.1): a seeded ellipse per platelet.
   const float squash = rng.uniform(0.0f, 0.07f);
@@ -53,6 +56,7 @@ Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsS
     body.position = centre + b2Vec2(r * std::cos(a), r * std::sin(a));
     b2Body* s = world.CreateBody(&body);
     s->CreateFixture(&fixture);
+    tag(s, Kind::Platelet, id);
     satellites_.push_back(s);
   }
   for (int i = 0; i < n; ++i) {

@@ -4,25 +4,20 @@
 
 namespace phago {
 
-static bool onSegment(b2Vec2 a, b2Vec2 b, b2Vec2 p) {
-  const b2Vec2 ab = b - a, ap = p - a;
-  const float cross = ab.x * ap.y - ab.y * ap.x;
-  const float len2 = ab.LengthSquared();
-  if (std::fabs(cross) > 1e-6f * (len2 + 1.0f)) return false;
-  const float t = ab.x * ap.x + ab.y * ap.y;
-  return t >= 0 && t <= len2;
-}
-
 bool pointInPolygon(const b2Vec2* v, size_t n, b2Vec2 p) {
   if (n < 3) return false;
   bool inside = false;
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const b2Vec2 a = v[i], b = v[j];
-    if (onSegment(a, b, p)) return true;
-    // Half-open rule on y so a ray through a vertex counts it once.
     if ((a.y > p.y) != (b.y > p.y)) {
+      // Half-open rule on y, so a ray through a vertex counts it once.
       const float x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (std::fabs(p.x - x) <= 1e-6f * (1 + std::fabs(x))) return true; // on the edge
       if (p.x < x) inside = !inside;
+    } else if (a.y == p.y && b.y == p.y && p.x >= std::fmin(a.x, b.x) && p.x <= std::fmax(a.x, b.x)) {
+      return true; // on a horizontal edge
+    } else if (a.x == p.x && a.y == p.y) {
+      return true; // on a vertex
     }
   }
   return inside;

@@ -137,12 +137,13 @@ void readDish(Reader& r, const json& j, DishSpec& s) {
 }
 
 void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
-  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "chain", "cytoplasm", "partition"})) return;
+  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chain", "cytoplasm", "partition"})) return;
   r.number(j, "x", p, a.x, -1e5f, 1e5f);
   r.number(j, "y", p, a.y, -1e5f, 1e5f);
   r.number(j, "radius", p, a.radius, 3, 60);
   r.boolean(j, "player", p, a.player);
   r.number(j, "speed", p, a.speed, 0, 50);
+  r.boolean(j, "wander", p, a.wander);
   if (j.contains("chain")) {
     const json& c = j["chain"];
     const std::string cp = p + ".chain";
@@ -234,6 +235,56 @@ void readAgar(Reader& r, const json& j, const std::string& p, AgarGroupSpec& g) 
   if (!r.failed() && g.count > 0 && !g.at.empty()) r.fail(p, "give either count or at, not both");
 }
 
+void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGroupSpec& g) {
+  if (!r.object(j, p, {"count", "at", "length", "aspect", "satelliteSpacing", "satelliteRadius", "innerRing",
+                       "kernel", "density", "kernelDensity", "spring", "speed", "clearance"}))
+    return;
+  r.integer(j, "count", p, g.count, 0, SceneLimits::maxRigidCells, true);
+  r.points(j, "at", p, g.at, SceneLimits::maxRigidCells);
+  r.range(j, "length", p, g.length, 3, 80);
+  r.number(j, "aspect", p, g.aspect, 0.2f, 1);
+  r.number(j, "satelliteRadius", p, g.satelliteRadius, 0.05f, 5);
+  r.number(j, "satelliteSpacing", p, g.satelliteSpacing, 0.05f, 10);
+  r.number(j, "innerRing", p, g.innerRing, 0.2f, 0.85f);
+  r.number(j, "kernel", p, g.kernel, 0.05f, 0.9f);
+  r.number(j, "density", p, g.density, 0.01f, 100);
+  r.number(j, "kernelDensity", p, g.kernelDensity, 0.01f, 1000);
+  r.number(j, "speed", p, g.speed, 0, 50);
+  r.number(j, "clearance", p, g.clearance, 0, 50);
+  if (j.contains("spring")) {
+    const json& s = j["spring"];
+    const std::string sp = p + ".spring";
+    if (r.object(s, sp, {"frequencyHz", "dampingRatio"})) {
+      r.number(s, "frequencyHz", sp, g.spring.frequencyHz, 0, 60);
+      r.number(s, "dampingRatio", sp, g.spring.dampingRatio, 0, 10);
+    }
+  }
+  if (r.failed()) return;
+  if (g.count > 0 && !g.at.empty()) return r.fail(p, "give either count or at, not both");
+  if (g.satelliteSpacing >= 2 * g.satelliteRadius)
+    return r.fail(p + ".satelliteSpacing", "must be below twice satelliteRadius so the outer ring has no gaps");
+  if (0.5f * g.length.min * g.aspect < 2.5f * g.satelliteRadius)
+    return r.fail(p + ".length", "the narrowest cell must be wider than its two rings of satellites");
+}
+
+void readAbsorption(Reader& r, const json& j, AbsorptionSpec& a) {
+  const std::string p = "absorption";
+  if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "ratio", "fit",
+                       "consumeTime", "minScale", "consumeSlowdown", "growth"}))
+    return;
+  r.number(j, "holdTime", p, a.holdTime, 0, 10);
+  r.number(j, "towardAngle", p, a.towardAngle, 1, 180);
+  r.number(j, "agarGateTime", p, a.agarGateTime, 0.05f, 10);
+  r.integer(j, "minContacts", p, a.minContacts, 1, 64);
+  r.number(j, "rigidTime", p, a.rigidTime, 0.1f, 20);
+  r.number(j, "ratio", p, a.ratio, 0.1f, 100);
+  r.number(j, "fit", p, a.fit, 0.02f, 0.9f);
+  r.number(j, "consumeTime", p, a.consumeTime, 0.05f, 60);
+  r.number(j, "minScale", p, a.minScale, 0.01f, 0.9f);
+  r.number(j, "consumeSlowdown", p, a.consumeSlowdown, 0, 1);
+  r.number(j, "growth", p, a.growth, 0, 10);
+}
+
 template <typename Spec, typename Read>
 void readList(Reader& r, const json& root, const char* key, std::vector<Spec>& out, int maxItems, Read read) {
   if (r.failed() || !root.contains(key)) return;
@@ -264,7 +315,8 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("(document)", "not valid JSON");
     return out;
   }
-  if (!r.object(root, "", {"format", "version", "name", "dish", "physics", "amoebas", "platelets", "agar", "background"}))
+  if (!r.object(root, "", {"format", "version", "name", "dish", "physics", "amoebas", "platelets", "agar", "rigidCells",
+                         "absorption", "background"}))
     return out;
   if (!root.contains("format") || root["format"] != "phago-scene") {
     r.fail("format", "must be \"phago-scene\"");
@@ -284,6 +336,8 @@ SceneResult parseScene(const char* text, uint32_t length) {
   readList(r, root, "amoebas", s.amoebas, SceneLimits::maxAmoebas, readAmoeba);
   readList(r, root, "platelets", s.platelets, SceneLimits::maxGroups, readPlatelets);
   readList(r, root, "agar", s.agar, SceneLimits::maxGroups, readAgar);
+  readList(r, root, "rigidCells", s.rigidCells, SceneLimits::maxGroups, readRigidCells);
+  if (root.contains("absorption")) readAbsorption(r, root["absorption"], s.absorption);
   if (root.contains("background") && !r.failed()) {
     // Drawn by the front end only; the core checks its shape so one scene file has one validator.
     const json& b = root["background"];
@@ -292,7 +346,8 @@ SceneResult parseScene(const char* text, uint32_t length) {
   }
   if (r.failed()) return out;
 
-  int platelets = 0, agar = 0, players = 0;
+  int platelets = 0, agar = 0, rigid = 0, players = 0;
+  for (auto& g : s.rigidCells) rigid += g.count + int(g.at.size());
   for (auto& g : s.platelets) platelets += g.count + int(g.at.size());
   for (auto& g : s.agar) agar += g.count + int(g.at.size());
   for (auto& a : s.amoebas) players += a.player ? 1 : 0;
@@ -300,6 +355,8 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("platelets", "more than " + std::to_string(SceneLimits::maxPlatelets) + " in all", true);
   else if (agar > SceneLimits::maxAgar)
     r.fail("agar", "more than " + std::to_string(SceneLimits::maxAgar) + " in all", true);
+  else if (rigid > SceneLimits::maxRigidCells)
+    r.fail("rigidCells", "more than " + std::to_string(SceneLimits::maxRigidCells) + " in all", true);
   else if (players > 1)
     r.fail("amoebas", "at most one amoeba may be the player");
   for (size_t i = 0; i < s.amoebas.size() && !r.failed(); ++i) {

@@ -46,6 +46,7 @@ struct AmoebaSpec {
   float x = 0, y = 0, radius = 9;
   bool player = false;
   float speed = 4;
+  bool wander = true; // a non-player amoeba is moved by the seeded random AI
   ChainSpec chain;
   CytoplasmSpec cytoplasm;
   PartitionSpec partition;
@@ -81,6 +82,36 @@ struct AgarGroupSpec {
   float density = 0.8f;
 };
 
+struct RigidCellGroupSpec {
+  int count = 0;
+  std::vector<std::pair<float, float>> at;
+  Range length{10, 18}; // outline length, end to end
+  float aspect = 0.42f; // width / length
+  float satelliteSpacing = 1.0f; // along the outer ring; the inner ring has as many satellites
+  float satelliteRadius = 0.55f;
+  float innerRing = 0.55f; // inner ring size relative to the outer
+  float kernel = 0.45f;    // kernel radius relative to the inner ring's half width
+  float density = 1, kernelDensity = 4;
+  SpringSpec spring{6, 0.7f};
+  float speed = 3;
+  float clearance = 2;
+};
+
+// Rules of absorption and consumption (thesis 3.1.3, 3.3.1), shared by every cell of a scene.
+struct AbsorptionSpec {
+  float holdTime = 0.25f;     // conditions held this long make an object ready
+  float towardAngle = 60;     // degrees: the cell "moves toward" objects within this of its heading
+  float agarGateTime = 0.9f;  // front collisions stay off this long for a ready agar
+  int minContacts = 3;        // chain links touching a rigid cell before it can be absorbed
+  float rigidTime = 1.6f;     // a rigid cell is pulled in and shrunk over this time
+  float ratio = 3.0f;         // amoeba area / rigid cell area needed to absorb it
+  float fit = 0.15f;          // a swallowed rigid cell shrinks to this fraction of the amoeba's area
+  float consumeTime = 1.2f;   // seconds of holding Q to consume an object from full size
+  float minScale = 0.2f;      // consumed objects are destroyed at this scale
+  float consumeSlowdown = 0.35f; // speed factor while consuming
+  float growth = 1.0f;        // particle area added per unit of consumed area
+};
+
 struct SceneSpec {
   std::string name;
   DishSpec dish;
@@ -88,6 +119,8 @@ struct SceneSpec {
   std::vector<AmoebaSpec> amoebas;
   std::vector<PlateletGroupSpec> platelets;
   std::vector<AgarGroupSpec> agar;
+  std::vector<RigidCellGroupSpec> rigidCells;
+  AbsorptionSpec absorption;
 };
 
 // Limits that keep a scene inside memory and frame budgets; exceeding one is a limit error.
@@ -95,6 +128,7 @@ struct SceneLimits {
   static constexpr int maxAmoebas = 16;
   static constexpr int maxPlatelets = 5000;
   static constexpr int maxAgar = 20000;
+  static constexpr int maxRigidCells = 500;
   static constexpr int maxGroups = 64;
   static constexpr uint32_t maxBytes = 4u << 20;
 };

@@ -19,12 +19,12 @@ enum Section : uint32_t {
 namespace header {
 constexpr uint32_t kMagic = 0, kVersion = 1, kHeaderWords = 2, kTotalWords = 3, kFrame = 4, kTime = 5,
                    kTimeStep = 6, kPlayer = 7, kBodies = 8, kOutside = 9, kBoundsMinX = 10, kBoundsMinY = 11,
-                   kBoundsMaxX = 12, kBoundsMaxY = 13, kParticleCount = 14;
+                   kBoundsMaxX = 12, kBoundsMaxY = 13, kParticleCount = 14, kImproper = 15;
 constexpr uint32_t kTable = 16, kTableEntryWords = 4;
 constexpr uint32_t kWords = kTable + kSectionCount * kTableEntryWords; // 48
 } // namespace header
 
-constexpr uint32_t kStride[kSectionCount] = {2, 16, 12, 4, 4, 4, 0, 0};
+constexpr uint32_t kStride[kSectionCount] = {2, 20, 16, 8, 4, 8, 0, 0};
 
 class StateBuffer {
 public:

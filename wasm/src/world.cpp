@@ -11,12 +11,16 @@ namespace phago {
 
 constexpr size_t kMaxEventsPerCall = 1024;
 
-World::World(const SceneSpec& scene) : scene_(scene), world_(b2Vec2(0, 0)) {}
+World::World(const SceneSpec& scene)
+    : scene_(scene), world_(b2Vec2(0, 0)), absorption_(scene_.absorption, scene_.physics.timeStep) {
+  world_.SetContactListener(&absorption_);
+}
 
 World::~World() {
   // Objects destroy their own bodies; they must go before world_.
-  amoebas_.clear();
-  platelets_.clear();
+  pop_.amoebas.clear();
+  pop_.platelets.clear();
+  pop_.rigidCells.clear();
 }
 
 std::unique_ptr<World> World::create(const SceneSpec& scene, uint32_t seed, std::string& error) {
@@ -36,8 +40,10 @@ bool World::populate(uint32_t seed, std::string& error) {
   Placer placer(dish_.min, dish_.max, 2 * largest);
 
   for (const AmoebaSpec& spec : scene_.amoebas) {
-    amoebas_.push_back(std::make_unique<Amoeba>(world_, spec, physics, nextId_++, rng));
-    if (spec.player) player_ = amoebas_.back().get();
+    pop_.amoebas.push_back(std::make_unique<Amoeba>(world_, spec, physics, nextId_++, rng));
+    Amoeba& a = *pop_.amoebas.back();
+    if (spec.player) player_ = &a;
+    else if (spec.wander) pop_.wanderers.emplace(a.id(), Wanderer(uint64_t(seed) << 32 | a.id(), dish_.min, dish_.max));
     float keepClear = spec.radius + spec.chain.linkRadius;
     for (const auto& g : scene_.platelets) keepClear = std::max(keepClear, g.keepClear);
     placer.reserve(b2Vec2(spec.x, spec.y), keepClear);
@@ -49,7 +55,7 @@ bool World::populate(uint32_t seed, std::string& error) {
     for (const auto& at : g.at) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
       placer.reserve(b2Vec2(at.first, at.second), r);
-      platelets_.push_back(
+      pop_.platelets.push_back(
           std::make_unique<Platelet>(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++, rng));
     }
     for (int i = 0; i < g.count; ++i) {
@@ -60,7 +66,7 @@ bool World::populate(uint32_t seed, std::string& error) {
                 std::to_string(g.count) + " fit in the dish";
         return false;
       }
-      platelets_.push_back(std::make_unique<Platelet>(world_, g, physics, c, r, nextId_++, rng));
+      pop_.platelets.push_back(std::make_unique<Platelet>(world_, g, physics, c, r, nextId_++, rng));
     }
   }
 
@@ -68,7 +74,7 @@ bool World::populate(uint32_t seed, std::string& error) {
     const AgarGroupSpec& g = scene_.agar[gi];
     for (const auto& at : g.at) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
-      agar_.push_back(createAgar(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++));
+      pop_.agar.push_back(createAgar(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++));
     }
     for (int i = 0; i < g.count; ++i) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
@@ -78,7 +84,32 @@ bool World::populate(uint32_t seed, std::string& error) {
                 std::to_string(g.count) + " fit in the dish";
         return false;
       }
-      agar_.push_back(createAgar(world_, g, physics, c, r, nextId_++));
+      pop_.agar.push_back(createAgar(world_, g, physics, c, r, nextId_++));
+    }
+  }
+
+  for (size_t gi = 0; gi < scene_.rigidCells.size(); ++gi) {
+    const RigidCellGroupSpec& g = scene_.rigidCells[gi];
+    auto add = [&](b2Vec2 c, float length) {
+      const float angle = rng.uniform(0, 2 * b2_pi);
+      pop_.rigidCells.push_back(std::make_unique<RigidCell>(world_, g, physics, c, length, angle, nextId_++));
+      pop_.wanderers.emplace(pop_.rigidCells.back()->id(),
+                             Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max));
+    };
+    for (const auto& at : g.at) {
+      const float length = rng.uniform(g.length.min, g.length.max);
+      placer.reserve(b2Vec2(at.first, at.second), 0.5f * length);
+      add(b2Vec2(at.first, at.second), length);
+    }
+    for (int i = 0; i < g.count; ++i) {
+      const float length = rng.uniform(g.length.min, g.length.max);
+      b2Vec2 c;
+      if (!placer.place(rng, 0.5f * length, g.clearance, c)) {
+        error = "scene: rigidCells[" + std::to_string(gi) + "].count: only " + std::to_string(i) + " of " +
+                std::to_string(g.count) + " fit in the dish";
+        return false;
+      }
+      add(c, length);
     }
   }
   return true;
@@ -90,11 +121,27 @@ void World::setInput(b2Vec2 goal, uint32_t buttons) {
 }
 
 void World::stepOnce() {
-  for (auto& a : amoebas_) a->drive(a.get() == player_ ? goal_ : a->centroid(), a.get() == player_ && (buttons_ & PHAGO_BUTTON_MOVE));
-  for (auto& p : platelets_) p->pull();
+  const float dt = scene_.physics.timeStep;
+  for (auto& a : pop_.amoebas) {
+    a->applyGrowth();
+    const float speed = absorption_.consuming(*a) ? scene_.absorption.consumeSlowdown : 1.0f;
+    if (a.get() == player_) {
+      a->drive(goal_, buttons_ & PHAGO_BUTTON_MOVE, speed);
+    } else {
+      auto ai = pop_.wanderers.find(a->id());
+      if (ai == pop_.wanderers.end()) a->drive(a->centroid(), false);
+      else a->drive(ai->second.goal(a->centroid(), dt), true, speed);
+    }
+  }
+  // A rigid cell loses its own mobility from the start of its absorption (thesis 3.1.3).
+  for (auto& r : pop_.rigidCells)
+    if (r->stage == Stage::Free) r->drive(pop_.wanderers.at(r->id()).goal(r->position(), dt), 1);
+  for (auto& p : pop_.platelets) p->pull();
+  absorption_.beforeStep(pop_);
   const PhysicsSpec& ph = scene_.physics;
   world_.Step(ph.timeStep, ph.velocityIterations, ph.positionIterations, ph.particleIterations);
-  for (auto& a : amoebas_) a->measure(events_);
+  for (auto& a : pop_.amoebas) a->measure(events_);
+  absorption_.afterStep(pop_, (buttons_ & PHAGO_BUTTON_CONSUME) ? player_ : nullptr, world_, events_);
   ++frame_;
 }
 
@@ -112,13 +159,13 @@ int World::dynamicBodies() const {
 
 uint32_t World::particlesOutside() const {
   uint32_t n = 0;
-  for (const auto& a : amoebas_) n += a->outside();
+  for (const auto& a : pop_.amoebas) n += a->outside();
   return n;
 }
 
 int32_t World::particleCount() const {
   int32_t n = 0;
-  for (const auto& a : amoebas_) n += a->particleCount();
+  for (const auto& a : pop_.amoebas) n += a->particleCount();
   return n;
 }
 
@@ -136,51 +183,61 @@ void World::writeState() {
   s.setF32(header::kBoundsMaxX, dish_.max.x);
   s.setF32(header::kBoundsMaxY, dish_.max.y);
   s.setU32(header::kParticleCount, uint32_t(particleCount()));
+  s.setU32(header::kImproper, absorption_.improperEntries());
 
+  auto vertex = [&](b2Vec2 v) {
+    uint32_t* r = s.record();
+    StateBuffer::put(r, v.x);
+    StateBuffer::put(r + 1, v.y);
+  };
   s.open(kVertices);
-  for (const auto& a : amoebas_)
-    for (const b2Vec2& v : a->outline()) {
-      uint32_t* r = s.record();
-      StateBuffer::put(r, v.x);
-      StateBuffer::put(r + 1, v.y);
-    }
-  for (const auto& p : platelets_)
-    for (const b2Body* b : p->satellites()) {
-      uint32_t* r = s.record();
-      StateBuffer::put(r, b->GetPosition().x);
-      StateBuffer::put(r + 1, b->GetPosition().y);
-    }
+  for (const auto& a : pop_.amoebas)
+    for (const b2Vec2& v : a->outline()) vertex(v);
+  for (const auto& p : pop_.platelets)
+    for (const b2Body* b : p->satellites()) vertex(b->GetPosition());
+  for (const auto& c : pop_.rigidCells)
+    for (const b2Body* b : c->outer()) vertex(b->GetPosition());
 
   s.open(kAmoebas);
-  uint32_t vertex = 0, particle = 0;
-  for (size_t i = 0; i < amoebas_.size(); ++i) {
-    const Amoeba& a = *amoebas_[i];
+  uint32_t firstVertex = 0, firstParticle = 0;
+  for (size_t i = 0; i < pop_.amoebas.size(); ++i) {
+    const Amoeba& a = *pop_.amoebas[i];
     if (&a == player_) s.setU32(header::kPlayer, uint32_t(i));
+    uint32_t absorbedAgar = 0, absorbedRigid = 0;
+    for (const auto& g : pop_.agar) absorbedAgar += g->owner == a.id() && g->stage >= Stage::Absorbed;
+    for (const auto& c : pop_.rigidCells) absorbedRigid += c->owner == a.id() && c->stage >= Stage::Absorbed;
     uint32_t* r = s.record();
     r[0] = a.id();
-    r[1] = vertex;
+    r[1] = firstVertex;
     r[2] = uint32_t(a.outline().size());
-    r[3] = particle;
+    r[3] = firstParticle;
     r[4] = uint32_t(a.particleCount());
     StateBuffer::put(r + 5, a.centroid().x);
     StateBuffer::put(r + 6, a.centroid().y);
     StateBuffer::put(r + 7, a.area());
     StateBuffer::put(r + 8, a.spec().chain.linkRadius);
     r[9] = a.outside();
-    r[10] = (a.isPlayer() ? 1u : 0u) | (a.moving() ? 2u : 0u);
+    r[10] = (a.isPlayer() ? 1u : 0u) | (a.moving() ? 2u : 0u) | (absorption_.consuming(a) ? 4u : 0u) |
+            (a.frozen ? 8u : 0u);
     StateBuffer::put(r + 11, a.goal().x);
     StateBuffer::put(r + 12, a.goal().y);
     StateBuffer::put(r + 13, a.maxStretch());
-    vertex += r[2];
-    particle += r[4];
+    r[14] = absorbedAgar;
+    r[15] = absorbedRigid;
+    r[16] = a.consumedAgar;
+    r[17] = a.consumedRigid;
+    StateBuffer::put(r + 18, a.consumedArea);
+    r[19] = uint32_t(a.initialParticles());
+    firstVertex += r[2];
+    firstParticle += r[4];
   }
 
   s.open(kSoftBodies);
-  for (const auto& p : platelets_) {
+  for (const auto& p : pop_.platelets) {
     uint32_t* r = s.record();
     r[0] = p->id();
     r[1] = 0;
-    r[2] = vertex;
+    r[2] = firstVertex;
     r[3] = uint32_t(p->satellites().size());
     StateBuffer::put(r + 4, p->kernel()->GetPosition().x);
     StateBuffer::put(r + 5, p->kernel()->GetPosition().y);
@@ -190,20 +247,46 @@ void World::writeState() {
     StateBuffer::put(r + 9, p->anchor().x);
     StateBuffer::put(r + 10, p->anchor().y);
     StateBuffer::put(r + 11, p->restRadius());
-    vertex += r[3];
+    StateBuffer::put(r + 14, 1.0f);
+    firstVertex += r[3];
+  }
+  for (const auto& c : pop_.rigidCells) {
+    uint32_t* r = s.record();
+    const b2Vec2 k = c->kernel()->GetPosition();
+    b2Vec2 heading = c->outer()[size_t(c->front())]->GetPosition() - k;
+    heading.Normalize();
+    r[0] = c->id();
+    r[1] = 1;
+    r[2] = firstVertex;
+    r[3] = uint32_t(c->outer().size());
+    StateBuffer::put(r + 4, k.x);
+    StateBuffer::put(r + 5, k.y);
+    StateBuffer::put(r + 6, c->kernelRadius());
+    StateBuffer::put(r + 7, c->satelliteRadius());
+    StateBuffer::put(r + 8, c->kernel()->GetAngle());
+    StateBuffer::put(r + 9, heading.x);
+    StateBuffer::put(r + 10, heading.y);
+    StateBuffer::put(r + 11, 0.5f * c->length() * c->scale());
+    r[12] = uint32_t(c->front());
+    r[13] = uint32_t(c->stage);
+    StateBuffer::put(r + 14, c->scale());
+    r[15] = (player_ && absorption_.canAbsorb(pop_, *player_, *c) ? 1u : 0u) | (c->improperlyInside ? 2u : 0u);
+    firstVertex += r[3];
   }
 
   s.open(kAgarSection);
-  for (const Agar& g : agar_) {
+  for (const auto& g : pop_.agar) {
     uint32_t* r = s.record();
-    StateBuffer::put(r, g.body->GetPosition().x);
-    StateBuffer::put(r + 1, g.body->GetPosition().y);
-    StateBuffer::put(r + 2, g.radius);
-    r[3] = g.id;
+    StateBuffer::put(r, g->position().x);
+    StateBuffer::put(r + 1, g->position().y);
+    StateBuffer::put(r + 2, g->radius * g->scale());
+    r[3] = g->id();
+    r[4] = uint32_t(g->stage);
+    r[5] = g->owner;
   }
 
   s.open(kParticles);
-  for (const auto& a : amoebas_) {
+  for (const auto& a : pop_.amoebas) {
     const b2ParticleSystem& ps = a->particles();
     const b2Vec2* pos = ps.GetPositionBuffer();
     const b2ParticleColor* color = ps.GetColorBuffer();
@@ -228,6 +311,9 @@ void World::writeState() {
     r[1] = e.subject;
     StateBuffer::put(r + 2, e.x);
     StateBuffer::put(r + 3, e.y);
+    r[4] = uint32_t(e.kind);
+    StateBuffer::put(r + 5, e.size);
+    r[6] = e.cell;
   }
   s.finish();
 }

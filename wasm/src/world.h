@@ -8,11 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "agar.h"
-#include "amoeba.h"
+#include "absorption.h"
 #include "dish.h"
 #include "events.h"
-#include "platelet.h"
+#include "population.h"
 #include "scene.h"
 #include "state_buffer.h"
 
@@ -34,9 +33,12 @@ public:
   const SceneSpec& scene() const { return scene_; }
   const Dish& dish() const { return dish_; }
   b2World& box2d() { return world_; }
-  const std::vector<std::unique_ptr<Amoeba>>& amoebas() const { return amoebas_; }
-  const std::vector<std::unique_ptr<Platelet>>& platelets() const { return platelets_; }
-  const std::vector<Agar>& agar() const { return agar_; }
+  const Population& population() const { return pop_; }
+  const std::vector<std::unique_ptr<Amoeba>>& amoebas() const { return pop_.amoebas; }
+  const std::vector<std::unique_ptr<Platelet>>& platelets() const { return pop_.platelets; }
+  const std::vector<std::unique_ptr<Agar>>& agar() const { return pop_.agar; }
+  const std::vector<std::unique_ptr<RigidCell>>& rigidCells() const { return pop_.rigidCells; }
+  const Absorption& absorption() const { return absorption_; }
   Amoeba* player() const { return player_; }
   int dynamicBodies() const;
   uint32_t particlesOutside() const;
@@ -52,9 +54,8 @@ private:
   SceneSpec scene_; // owned: objects keep references into it
   b2World world_;
   Dish dish_{};
-  std::vector<std::unique_ptr<Amoeba>> amoebas_;
-  std::vector<std::unique_ptr<Platelet>> platelets_;
-  std::vector<Agar> agar_;
+  Population pop_;
+  Absorption absorption_;
   Amoeba* player_ = nullptr;
   b2Vec2 goal_{0, 0};
   uint32_t buttons_ = 0;

@@ -1,0 +1,321 @@
+#include "absorption.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "polygon.h"
+
+namespace phago {
+
+namespace {
+
+// A released agar gets this many gate times to clear the chain before collisions return anyway.
+constexpr float kMaxGateOverrun = 4;
+
+bool towardIt(const Amoeba& cell, b2Vec2 at, float maxAngleDeg) {
+  if (!cell.moving()) return false;
+  b2Vec2 heading = cell.goal() - cell.centroid();
+  b2Vec2 to = at - cell.centroid();
+  if (heading.Normalize() < 1e-3f || to.Normalize() < 1e-3f) return false;
+  return b2Dot(heading, to) >= std::cos(maxAngleDeg * b2_pi / 180);
+}
+
+bool inside(const Amoeba& cell, b2Vec2 p) { return pointInPolygon(cell.outline().data(), cell.outline().size(), p); }
+
+// True if a circle at `c` of radius `r` overlaps any of the cell's chain circles.
+bool touchesChain(const Amoeba& cell, b2Vec2 c, float r) {
+  const float reach = r + cell.spec().chain.linkRadius;
+  for (const b2Vec2& v : cell.outline())
+    if ((v - c).LengthSquared() < reach * reach) return true;
+  return false;
+}
+
+} // namespace
+
+bool Absorption::canAbsorb(const Population& pop, const Amoeba& cell, const RigidCell& rigid) const {
+  if (rigid.stage != Stage::Free || cell.frozen) return false;
+  if (cell.area() < rules_.ratio * rigid.area()) return false;
+  for (const auto& r : pop.rigidCells)
+    if (r->owner == cell.id() && r->stage != Stage::Free) return false;
+  return true;
+}
+
+bool Absorption::consuming(const Amoeba& cell) const {
+  return std::find(consumingCells_.begin(), consumingCells_.end(), cell.id()) != consumingCells_.end();
+}
+
+bool Absorption::gated(b2Body* link, b2Body* other) const {
+  const uint32_t cell = idOf(link);
+  switch (kindOf(other)) {
+  case Kind::Agar: {
+    const Agar* a = pop_->agarById(idOf(other));
+    return a && a->stage == Stage::Absorbing && a->owner == cell &&
+           std::find(a->gated.begin(), a->gated.end(), link) != a->gated.end();
+  }
+  case Kind::RigidCell: {
+    const RigidCell* r = pop_->rigidCell(idOf(other));
+    return r && r->stage == Stage::Absorbing && r->owner == cell;
+  }
+  default:
+    return false;
+  }
+}
+
+void Absorption::PreSolve(b2Contact* contact, const b2Manifold*) {
+  if (!pop_) return;
+  b2Body* a = contact->GetFixtureA()->GetBody();
+  b2Body* b = contact->GetFixtureB()->GetBody();
+  if (kindOf(a) == Kind::Chain && gated(a, b)) contact->SetEnabled(false);
+  else if (kindOf(b) == Kind::Chain && gated(b, a)) contact->SetEnabled(false);
+}
+
+void Absorption::beforeStep(Population& pop) {
+  pop_ = &pop;
+  // An agar in the gate is drawn in at the cell's own speed, so the advancing front and the
+  // cytoplasm cannot carry it along in the gate until time runs out (or pushed out, if released).
+  for (auto& a : pop.agar) {
+    if (a->stage != Stage::Absorbing) continue;
+    const Amoeba* cell = pop.amoeba(a->owner);
+    b2Vec2 in = cell->centroid() - a->position();
+    if (in.Normalize() < 1e-3f) continue;
+    const float speed = (a->releasing ? -1.0f : 1.0f) * cell->spec().speed;
+    a->body->SetLinearVelocity(a->body->GetLinearVelocity() + speed * in);
+  }
+  for (const Swallow& s : swallows_) {
+    RigidCell* r = pop.rigidCell(s.rigid);
+    const Amoeba* cell = pop.amoeba(s.cell);
+    const float left = std::fmax(rules_.rigidTime - s.elapsed, 0.25f * rules_.rigidTime);
+    const float distance = (cell->centroid() - r->kernel()->GetPosition()).Length();
+    r->pull(cell->centroid(), std::fmax(distance / left, 1.0f));
+  }
+}
+
+void Absorption::afterStep(Population& pop, const Amoeba* consumer, b2World& world, EventList& events) {
+  pop_ = &pop;
+  findCandidates(pop, events);
+  settleAgar(pop, events);
+  settleRigid(pop, events);
+  consume(pop, consumer, events);
+  checkImproper(pop, world, events);
+}
+
+void Absorption::findCandidates(Population& pop, EventList& events) {
+  for (Candidate& c : candidates_) c.seen = false;
+  for (const auto& cellPtr : pop.amoebas) {
+    Amoeba& cell = *cellPtr;
+    if (cell.frozen || !cell.moving()) continue;
+    // Touching objects, and for rigid cells how many distinct links touch them.
+    std::vector<std::pair<uint32_t, int>> rigidContacts;
+    for (b2Body* link : cell.links()) {
+      uint32_t lastRigid = 0;
+      for (b2ContactEdge* e = link->GetContactList(); e; e = e->next) {
+        if (!e->contact->IsTouching()) continue;
+        const Kind kind = kindOf(e->other);
+        const uint32_t id = idOf(e->other);
+        if (kind == Kind::Agar) {
+          const Agar* a = pop.agarById(id);
+          if (!a || a->stage != Stage::Free || !towardIt(cell, a->body->GetPosition(), rules_.towardAngle)) continue;
+          auto it = std::find_if(candidates_.begin(), candidates_.end(),
+                                 [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
+          if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::Agar, 0, true});
+          else if (!it->seen) it->seen = true, it->held += dt_;
+        } else if (kind == Kind::RigidCell && id != lastRigid) {
+          lastRigid = id;
+          auto it = std::find_if(rigidContacts.begin(), rigidContacts.end(), [&](const auto& p) { return p.first == id; });
+          if (it == rigidContacts.end()) rigidContacts.push_back({id, 1});
+          else it->second++;
+        }
+      }
+    }
+    for (const auto& [id, contacts] : rigidContacts) {
+      const RigidCell* r = pop.rigidCell(id);
+      if (!r || contacts < rules_.minContacts || !canAbsorb(pop, cell, *r) ||
+          !towardIt(cell, r->kernel()->GetPosition(), rules_.towardAngle))
+        continue;
+      auto it = std::find_if(candidates_.begin(), candidates_.end(),
+                             [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
+      if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::RigidCell, 0, true});
+      else it->seen = true, it->held += dt_;
+    }
+  }
+  // A broken condition resets the timer (thesis 3.1.3).
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(), [](const Candidate& c) { return !c.seen; }),
+                    candidates_.end());
+  for (size_t i = 0; i < candidates_.size();) {
+    const Candidate c = candidates_[i];
+    Amoeba* cell = pop.amoeba(c.cell);
+    if (c.held + 1e-6f >= rules_.holdTime && cell) {
+      candidates_.erase(candidates_.begin() + long(i));
+      start(pop, *cell, c, events);
+    } else {
+      ++i;
+    }
+  }
+}
+
+void Absorption::start(Population& pop, Amoeba& cell, const Candidate& c, EventList& events) {
+  if (c.kind == Kind::Agar) {
+    Agar* a = pop.agarById(c.object);
+    a->stage = Stage::Absorbing;
+    a->owner = cell.id();
+    a->gateLeft = rules_.agarGateTime;
+    a->gated.clear();
+    for (size_t i = 0; i < cell.links().size(); ++i)
+      if (cell.parts()[i] == Part::Front) a->gated.push_back(cell.links()[i]);
+    const b2Vec2 p = a->body->GetPosition();
+    events.push_back({EventType::AbsorptionStarted, a->id(), p.x, p.y, ObjectKind::Agar, a->area(), cell.id()});
+    return;
+  }
+  RigidCell* r = pop.rigidCell(c.object);
+  if (!r || !canAbsorb(pop, cell, *r)) return; // another rigid cell started first this step
+  r->stage = Stage::Absorbing;
+  r->owner = cell.id();
+  cell.frozen = true;
+  const float target = std::sqrt(rules_.fit * cell.area() / r->area());
+  swallows_.push_back({cell.id(), r->id(), 0, std::fmin(1.0f, target)});
+  const b2Vec2 p = r->kernel()->GetPosition();
+  events.push_back({EventType::AbsorptionStarted, r->id(), p.x, p.y, ObjectKind::RigidCell, r->area(), cell.id()});
+}
+
+void Absorption::settleAgar(Population& pop, EventList& events) {
+  for (auto& aPtr : pop.agar) {
+    Agar& a = *aPtr;
+    if (a.stage != Stage::Absorbing) continue;
+    a.gateLeft -= dt_;
+    const Amoeba* cell = pop.amoeba(a.owner);
+    const b2Vec2 p = a.body->GetPosition();
+    // The gate closes only once the agar is clear of the chain, so it ends wholly inside or
+    // wholly outside. One that cannot get in (a crowded cell) is pushed back out until clear.
+    if (a.gateLeft > 0) continue;
+    if (touchesChain(*cell, p, a.radius * a.scale()) && a.gateLeft > -kMaxGateOverrun * rules_.agarGateTime) {
+      a.releasing = a.gateLeft <= -rules_.agarGateTime;
+      continue;
+    }
+    const bool in = inside(*cell, p) && !a.releasing;
+    a.gated.clear();
+    a.releasing = false;
+    a.stage = in ? Stage::Absorbed : Stage::Free;
+    events.push_back({in ? EventType::Absorbed : EventType::AbsorptionFailed, a.id(), p.x, p.y, ObjectKind::Agar,
+                      a.area(), a.owner});
+    if (!in) a.owner = 0;
+  }
+}
+
+void Absorption::settleRigid(Population& pop, EventList& events) {
+  for (size_t i = 0; i < swallows_.size();) {
+    Swallow& s = swallows_[i];
+    RigidCell* r = pop.rigidCell(s.rigid);
+    Amoeba* cell = pop.amoeba(s.cell);
+    s.elapsed += dt_;
+    const float t = std::fmin(1.0f, s.elapsed / rules_.rigidTime);
+    r->setScale(1 + (s.targetScale - 1) * t);
+    if (s.elapsed < rules_.rigidTime) {
+      ++i;
+      continue;
+    }
+    bool allIn = true, clear = true;
+    r->forEachBody([&](b2Body* b) {
+      allIn = allIn && inside(*cell, b->GetPosition());
+      clear = clear && !touchesChain(*cell, b->GetPosition(), r->satelliteRadius());
+    });
+    const bool timedOut = s.elapsed >= 2 * rules_.rigidTime;
+    if (!(allIn && clear) && !timedOut) {
+      ++i;
+      continue;
+    }
+    const bool in = inside(*cell, r->kernel()->GetPosition()) && allIn;
+    r->stage = in ? Stage::Absorbed : Stage::Free;
+    const b2Vec2 p = r->kernel()->GetPosition();
+    events.push_back({in ? EventType::Absorbed : EventType::AbsorptionFailed, r->id(), p.x, p.y,
+                      ObjectKind::RigidCell, r->area(), cell->id()});
+    if (!in) r->owner = 0;
+    cell->frozen = false;
+    swallows_.erase(swallows_.begin() + long(i));
+  }
+}
+
+void Absorption::consume(Population& pop, const Amoeba* consumer, EventList& events) {
+  consumingCells_.clear();
+  const float rate = dt_ / rules_.consumeTime;
+  std::vector<uint32_t> doneAgar, doneRigid;
+  auto step = [&](auto& object, ObjectKind kind, std::vector<uint32_t>& done) {
+    if (object.stage != Stage::Absorbed && object.stage != Stage::Consuming) return;
+    Amoeba* cell = pop.amoeba(object.owner);
+    if (!cell) return;
+    if (cell != consumer) {
+      object.stage = Stage::Absorbed; // releasing the key pauses consumption
+      return;
+    }
+    object.stage = Stage::Consuming;
+    if (!consuming(*cell)) consumingCells_.push_back(cell->id());
+    const float scale = object.scale() - rate;
+    if (scale > rules_.minScale) {
+      object.setScale(scale);
+      return;
+    }
+    const float area = object.area();
+    done.push_back(object.id());
+    cell->grow(rules_.growth * area);
+    cell->consumedArea += area;
+    (kind == ObjectKind::Agar ? cell->consumedAgar : cell->consumedRigid)++;
+    const b2Vec2 p = object.position();
+    events.push_back({EventType::Consumed, object.id(), p.x, p.y, kind, area, cell->id()});
+  };
+  for (auto& a : pop.agar) step(*a, ObjectKind::Agar, doneAgar);
+  for (auto& r : pop.rigidCells) step(*r, ObjectKind::RigidCell, doneRigid);
+  for (uint32_t id : doneAgar) {
+    Agar* a = pop.agarById(id);
+    a->body->GetWorld()->DestroyBody(a->body);
+    pop.remove(pop.agar, id);
+  }
+  for (uint32_t id : doneRigid) pop.remove(pop.rigidCells, id);
+}
+
+void Absorption::checkImproper(Population& pop, b2World& world, EventList& events) {
+  // Thesis 4.2.2: an object inside a cell that did not come through absorption. Only objects
+  // whose fixtures overlap the cell's bounds are tested.
+  struct Query : b2QueryCallback {
+    std::vector<b2Body*> bodies;
+    bool ReportFixture(b2Fixture* f) override {
+      const Kind k = kindOf(f->GetBody());
+      if (k == Kind::Agar || k == Kind::RigidCell) bodies.push_back(f->GetBody());
+      return true;
+    }
+  };
+  for (const auto& cellPtr : pop.amoebas) {
+    const Amoeba& cell = *cellPtr;
+    b2AABB box;
+    box.lowerBound = box.upperBound = cell.outline()[0];
+    for (const b2Vec2& v : cell.outline()) {
+      box.lowerBound = b2Min(box.lowerBound, v);
+      box.upperBound = b2Max(box.upperBound, v);
+    }
+    Query q;
+    world.QueryAABB(&q, box);
+    for (b2Body* b : q.bodies) {
+      if (kindOf(b) == Kind::Agar) {
+        Agar* a = pop.agarById(idOf(b));
+        if (!a || a->stage != Stage::Free) continue;
+        const bool in = inside(cell, b->GetPosition());
+        if (in && !a->improperlyInside) {
+          ++improper_;
+          events.push_back({EventType::ImproperEntry, a->id(), b->GetPosition().x, b->GetPosition().y,
+                            ObjectKind::Agar, a->area(), cell.id()});
+        }
+        a->improperlyInside = in;
+      } else {
+        RigidCell* r = pop.rigidCell(idOf(b));
+        if (!r || r->stage != Stage::Free || b != r->kernel()) continue;
+        const bool in = inside(cell, b->GetPosition());
+        if (in && !r->improperlyInside) {
+          ++improper_;
+          events.push_back({EventType::ImproperEntry, r->id(), b->GetPosition().x, b->GetPosition().y,
+                            ObjectKind::RigidCell, r->area(), cell.id()});
+        }
+        r->improperlyInside = in;
+      }
+    }
+  }
+}
+
+} // namespace phago

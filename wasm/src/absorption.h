@@ -1,0 +1,65 @@
+// Physical absorption and consumption (thesis 3.1.3, 3.3.1). An object that touches a cell
+// moving toward it for `holdTime` is absorbed: agar passes a gate in the front links (their
+// collisions with it are off for a while), a rigid cell is pulled to the centroid and shrunk while
+// the cell holds still. The outcome is decided by ray casting over the chain centres; nothing is
+// left half inside. Holding consume shrinks what is inside until it is destroyed, and the cell grows.
+#pragma once
+#include <Box2D/Box2D.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "events.h"
+#include "population.h"
+#include "scene.h"
+
+namespace phago {
+
+class Absorption : public b2ContactListener {
+public:
+  Absorption(const AbsorptionSpec& rules, float timeStep) : rules_(rules), dt_(timeStep) {}
+
+  // Before the physics step: pull rigid cells being swallowed toward their cell's centroid.
+  void beforeStep(Population& pop);
+  // After it: contacts and timers, outcomes, consumption for the cell whose consume button is
+  // held, improper entries. May destroy consumed objects.
+  void afterStep(Population& pop, const Amoeba* consumer, b2World& world, EventList& events);
+
+  // The rules of thesis 3.3.1: big enough by area ratio, and no other rigid cell inside.
+  bool canAbsorb(const Population& pop, const Amoeba& cell, const RigidCell& rigid) const;
+  bool consuming(const Amoeba& cell) const;
+  uint32_t improperEntries() const { return improper_; }
+
+  // The gate: contacts between a cell's links and an object it is absorbing are disabled.
+  void PreSolve(b2Contact* contact, const b2Manifold* oldManifold) override;
+
+private:
+  struct Candidate {
+    uint32_t cell, object;
+    Kind kind;
+    float held;
+    bool seen;
+  };
+  struct Swallow {
+    uint32_t cell, rigid;
+    float elapsed, targetScale;
+  };
+
+  void findCandidates(Population& pop, EventList& events);
+  void start(Population& pop, Amoeba& cell, const Candidate& c, EventList& events);
+  void settleAgar(Population& pop, EventList& events);
+  void settleRigid(Population& pop, EventList& events);
+  void consume(Population& pop, const Amoeba* consumer, EventList& events);
+  void checkImproper(Population& pop, b2World& world, EventList& events);
+  bool gated(b2Body* link, b2Body* other) const;
+
+  AbsorptionSpec rules_;
+  float dt_;
+  Population* pop_ = nullptr; // for the contact callback, set during a step
+  std::vector<Candidate> candidates_;
+  std::vector<Swallow> swallows_;
+  std::vector<uint32_t> consumingCells_;
+  uint32_t improper_ = 0;
+};
+
+} // namespace phago

@@ -1,0 +1,210 @@
+// Physical absorption and consumption (thesis 3.1.3, 3.3.1) end to end on the real core.
+#include <cmath>
+
+#include "polygon.h"
+#include "test_support.h"
+
+using namespace phago;
+using namespace phago::test;
+
+namespace {
+
+std::string scene(const std::string& objects) {
+  return R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":100},
+    "amoebas":[{"x":-20,"y":0,"radius":9,"player":true,"speed":4}],)" +
+         objects + "}";
+}
+
+bool inside(const Amoeba& a, b2Vec2 p) { return pointInPolygon(a.outline().data(), a.outline().size(), p); }
+
+// Distance from a point to the nearest chain circle's surface (negative: overlapping it).
+float clearanceToChain(const Amoeba& a, b2Vec2 p, float r) {
+  float best = 1e9f;
+  for (const b2Vec2& v : a.outline()) best = std::fmin(best, (v - p).Length() - r - a.spec().chain.linkRadius);
+  return best;
+}
+
+// Drives the player at `goal` until `done` or `seconds` pass; returns whether `done` happened.
+template <typename Done>
+bool driveUntil(World& w, b2Vec2 goal, float seconds, Done done, uint32_t buttons = PHAGO_BUTTON_MOVE) {
+  const int steps = int(seconds / w.scene().physics.timeStep);
+  for (int i = 0; i < steps; ++i) {
+    w.setInput(goal, buttons);
+    w.step(1);
+    if (done()) return true;
+  }
+  return false;
+}
+
+int countEvents(const World& w, EventType type) {
+  int n = 0;
+  for (const Event& e : w.events()) n += e.type == type;
+  return n;
+}
+
+} // namespace
+
+TEST(AgarAbsorption, CellDrivenIntoAgarTakesItInsideAndClosesTheGate) {
+  auto world = makeWorld(scene(R"("agar":[{"at":[[-5,0]],"radius":0.6}])"));
+  const Agar& agar = *world->agar()[0];
+  const Amoeba& cell = *world->player();
+  bool started = false;
+  ASSERT_TRUE(driveUntil(*world, b2Vec2(30, 0), 10, [&] {
+    started = started || agar.stage == Stage::Absorbing;
+    return agar.stage == Stage::Absorbed;
+  }));
+  EXPECT_TRUE(started) << "it went through the absorbing stage";
+  EXPECT_EQ(agar.owner, cell.id());
+  EXPECT_TRUE(agar.gated.empty()) << "collisions with the front links are restored";
+  // Wholly inside, and it stays inside while the cell keeps crawling.
+  for (int i = 0; i < 300; ++i) {
+    world->setInput(b2Vec2(30, 20), PHAGO_BUTTON_MOVE);
+    world->step(1);
+    ASSERT_TRUE(inside(cell, agar.position())) << "step " << i;
+  }
+  EXPECT_EQ(world->absorption().improperEntries(), 0u);
+}
+
+TEST(AgarAbsorption, NoOutcomeLeavesAnAgarHalfInside) {
+  // Many agar in the way, several in flight at once, crawled through for a while.
+  std::string at = "[";
+  for (int i = 0; i < 12; ++i) at += (i ? "," : "") + std::string("[") + std::to_string(-8 + 3 * i) + "," + std::to_string((i % 3 - 1) * 3) + "]";
+  at += "]";
+  auto world = makeWorld(scene(R"("agar":[{"at":)" + at + R"(,"radius":0.55}])"));
+  const Amoeba& cell = *world->player();
+  int absorbed = 0, failed = 0, maxInFlight = 0;
+  for (int i = 0; i < 900; ++i) {
+    world->setInput(b2Vec2(60, 0), PHAGO_BUTTON_MOVE);
+    world->step(1);
+    int inFlight = 0;
+    for (const auto& a : world->agar()) inFlight += a->stage == Stage::Absorbing;
+    maxInFlight = std::max(maxInFlight, inFlight);
+    for (const Event& e : world->events()) {
+      if (e.kind != ObjectKind::Agar) continue;
+      const Agar* a = world->population().agarById(e.subject);
+      ASSERT_TRUE(a);
+      const float clear = clearanceToChain(cell, a->position(), a->radius);
+      if (e.type == EventType::Absorbed) {
+        ++absorbed;
+        EXPECT_TRUE(inside(cell, a->position()));
+        EXPECT_GE(clear, -0.05f) << "absorbed agar overlaps the chain: half inside";
+      } else if (e.type == EventType::AbsorptionFailed) {
+        ++failed;
+        EXPECT_FALSE(inside(cell, a->position()));
+        EXPECT_GE(clear, -0.05f) << "released agar overlaps the chain: half inside";
+      }
+    }
+  }
+  EXPECT_GE(absorbed, 6);
+  EXPECT_GE(maxInFlight, 2) << "several objects must be able to be in flight at once";
+  EXPECT_EQ(world->absorption().improperEntries(), 0u);
+  EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+TEST(AgarAbsorption, TouchingWithoutMovingTowardItAbsorbsNothing) {
+  auto world = makeWorld(scene(R"("agar":[{"at":[[-10.2,0]],"radius":0.6}])"));
+  // Crawl away from it: contact, but the wrong direction.
+  driveUntil(*world, b2Vec2(-60, 0), 3, [] { return false; });
+  EXPECT_EQ(world->agar()[0]->stage, Stage::Free);
+}
+
+namespace {
+std::string rigidScene(float length, const std::string& extra = "") {
+  return scene(R"("rigidCells":[{"at":[[-4,0]],"length":)" + std::to_string(length) +
+               R"(,"speed":0}])" + extra);
+}
+} // namespace
+
+TEST(RigidAbsorption, TooLargeARigidCellIsNotAbsorbed) {
+  auto world = makeWorld(rigidScene(16)); // area ratio below 3
+  const RigidCell& r = *world->rigidCells()[0];
+  ASSERT_LT(world->player()->area(), world->scene().absorption.ratio * r.area());
+  driveUntil(*world, b2Vec2(10, 0), 6, [] { return false; });
+  EXPECT_EQ(r.stage, Stage::Free);
+  EXPECT_EQ(world->absorption().improperEntries(), 0u) << "pushing it must not squeeze it inside";
+}
+
+TEST(RigidAbsorption, SmallEnoughRigidCellIsPulledInShrunkAndAbsorbed) {
+  auto world = makeWorld(rigidScene(12));
+  const RigidCell& r = *world->rigidCells()[0];
+  const Amoeba& cell = *world->player();
+  ASSERT_GE(cell.area(), world->scene().absorption.ratio * r.area());
+  bool froze = false;
+  ASSERT_TRUE(driveUntil(*world, b2Vec2(10, 0), 10, [&] {
+    froze = froze || cell.frozen;
+    return r.stage == Stage::Absorbed;
+  }));
+  EXPECT_TRUE(froze) << "the absorbing cell stops taking input while it swallows";
+  EXPECT_FALSE(cell.frozen) << "and resumes afterwards";
+  EXPECT_LT(r.scale(), 1.0f);
+  r.forEachBody([&](b2Body* b) { EXPECT_TRUE(inside(cell, b->GetPosition())); });
+  for (int i = 0; i < 240; ++i) {
+    world->setInput(b2Vec2(-40, 10), PHAGO_BUTTON_MOVE);
+    world->step(1);
+    ASSERT_TRUE(inside(cell, r.position())) << "step " << i;
+  }
+  EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+TEST(RigidAbsorption, OnlyOneRigidCellInsideAtATime) {
+  auto world = makeWorld(scene(R"("rigidCells":[{"at":[[-4,0],[6,0]],"length":7,"speed":0}])"));
+  const RigidCell& first = *world->rigidCells()[0];
+  const RigidCell& second = *world->rigidCells()[1];
+  ASSERT_TRUE(driveUntil(*world, b2Vec2(30, 0), 10, [&] { return first.stage == Stage::Absorbed; }));
+  EXPECT_FALSE(world->absorption().canAbsorb(world->population(), *world->player(), second));
+  driveUntil(*world, b2Vec2(30, 0), 6, [] { return false; });
+  EXPECT_EQ(second.stage, Stage::Free);
+}
+
+TEST(Consumption, HoldingConsumeDestroysTheObjectAndGrowsTheCell) {
+  auto world = makeWorld(rigidScene(8, R"(,"agar":[{"at":[[-30,-30]],"radius":0.6}])"));
+  const Amoeba& cell = *world->player();
+  const RigidCell* r = world->rigidCells()[0].get();
+  const uint32_t id = r->id();
+  const float eaten = r->area();
+  ASSERT_TRUE(driveUntil(*world, b2Vec2(10, 0), 10, [&] { return r->stage == Stage::Absorbed; }));
+  const int particles0 = cell.particleCount();
+  const size_t links0 = cell.links().size();
+  const float area0 = cell.area();
+  // Holding consume (and moving) shrinks it until it is destroyed; the cell is slower meanwhile.
+  bool consumed = false;
+  for (int i = 0; i < 600 && !consumed; ++i) {
+    world->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE | PHAGO_BUTTON_CONSUME);
+    world->step(1);
+    consumed = countEvents(*world, EventType::Consumed) > 0;
+  }
+  ASSERT_TRUE(consumed);
+  EXPECT_FALSE(world->population().rigidCell(id));
+  EXPECT_EQ(cell.consumedRigid, 1u);
+  driveUntil(*world, b2Vec2(40, 0), 3, [] { return false; });
+  const float r2 = cell.spec().cytoplasm.particleRadius * cell.spec().cytoplasm.particleRadius * b2_pi;
+  // Every particle the growth promised was added and none was lost.
+  EXPECT_EQ(cell.particleCount(), particles0 + int(std::lround(world->scene().absorption.growth * eaten / r2)));
+  EXPECT_GT(cell.links().size(), links0);
+  EXPECT_GT(cell.area(), area0);
+  EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+TEST(Consumption, ConsumingSlowsTheCellMarkedly) {
+  auto run = [](uint32_t buttons) {
+    auto world = makeWorld(rigidScene(8));
+    const RigidCell& r = *world->rigidCells()[0];
+    driveUntil(*world, b2Vec2(10, 0), 10, [&] { return r.stage == Stage::Absorbed; });
+    const float x0 = world->player()->centroid().x;
+    driveUntil(*world, b2Vec2(x0 + 100, 0), 0.5f, [] { return false; }, buttons);
+    return world->player()->centroid().x - x0;
+  };
+  const float normal = run(PHAGO_BUTTON_MOVE), consuming = run(PHAGO_BUTTON_MOVE | PHAGO_BUTTON_CONSUME);
+  EXPECT_GT(normal, 0.5f);
+  EXPECT_LT(consuming, 0.6f * normal);
+}
+
+TEST(Consumption, HoldingConsumeWithNothingInsideDoesNothing) {
+  auto world = makeWorld(scene(R"("agar":[{"at":[[40,40]]}])"));
+  for (int i = 0; i < 600; ++i) {
+    world->setInput(b2Vec2(0, 0), PHAGO_BUTTON_CONSUME);
+    world->step(1);
+  }
+  EXPECT_EQ(world->agar().size(), 1u);
+  EXPECT_EQ(world->player()->consumedAgar, 0u);
+}
