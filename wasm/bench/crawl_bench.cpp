@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "polygon.h"
 #include "scene.h"
 #include "world.h"
 
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   const b2Vec2 half = 0.4f * (world->dish().max - world->dish().min);
   uint32_t leakEvents = 0, maxOutside = 0;
   float maxStretch = 0;
-  double totalMs = 0;
+  double totalMs = 0, roundnessSum = 0;
+  float roundnessMin = 1;
   for (int i = 0; i < steps; ++i) {
     // A slow ellipse around the dish: through the platelet field, never idle.
     const float t = float(i) / float(steps) * 2 * b2_pi * 2;
@@ -48,14 +50,21 @@ int main(int argc, char** argv) {
     for (const auto& e : world->events()) leakEvents += e.type == phago::EventType::ParticleLeaked;
     if (world->particlesOutside() > maxOutside) maxOutside = world->particlesOutside();
     maxStretch = std::fmax(maxStretch, world->player()->maxStretch());
+    // Roundness 4*pi*A/P^2: 1 for a circle, lower for the irregular outline of a crawling cell.
+    const auto& o = world->player()->outline();
+    float perimeter = 0;
+    for (size_t k = 0; k < o.size(); ++k) perimeter += (o[(k + 1) % o.size()] - o[k]).Length();
+    const float roundness = 4 * b2_pi * phago::polygonArea(o.data(), o.size()) / (perimeter * perimeter);
+    roundnessSum += roundness;
+    roundnessMin = std::fmin(roundnessMin, roundness);
     if (i % 600 == 0)
       std::fprintf(stderr, "  t=%5.1fs player=(%6.1f,%6.1f) outside=%u stretch=%.3f\n", i * parsed.scene.physics.timeStep,
                    world->player()->centroid().x, world->player()->centroid().y, world->particlesOutside(),
                    world->player()->maxStretch());
   }
   std::printf("{\"seconds\":%.1f,\"steps\":%d,\"bodies\":%d,\"particles\":%d,\"msPerStep\":%.3f,"
-              "\"leakEvents\":%u,\"maxOutside\":%u,\"maxStretch\":%.3f}\n",
+              "\"leakEvents\":%u,\"maxOutside\":%u,\"maxStretch\":%.3f,\"roundness\":%.3f,\"roundnessMin\":%.3f}\n",
               seconds, steps, world->dynamicBodies(), world->particleCount(), totalMs / steps, leakEvents, maxOutside,
-              maxStretch);
+              maxStretch, roundnessSum / steps, roundnessMin);
   return 0;
 }

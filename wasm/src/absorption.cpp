@@ -127,9 +127,10 @@ void Absorption::findCandidates(Population& pop, EventList& events) {
         }
       }
     }
-    for (const auto& [id, contacts] : rigidContacts) {
+    for (const auto& touching : rigidContacts) {
+      const uint32_t id = touching.first; // a plain name: clang 14 cannot capture structured bindings
       const RigidCell* r = pop.rigidCell(id);
-      if (!r || contacts < rules_.minContacts || !canAbsorb(pop, cell, *r) ||
+      if (!r || touching.second < rules_.minContacts || !canAbsorb(pop, cell, *r) ||
           !towardIt(cell, r->kernel()->GetPosition(), rules_.towardAngle))
         continue;
       auto it = std::find_if(candidates_.begin(), candidates_.end(),
