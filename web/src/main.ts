@@ -47,7 +47,9 @@ function showError(e: unknown): void {
 async function fetchScene(name: string): Promise<string> {
   const url = `${import.meta.env.BASE_URL}scenes/${name}.json`;
   const res = await fetch(url);
-  if (!res.ok) throw new Error(`scene "${name}" could not be loaded: ${url} answered HTTP ${res.status}`);
+  // Static servers with an SPA fallback answer a missing file with index.html and HTTP 200.
+  const html = (res.headers.get('content-type') ?? '').includes('text/html');
+  if (!res.ok || html) throw new Error(`scene "${name}" not found: ${url} answered ${res.ok ? 'with a web page, not JSON' : `HTTP ${res.status}`}`);
   return res.text();
 }
 

@@ -14,8 +14,10 @@ const SUBDIVISIONS = 3;
 /** Cytoplasm blur radius in world units (scaled to pixels by the zoom each frame). */
 const BLUR_WORLD = 0.55;
 const NUCLEUS_LOBES = 4;
+/** Lobes differ in size, as in a real segmented nucleus. */
+const LOBE_SIZES = [0.85, 1.1, 1, 0.75];
 /** Nucleus lobe tint: a slightly cool grey, darker than the cytoplasm. */
-const NUCLEUS_TINT = 0x9c98a0;
+const NUCLEUS_TINT = 0xcdc8d0;
 
 interface CellLook {
   dirX: number;
@@ -56,11 +58,12 @@ export class AmoebaLayer {
     this.dots = new ParticleContainer({ dynamicProperties: { vertex: true, position: true, color: true, rotation: false, uvs: false } });
     this.granules = new ParticleContainer({ dynamicProperties: { vertex: true, position: true, color: true, rotation: false, uvs: false } });
     this.granules.blendMode = 'multiply';
-    this.cytoplasm.addChild(this.dots, this.nuclei);
+    this.cytoplasm.addChild(this.dots);
     // Blur with normal blending into an offscreen target, then multiply the result onto the
     // scene in a last pass (Kawase's own intermediate passes must not multiply).
     this.cytoplasm.filters = [this.blur, new AlphaFilter({ alpha: 1, blendMode: 'multiply' })];
-    this.view.addChild(this.body, this.cytoplasm, this.granules, this.membrane);
+    // The nucleus sits over the blurred cytoplasm, soft-edged but sharper than it.
+    this.view.addChild(this.body, this.cytoplasm, this.nuclei, this.granules, this.membrane);
   }
 
   update(s: StateBuffer, zoom: number, time: number, dt: number): void {
@@ -106,6 +109,7 @@ export class AmoebaLayer {
         const sp = new Sprite(this.lobeTexture);
         sp.anchor.set(0.5);
         sp.tint = NUCLEUS_TINT;
+        sp.blendMode = 'multiply';
         this.nuclei.addChild(sp);
         return sp;
       };
@@ -161,8 +165,8 @@ export class AmoebaLayer {
       const g = this.granulePool[i]!;
       g.x = x + (hash01(i * 2 + 1) - 0.5) * pr * 1.6;
       g.y = y + (hash01(i * 2 + 2) - 0.5) * pr * 1.6;
-      g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 1.1 : 0.7)) / 32;
-      g.color = packColor(tint, (lum < 0.6 ? 0.85 : 0.3) * (1 - 0.9 * front));
+      g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.75)) / 32;
+      g.color = packColor(tint, (lum < 0.6 ? 0.7 : 0.5) * (1 - 0.9 * front));
     }
 
     this.drawNucleus(look, cx, cy, dx, dy, radius, time, dt);
@@ -225,15 +229,17 @@ export class AmoebaLayer {
     const pos: number[] = [];
     for (let i = 0; i < NUCLEUS_LOBES; i++) {
       const t = i / (NUCLEUS_LOBES - 1) - 0.5; // -0.5..0.5 across
-      const bend = -(t * t) * radius * 0.5 + Math.sin(time * 0.7 + i * 1.9) * radius * 0.05;
+      // A C-shaped arc opening toward the front, writhing slowly.
+      const bend = -(t * t) * radius * 0.9 + Math.sin(time * 0.7 + i * 1.9) * radius * 0.06;
       const x = look.nx + px * t * span * 1.6 + dx * bend;
       const y = look.ny + py * t * span * 1.6 + dy * bend;
       pos.push(x, y);
       const lobe = look.lobes[i]!;
       lobe.position.set(x, y);
       const wob = 1 + 0.12 * Math.sin(time * 0.9 + i * 2.3);
-      lobe.width = lobeR * 2.2 * wob;
-      lobe.height = lobeR * 2.7 / wob;
+      const size = LOBE_SIZES[i % LOBE_SIZES.length]!;
+      lobe.width = lobeR * 2.2 * wob * size;
+      lobe.height = (lobeR * 2.7 * size) / wob;
       lobe.rotation = Math.atan2(py, px) + Math.sin(time * 0.5 + i) * 0.4;
       lobe.alpha = 0.9;
     }

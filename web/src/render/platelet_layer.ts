@@ -1,7 +1,9 @@
 // Platelets (red blood cells, thesis 3.2.1): every platelet is a fan of triangles around its
 // kernel, one vertex per outer satellite pushed outward by the satellite radius (Fig. 3.8), mapped
-// onto the inscribed circle of a square texture. All platelets share one geometry and one atlas,
-// so they cost one draw call; the kernels add one more (a batch of sprites).
+// onto the inscribed circle of a square texture. Between two satellites one more vertex sits on a
+// Catmull-Rom curve through them, so a squeezed platelet bends smoothly instead of showing a
+// zigzag of chords. All platelets share one geometry and one atlas, so they cost one draw call;
+// the kernels add one more (a batch of sprites).
 import { Container, Mesh, MeshGeometry, Sprite, Texture } from 'pixi.js';
 import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
 import { hash01 } from './rng';
@@ -43,16 +45,22 @@ export class PlateletLayer {
       const kx = f[r + 4]!, ky = f[r + 5]!, satR = f[r + 7]!;
       pos[p * 2] = kx;
       pos[p * 2 + 1] = ky;
-      p++;
-      for (let i = 0; i < n; i++, p++) {
-        const w = vOff + (first + i) * vStride;
+      const ring = p + 1; // satellites at ring + 2i, midpoints at ring + 2i + 1
+      for (let i = 0; i < n; i++) {
+        const w = vOff + (first + i) * vStride, q = ring + 2 * i;
         const x = f[w]!, y = f[w + 1]!;
         const dx = x - kx, dy = y - ky;
-        const len = Math.hypot(dx, dy) || 1;
-        const out = satR * push[p]! / len;
-        pos[p * 2] = x + dx * out;
-        pos[p * 2 + 1] = y + dy * out;
+        const out = (satR * push[q]!) / (Math.hypot(dx, dy) || 1);
+        pos[q * 2] = x + dx * out;
+        pos[q * 2 + 1] = y + dy * out;
       }
+      for (let i = 0; i < n; i++) {
+        const a = ring + 2 * ((i + n - 1) % n), b = ring + 2 * i, c = ring + 2 * ((i + 1) % n), d = ring + 2 * ((i + 2) % n);
+        const m = b + 1;
+        pos[m * 2] = (9 * (pos[b * 2]! + pos[c * 2]!) - pos[a * 2]! - pos[d * 2]!) / 16;
+        pos[m * 2 + 1] = (9 * (pos[b * 2 + 1]! + pos[c * 2 + 1]!) - pos[a * 2 + 1]! - pos[d * 2 + 1]!) / 16;
+      }
+      p = ring + 2 * n;
       const glow = this.kernels.children[k] as Sprite;
       glow.position.set(kx, ky);
       glow.rotation = f[r + 8]!;
@@ -78,8 +86,8 @@ export class PlateletLayer {
 
     let verts = 0, tris = 0;
     for (const i of this.records) {
-      verts += s.softBodyVertexCount(i) + 1;
-      tris += s.softBodyVertexCount(i);
+      verts += 2 * s.softBodyVertexCount(i) + 1;
+      tris += 2 * s.softBodyVertexCount(i);
     }
     this.positions = new Float32Array(verts * 2);
     this.push = new Float32Array(verts);
@@ -97,15 +105,17 @@ export class PlateletLayer {
       uvs[v * 2] = cu;
       uvs[v * 2 + 1] = cv;
       v++;
-      for (let k = 0; k < n; k++, v++) {
-        // Satellite k sits at texture angle 2πk/n (counter-clockwise); texture v runs downward.
-        const a = (k / n) * Math.PI * 2;
+      const m = 2 * n; // outer vertices: satellites and the midpoints between them
+      for (let k = 0; k < m; k++, v++) {
+        // Outer vertex k (even k: a satellite) sits at texture angle 2πk/m, counter-clockwise;
+        // texture v runs downward.
+        const a = (k / m) * Math.PI * 2;
         uvs[v * 2] = cu + ru * Math.cos(a);
         uvs[v * 2 + 1] = cv - rv * Math.sin(a);
         this.push[v] = 1 + IRREGULARITY * (0.6 * Math.sin(2 * a + phase2) + 0.4 * Math.sin(3 * a + phase3));
         indices[t++] = centre;
         indices[t++] = centre + 1 + k;
-        indices[t++] = centre + 1 + ((k + 1) % n);
+        indices[t++] = centre + 1 + ((k + 1) % m);
       }
     }
 

@@ -56,7 +56,8 @@ export class SceneRenderer {
     await app.init({
       preference: ['webgl'] as unknown as 'webgl', // WebGL only: the canvas fallback lacks the blend modes we use
       background: SLIDE_COLOUR,
-      antialias: true,
+      // MSAA only on a real GPU: a software rasteriser (a "major performance caveat") pays dearly.
+      antialias: isWebGLSupported(true),
       resizeTo: options.host,
       autoDensity: true,
       resolution: Math.min(2, window.devicePixelRatio || 1),

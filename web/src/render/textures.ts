@@ -212,8 +212,8 @@ export function kernelGlow(size = 64): Texture {
   const [c, ctx] = canvas2d(size, size);
   const h = size / 2;
   const g = ctx.createRadialGradient(h, h, 0, h, h, h);
-  g.addColorStop(0, 'rgba(255,253,247,0.55)');
-  g.addColorStop(0.5, 'rgba(255,253,247,0.28)');
+  g.addColorStop(0, 'rgba(255,253,247,0.3)');
+  g.addColorStop(0.5, 'rgba(255,253,247,0.14)');
   g.addColorStop(1, 'rgba(255,253,247,0)');
   ctx.fillStyle = g;
   ctx.fillRect(0, 0, size, size);
