@@ -20,7 +20,8 @@ export default defineConfig({
     baseURL,
     browserName: 'chromium',
     headless: true,
-    viewport: { width: 1280, height: 800 },
+    // Small enough that SwiftShader (software WebGL) keeps a few frames a second on 2 cores.
+    viewport: { width: 800, height: 500 },
     screenshot: 'only-on-failure',
     trace: 'off',
     video: 'off',
@@ -28,7 +29,7 @@ export default defineConfig({
     navigationTimeout: 45_000,
     launchOptions: {
       executablePath: '/usr/bin/chromium',
-      args: ['--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+      args: ['--disable-gpu', '--enable-unsafe-swiftshader'],
     },
   },
   webServer: {

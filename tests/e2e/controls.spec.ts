@@ -16,7 +16,7 @@ test('holding the left mouse to the right of the player cell makes it crawl righ
   const y = Math.min(Math.max(at.y, at.box.y + 10), at.box.y + at.box.height - 10);
   await page.mouse.move(x, y);
   await page.mouse.down();
-  await waitSimSeconds(page, 4);
+  await waitSimSeconds(page, 2.5);
   await page.mouse.up();
   const after = await snapshot(page);
   const dx = after.player!.x - before.player!.x;
@@ -28,7 +28,7 @@ test('holding the left mouse to the right of the player cell makes it crawl righ
 
 test('without input the player cell stays put', async ({ page }) => {
   const before = await snapshot(page);
-  const after = await waitSimSeconds(page, 2);
+  const after = await waitSimSeconds(page, 1.5);
   expect(Math.hypot(after.player!.x - before.player!.x, after.player!.y - before.player!.y)).toBeLessThan(1.5);
 });
 

@@ -2,11 +2,11 @@
 import { expect, test } from '@playwright/test';
 import { collectErrors, mainCanvas, pixelStats, snapshot, waitForRunning, waitFrames } from './helpers';
 
-test('the page loads and runs for two seconds with no console error or failed request', async ({ page }) => {
+test('the page loads and runs for a second with no console error or failed request', async ({ page }) => {
   const errors = collectErrors(page);
   await page.goto('/');
   await waitForRunning(page);
-  await waitFrames(page, 120);
+  await waitFrames(page, 60);
   expect((await snapshot(page)).error).toBeNull();
   expect(errors).toEqual([]);
 });
@@ -17,8 +17,8 @@ test('the canvas is not blank: its pixels vary like a microscope picture, not a 
   await waitFrames(page, 30);
   const canvas = await mainCanvas(page);
   const box = (await canvas.boundingBox())!;
-  expect(box.width).toBeGreaterThan(300);
-  expect(box.height).toBeGreaterThan(200);
+  expect(box.width).toBeGreaterThan(400);
+  expect(box.height).toBeGreaterThan(250);
   const png = await canvas.screenshot({ path: testInfo.outputPath('canvas.png') });
   const stats = await pixelStats(page, png);
   testInfo.annotations.push({ type: 'pixels', description: JSON.stringify(stats) });
