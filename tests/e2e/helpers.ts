@@ -95,6 +95,8 @@ export interface PixelStats {
   stdLuma: number;
   distinctColors: number;
   dominantShare: number;
+  /** Of a 4 x 4 grid of tiles, how many have a luminance standard deviation above 3. */
+  detailedTiles: number;
 }
 
 /** Decodes a PNG screenshot inside the page (no image library needed in Node) and measures how
@@ -126,7 +128,25 @@ export async function pixelStats(page: Page, png: Buffer): Promise<PixelStats> {
     const mean = sum / n;
     let top = 0;
     for (const v of hist.values()) top = Math.max(top, v);
+    let detailedTiles = 0;
+    for (let ty = 0; ty < 4; ty++) {
+      for (let tx = 0; tx < 4; tx++) {
+        let ts = 0, ts2 = 0, tn = 0;
+        for (let y = Math.floor((ty * c.height) / 4); y < Math.floor(((ty + 1) * c.height) / 4); y++) {
+          for (let x = Math.floor((tx * c.width) / 4); x < Math.floor(((tx + 1) * c.width) / 4); x++) {
+            const i = (y * c.width + x) * 4;
+            const l = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2];
+            ts += l;
+            ts2 += l * l;
+            tn++;
+          }
+        }
+        const tm = ts / Math.max(1, tn);
+        if (Math.sqrt(Math.max(0, ts2 / Math.max(1, tn) - tm * tm)) > 3) detailedTiles++;
+      }
+    }
     return {
+      detailedTiles,
       width: c.width,
       height: c.height,
       meanLuma: mean,

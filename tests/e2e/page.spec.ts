@@ -22,10 +22,14 @@ test('the canvas is not blank: its pixels vary like a microscope picture, not a 
   const png = await canvas.screenshot({ path: testInfo.outputPath('canvas.png') });
   const stats = await pixelStats(page, png);
   testInfo.annotations.push({ type: 'pixels', description: JSON.stringify(stats) });
+  console.log(`canvas pixels: ${JSON.stringify(stats)}`);
   // A blank or cleared canvas has one colour; a debug view is mostly one flat background colour.
-  expect(stats.distinctColors, 'distinct colours (5 bits per channel)').toBeGreaterThan(200);
-  expect(stats.stdLuma, 'luminance standard deviation').toBeGreaterThan(4);
+  // (The demo picture measures about: 190 colours, luminance deviation 37, top colour 9 %, 16/16 tiles.)
+  expect(stats.distinctColors, 'distinct colours (5 bits per channel)').toBeGreaterThan(40);
+  expect(stats.stdLuma, 'luminance standard deviation').toBeGreaterThan(8);
   expect(stats.dominantShare, 'share of the most common colour').toBeLessThan(0.5);
+  // Detail across the picture, not one object on a flat fill.
+  expect(stats.detailedTiles, 'tiles of a 4 x 4 grid with visible detail').toBeGreaterThanOrEqual(8);
   // Bright-field microscope: a light picture overall, neither black nor blown out.
   expect(stats.meanLuma).toBeGreaterThan(60);
   expect(stats.meanLuma).toBeLessThan(250);
