@@ -67,15 +67,21 @@ const child = spawn(
 );
 
 let stopping = false;
-for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) {
-  process.on(signal, () => {
-    if (stopping) return;
-    stopping = true;
-    console.log(`\n[serve] ${signal}: stopping the server`);
-    if (child.exitCode === null && child.signalCode === null) child.kill(signal);
-    // If vite ignores the signal, do not hang forever.
-    setTimeout(() => { child.kill('SIGKILL'); }, 5000).unref();
-  });
+function stop(reason, signal = 'SIGTERM') {
+  if (stopping) return;
+  stopping = true;
+  console.log(`\n[serve] ${reason}: stopping the server`);
+  if (child.exitCode === null && child.signalCode === null) child.kill(signal);
+  // If vite ignores the signal, do not hang forever.
+  setTimeout(() => { child.kill('SIGKILL'); }, 5000).unref();
+}
+for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(signal, () => stop(signal, signal));
+
+// `npm start` runs this under `sh -c '... && node scripts/serve.mjs'`; a SIGTERM sent to npm alone
+// ends npm and sh but is not passed on. Stop too when the parent process goes away.
+const parent = process.ppid;
+if (parent > 1) {
+  setInterval(() => { if (process.ppid !== parent) stop('parent process exited'); }, 500).unref();
 }
 
 child.on('exit', (code, signal) => {
