@@ -1,6 +1,6 @@
 // Page entry: read ?scene=&seed=, load the core and the scene, build the view, run the loop.
 // Every failure ends in a visible message in #error; the page itself stays alive.
-import { FrameLoop } from './app/frame_loop';
+import { FrameLoop, type FrameTimings } from './app/frame_loop';
 import { takeSnapshot, type Snapshot } from './app/snapshot';
 import { parseLaunchParams } from './app/url_params';
 import { loadPhagoCore } from './core/phago_core';
@@ -14,7 +14,7 @@ const INITIAL_VIEW_WIDTH = 85;
 interface PhagoPage {
   snapshot(): Snapshot;
   /** Per-frame CPU timings and draw calls; diagnostic, not part of the stable snapshot. */
-  stats(): { stepMs: number; drawMs: number; frameMs: number; drawCalls: number } | null;
+  stats(): (FrameTimings & { drawCalls: number }) | null;
 }
 
 const $ = (id: string): HTMLElement => {

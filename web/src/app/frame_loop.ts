@@ -8,13 +8,18 @@ import { FixedStepClock } from './fixed_step';
 
 /** CPU time of the last frame's parts, milliseconds (exponential moving averages). */
 export interface FrameTimings {
+  /** The core's step(n) call (physics). */
   stepMs: number;
-  drawMs: number;
+  /** Reading the state buffer into the layers (decode, geometry, particles). */
+  updateMs: number;
+  /** Pixi's render call (scene traversal, batching, GL submission). */
+  renderMs: number;
+  /** Everything the frame did in JS, from input to render. */
   frameMs: number;
 }
 
 export class FrameLoop {
-  readonly timings: FrameTimings = { stepMs: 0, drawMs: 0, frameMs: 0 };
+  readonly timings: FrameTimings = { stepMs: 0, updateMs: 0, renderMs: 0, frameMs: 0 };
   private readonly clock: FixedStepClock;
   private readonly goal: Point = { x: 0, y: 0 };
   private last = -1;
@@ -80,9 +85,10 @@ export class FrameLoop {
     this.renderer.draw(s, camera, s.time, elapsed);
     const t2 = performance.now();
 
-    const k = 0.1, tm = this.timings;
+    const k = 0.05, tm = this.timings;
     tm.stepMs += (t1 - t0 - tm.stepMs) * k;
-    tm.drawMs += (t2 - t1 - tm.drawMs) * k;
+    tm.updateMs += (this.renderer.updateMs - tm.updateMs) * k;
+    tm.renderMs += (this.renderer.renderMs - tm.renderMs) * k;
     tm.frameMs += (t2 - t0 - tm.frameMs) * k;
   }
 }

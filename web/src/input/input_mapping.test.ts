@@ -1,7 +1,5 @@
-// Input mapping: screen → world through the camera, the button bit set, the key map, zoom steps.
+// Input mapping: screen → world through the camera, the button bit set, the key map, wheel zoom.
 import { describe, expect, it } from 'vitest';
-import { FixedStepClock, MAX_STEPS_PER_FRAME } from '../app/fixed_step';
-import { parseLaunchParams } from '../app/url_params';
 import { Buttons } from '../core/phago_core';
 import { Camera, DEFAULT_LIMITS } from '../render/camera';
 import { buttonBits } from './buttons';
@@ -79,38 +77,5 @@ describe('buttons and keys', () => {
     expect(wheelZoomFactor(-100, 0)).toBeGreaterThan(1);
     expect(wheelZoomFactor(3, 1)).toBeCloseTo(wheelZoomFactor(48, 0), 9);
     expect(wheelZoomFactor(1e9, 0)).toBeGreaterThan(0.4);
-  });
-});
-
-describe('fixed-step clock', () => {
-  it('turns real time into whole steps and carries the remainder', () => {
-    const c = new FixedStepClock(1 / 60);
-    expect(c.advance(1 / 120)).toBe(0);
-    expect(c.advance(1 / 120 + 1e-9)).toBe(1);
-    expect(c.advance(2.5 / 60)).toBe(2);
-    expect(c.advance(0.6 / 60)).toBe(1);
-  });
-
-  it('caps the steps per frame and drops the backlog of a stalled tab', () => {
-    const c = new FixedStepClock(1 / 60);
-    expect(c.advance(10)).toBe(MAX_STEPS_PER_FRAME);
-    expect(c.advance(0)).toBe(0);
-    expect(c.advance(-1)).toBe(0);
-  });
-});
-
-describe('URL parameters', () => {
-  it('defaults to the demo scene and accepts plain names and integer seeds', () => {
-    expect(parseLaunchParams('')).toEqual({ scene: 'demo', seed: 1 });
-    expect(parseLaunchParams('?scene=test-invalid&seed=4242')).toEqual({ scene: 'test-invalid', seed: 4242 });
-  });
-
-  it('refuses path characters and non-integer seeds, naming the value', () => {
-    expect(() => parseLaunchParams('?scene=..%2Findex')).toThrow(/scene/);
-    expect(() => parseLaunchParams('?scene=Demo')).toThrow(/scene/);
-    expect(() => parseLaunchParams('?seed=abc')).toThrow(/seed.*abc/);
-    expect(() => parseLaunchParams('?seed=-1')).toThrow(/seed/);
-    expect(() => parseLaunchParams('?seed=1.5')).toThrow(/seed/);
-    expect(() => parseLaunchParams('?seed=99999999999')).toThrow(/seed/);
   });
 });

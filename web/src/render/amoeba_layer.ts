@@ -17,9 +17,11 @@ const NUCLEUS_LOBES = 4;
 /** Lobes differ in size, as in a real segmented nucleus. */
 const LOBE_SIZES = [0.85, 1.1, 1, 0.75];
 /** Nucleus lobe tint: a slightly cool grey, darker than the cytoplasm. */
-const NUCLEUS_TINT = 0xcdc8d0;
+const NUCLEUS_TINT = 0xd2ced4;
 
 interface CellLook {
+  /** The update pass that last saw this cell. */
+  pass: number;
   dirX: number;
   dirY: number;
   /** Nucleus centre, eased so it lags behind the body like a real nucleus. */
@@ -49,6 +51,10 @@ export class AmoebaLayer {
   private normals = new Float32Array(0);
   private ring = new Float32Array(0);
   private blurPx = 0;
+  private pass = 0;
+  private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
+  private readonly makeDot = () => new Particle({ texture: this.dotTexture, anchorX: 0.5, anchorY: 0.5 });
+  private readonly makeGranule = () => new Particle({ texture: this.granuleTexture, anchorX: 0.5, anchorY: 0.5 });
   /** World-space box around all cells this frame, for the blur's area. */
   private readonly extent = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
   private readonly area = new Rectangle();
@@ -78,14 +84,13 @@ export class AmoebaLayer {
     e.minX = e.minY = Infinity;
     e.maxX = e.maxY = -Infinity;
     const n = s.particleCount;
-    const mk = (t: typeof this.dotTexture) => () => new Particle({ texture: t, anchorX: 0.5, anchorY: 0.5 });
-    resizeParticles(this.dots, this.dotPool, n, mk(this.dotTexture));
-    resizeParticles(this.granules, this.granulePool, n, mk(this.granuleTexture));
-    const seen = new Set<number>();
+    resizeParticles(this.dots, this.dotPool, n, this.makeDot);
+    resizeParticles(this.granules, this.granulePool, n, this.makeGranule);
+    const pass = ++this.pass;
     for (let a = 0; a < s.amoebaCount; a++) {
-      const id = s.amoebaId(a);
-      seen.add(id);
-      this.drawCell(s, a, this.look(id, s, a), time, dt);
+      const look = this.look(s.amoebaId(a), s, a);
+      look.pass = pass;
+      this.drawCell(s, a, look, time, dt);
     }
     // Particle containers have no bounds of their own; the blur needs the area it covers.
     const pad = 3;
@@ -96,7 +101,7 @@ export class AmoebaLayer {
     a.height = any ? e.maxY - e.minY + 2 * pad : 0;
     this.cytoplasm.boundsArea = a;
     for (const [id, look] of this.looks) {
-      if (seen.has(id)) continue;
+      if (look.pass === pass) continue; // the cell is gone (eaten, destroyed)
       for (const sp of [...look.lobes, ...look.strands]) sp.destroy();
       this.looks.delete(id);
     }
@@ -114,6 +119,7 @@ export class AmoebaLayer {
         return sp;
       };
       look = {
+        pass: 0,
         dirX: 1,
         dirY: 0,
         nx: s.amoebaCentroidX(a),
@@ -160,7 +166,7 @@ export class AmoebaLayer {
       dot.x = x;
       dot.y = y;
       dot.scaleX = dot.scaleY = (pr * 3.2) / 64;
-      dot.color = packColor(tint, 1 - 0.85 * front);
+      dot.color = packColor(tint, 0.8 - 0.7 * front);
       // A fixed per-particle offset breaks up the lattice LiquidFun fills a cell with.
       const g = this.granulePool[i]!;
       g.x = x + (hash01(i * 2 + 1) - 0.5) * pr * 1.6;
@@ -212,7 +218,10 @@ export class AmoebaLayer {
     this.body
       .poly(pts, true)
       .fill({ color: 0xe9e7e2, alpha: 1 })
-      .stroke({ width: lr * 1.1, color: 0xb4aea4, alpha: 0.35 })
+      // Two overlapping translucent strokes approximate a soft, out-of-focus halo.
+      .stroke({ width: lr * 1.2, color: 0xc2bcb2, alpha: 0.22 })
+      .poly(pts, true)
+      .stroke({ width: lr * 0.7, color: 0xc2bcb2, alpha: 0.25 })
       .poly(pts, true)
       .stroke({ width: lr * 0.24, color: 0x6e6860, alpha: 0.6 });
     // The refractive bright line just inside the membrane.
@@ -226,14 +235,15 @@ export class AmoebaLayer {
     look.ny += (cy - dy * radius * 0.18 - look.ny) * k;
     const px = -dy, py = dx; // across the heading
     const span = radius * 0.62, lobeR = radius * 0.15;
-    const pos: number[] = [];
+    const pos = this.lobeXY;
     for (let i = 0; i < NUCLEUS_LOBES; i++) {
       const t = i / (NUCLEUS_LOBES - 1) - 0.5; // -0.5..0.5 across
       // A C-shaped arc opening toward the front, writhing slowly.
       const bend = -(t * t) * radius * 0.9 + Math.sin(time * 0.7 + i * 1.9) * radius * 0.06;
       const x = look.nx + px * t * span * 1.6 + dx * bend;
       const y = look.ny + py * t * span * 1.6 + dy * bend;
-      pos.push(x, y);
+      pos[i * 2] = x;
+      pos[i * 2 + 1] = y;
       const lobe = look.lobes[i]!;
       lobe.position.set(x, y);
       const wob = 1 + 0.12 * Math.sin(time * 0.9 + i * 2.3);

@@ -12,7 +12,7 @@ export interface CameraLimits {
 }
 
 /** Zoom range in CSS px per world unit: from the whole dish down to a few platelets. */
-export const DEFAULT_LIMITS: CameraLimits = { minZoom: 3, maxZoom: 60 };
+export const DEFAULT_LIMITS: CameraLimits = { minZoom: 5, maxZoom: 40 };
 
 export class Camera {
   x = 0;

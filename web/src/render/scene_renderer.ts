@@ -30,6 +30,9 @@ export interface RendererOptions {
 export class SceneRenderer {
   /** GL draw calls issued by the last frame (counted at the context). */
   drawCalls = 0;
+  /** CPU milliseconds of the last frame: updating layers from the state, then Pixi's render. */
+  updateMs = 0;
+  renderMs = 0;
   private readonly world = new Container();
   private readonly slide: SlideBackground;
   private readonly depth: DepthLayer;
@@ -83,6 +86,7 @@ export class SceneRenderer {
 
   /** Updates every layer from the state and camera, then renders. */
   draw(s: StateBuffer, camera: Camera, time: number, dt: number): void {
+    const t0 = performance.now();
     const b = this.bounds;
     b.minX = s.boundsMinX;
     b.minY = s.boundsMinY;
@@ -97,8 +101,11 @@ export class SceneRenderer {
     this.platelets.update(s);
     this.agar.update(s);
     this.amoebas.update(s, z, time, dt);
+    const t1 = performance.now();
     this.drawCalls = 0;
     this.app.render();
+    this.updateMs = t1 - t0;
+    this.renderMs = performance.now() - t1;
   }
 
   /** Wraps the context's draw entry points to count calls; costs a counter increment each. */

@@ -147,6 +147,21 @@ export function illuminationTile(seed: number, size = 256): Texture {
   return toTexture(c, true);
 }
 
+/** Film grain: per-pixel random light and dark specks around mid alpha, shifted every frame. */
+export function grainTile(seed: number, size = 256): Texture {
+  const rng = createRng(seed ^ 0x6a11);
+  const [c, ctx] = canvas2d(size, size);
+  const img = ctx.createImageData(size, size);
+  for (let i = 0; i < size * size; i++) {
+    const n = gauss(rng);
+    const light = n > 0;
+    img.data.set(light ? [255, 252, 244] : [40, 36, 30], i * 4);
+    img.data[i * 4 + 3] = Math.min(255, Math.round(Math.abs(n) * 22));
+  }
+  ctx.putImageData(img, 0, 0);
+  return toTexture(c, true);
+}
+
 /** Screen-space vignette (multiply): the lamp's bright, slightly off-centre spot fading to the edges. */
 export function vignette(size = 512): Texture {
   const [c, ctx] = canvas2d(size, size);
