@@ -36,7 +36,7 @@ target_compile_options(phago PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-ex
 target_link_libraries(phago PUBLIC liquidfun)
 
 if(EMSCRIPTEN)
-  set(PHAGO_EXPORTS "['_phago_api_version','_phago_world_create','_phago_world_destroy','_phago_world_set_input','_phago_world_step','_phago_world_state','_phago_last_error','_malloc','_free']")
+  set(PHAGO_EXPORTS "['_phago_api_version','_phago_world_create','_phago_world_destroy','_phago_world_set_input','_phago_world_step','_phago_world_set_quality','_phago_world_set_view','_phago_world_state','_phago_last_error','_malloc','_free']")
   # The core's objects go straight into the module so the linker keeps every exported symbol.
   add_executable(phago_core $<TARGET_OBJECTS:phago>)
   target_link_libraries(phago_core PRIVATE liquidfun)
@@ -55,6 +55,8 @@ else()
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
   add_executable(phago_tests ${TEST_SOURCES})
   target_include_directories(phago_tests PRIVATE src)
+  target_include_directories(phago_tests SYSTEM PRIVATE "${NLOHMANN_JSON_INCLUDE}")
+  target_compile_definitions(phago_tests PRIVATE PHAGO_QUALITY_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../public/quality.json")
   target_link_libraries(phago_tests PRIVATE phago GTest::gtest GTest::gtest_main)
   target_compile_definitions(phago_tests PRIVATE PHAGO_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../public/scenes")
   add_executable(phago_crawl_bench bench/crawl_bench.cpp)

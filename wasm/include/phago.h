@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define PHAGO_API_VERSION 1u
+#define PHAGO_API_VERSION 2u /* 2 added set_quality and set_view */
 #define PHAGO_STATE_MAGIC 0x47414850u /* "PHAG" read as little-endian bytes */
 #define PHAGO_STATE_VERSION 1u
 
@@ -45,6 +45,15 @@ int32_t phago_world_set_input(int32_t world, float goal_x, float goal_y, uint32_
 /* Advances `steps` fixed time steps (0..PHAGO_MAX_STEPS_PER_CALL) and rewrites the state buffer. */
 #define PHAGO_MAX_STEPS_PER_CALL 16
 int32_t phago_world_step(int32_t world, int32_t steps);
+
+/* Re-parameterises the running world with one quality level (a level object of
+ * public/quality.json as UTF-8 JSON): substeps, iterations, particle radius, link density,
+ * detail distance, platelet model. Nothing is lost; invalid levels change nothing. */
+int32_t phago_world_set_quality(int32_t world, const char *quality_json, uint32_t length);
+
+/* The camera's view rectangle in world units (centre and half extents), for level of detail:
+ * objects beyond the level's detail distance are simplified. Until set, all is in view. */
+int32_t phago_world_set_view(int32_t world, float x, float y, float half_width, float half_height);
 
 /* Address of the world's state buffer (32-bit words, little-endian), or 0 on error.
  * Valid until the next step or destroy; its size in bytes is header word 3 times 4. */

@@ -18,6 +18,7 @@ namespace phago {
 class Absorption : public b2ContactListener {
 public:
   Absorption(const AbsorptionSpec& rules, float timeStep) : rules_(rules), dt_(timeStep) {}
+  void setTimeStep(float timeStep) { dt_ = timeStep; }
 
   // Before the physics step: pull rigid cells being swallowed toward their cell's centroid.
   void beforeStep(Population& pop);

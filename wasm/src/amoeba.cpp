@@ -156,6 +156,59 @@ void Amoeba::applyGrowth() {
   if (float(links_.size()) < target) insertLink();
 }
 
+void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
+  const size_t n = outline_.size();
+  std::vector<float> along(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) along[i + 1] = along[i] + (outline_[(i + 1) % n] - outline_[i]).Length();
+  const float perimeter = along[n];
+  const int links = std::max(8, int(std::lround(perimeter / linkSpacing)));
+  if (links != int(n)) {
+    std::vector<b2Vec2> points;
+    for (int k = 0, i = 0; k < links; ++k) {
+      const float s = perimeter * float(k) / float(links);
+      while (along[size_t(i) + 1] < s) ++i;
+      const float t = (s - along[size_t(i)]) / std::fmax(1e-6f, along[size_t(i) + 1] - along[size_t(i)]);
+      points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
+    }
+    for (b2Body* b : links_) world_.DestroyBody(b);
+    links_.clear();
+    restLength_ = perimeter / float(links);
+    for (const b2Vec2& p : points) links_.push_back(createLink(p));
+    for (int i = 0; i < links; ++i) joinLinks(links_[size_t(i)], links_[size_t(i + 1) % size_t(links)]);
+    parts_.assign(size_t(links), Part::Wing);
+    initialLinks_ = int(std::lround(initialLinks_ * float(links) / float(n)));
+  }
+
+  const float old = particles_->GetRadius();
+  if (particleRadius != old) {
+    const int32 count = particles_->GetParticleCount();
+    const int32 target = int32(std::lround(count * (old * old) / (particleRadius * particleRadius)));
+    if (target < count) {
+      // Keep an even, seeded selection so the tints (grown or not) keep their proportions.
+      std::vector<int32> order(static_cast<size_t>(count));
+      for (int32 i = 0; i < count; ++i) order[size_t(i)] = i;
+      for (int32 i = count - 1; i > 0; --i) std::swap(order[size_t(i)], order[rng_.next() % uint32_t(i + 1)]);
+      for (int32 i = target; i < count; ++i) particles_->DestroyParticle(order[size_t(i)]);
+    } else {
+      const b2Vec2* pos = particles_->GetPositionBuffer();
+      for (int32 i = count; i < target; ++i) {
+        const int32 source = int32(rng_.next() % uint32_t(count));
+        b2ParticleDef def;
+        def.flags = b2_waterParticle | b2_viscousParticle;
+        def.position = pos[source] + b2Vec2(rng_.uniform(-0.5f, 0.5f) * particleRadius, rng_.uniform(-0.5f, 0.5f) * particleRadius);
+        def.color = particles_->GetColorBuffer()[source];
+        def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+        particles_->CreateParticle(def);
+        pos = particles_->GetPositionBuffer(); // creation may reallocate
+      }
+    }
+    particles_->SetRadius(particleRadius);
+    initialParticles_ = int(std::lround(initialParticles_ * (old * old) / (particleRadius * particleRadius)));
+    pendingParticles_ = int(std::lround(pendingParticles_ * (old * old) / (particleRadius * particleRadius)));
+  }
+  updateOutline();
+}
+
 void Amoeba::insertLink() {
   // Between the two most distant neighbours: the old joints are replaced by two of the same length.
   const size_t n = links_.size();

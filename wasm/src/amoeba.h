@@ -31,6 +31,10 @@ public:
   void grow(float area);
   void applyGrowth();
   bool growing() const { return pendingParticles_ > 0; }
+  // A quality change in place: the chain is resampled along its current outline at the new link
+  // spacing, and the cytoplasm keeps its area with particles of the new radius (fewer or more,
+  // placed where the old ones were, keeping their tints). Call between steps.
+  void reparameterize(float linkSpacing, float particleRadius);
   // After the physics step: outline, centroid, link stretch and particles outside the chain.
   void measure(EventList& events);
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "phago.h"
+#include "quality.h"
 #include "scene.h"
 #include "world.h"
 
@@ -82,6 +83,30 @@ int32_t phago_world_step(int32_t handle, int32_t steps) {
     return fail(PHAGO_E_INVALID_ARGUMENT,
                 "steps must be between 0 and " + std::to_string(PHAGO_MAX_STEPS_PER_CALL));
   w->step(steps);
+  return PHAGO_OK;
+}
+
+int32_t phago_world_set_quality(int32_t handle, const char* json, uint32_t length) {
+  World* w = find(handle);
+  if (!w) return unknown(handle);
+  if (!json) return fail(PHAGO_E_INVALID_ARGUMENT, "quality_json is null");
+  phago::QualityResult q = phago::parseQuality(json, length);
+  if (!q.ok) return fail(PHAGO_E_INVALID_ARGUMENT, q.error);
+  std::string error;
+  if (!w->setQuality(q.quality, error)) return fail(PHAGO_E_INVALID_ARGUMENT, error);
+  return PHAGO_OK;
+}
+
+int32_t phago_world_set_view(int32_t handle, float x, float y, float half_width, float half_height) {
+  World* w = find(handle);
+  if (!w) return unknown(handle);
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(half_width) || !std::isfinite(half_height))
+    return fail(PHAGO_E_INVALID_ARGUMENT, "view must be finite");
+  if (std::fabs(x) > kMaxCoordinate || std::fabs(y) > kMaxCoordinate)
+    return fail(PHAGO_E_INVALID_ARGUMENT, "view centre must be within 1e7 world units of the origin");
+  if (!(half_width > 0) || !(half_height > 0) || half_width > kMaxCoordinate || half_height > kMaxCoordinate)
+    return fail(PHAGO_E_INVALID_ARGUMENT, "view half extents must be positive and at most 1e7");
+  w->setView(b2Vec2(x, y), b2Vec2(half_width, half_height));
   return PHAGO_OK;
 }
 

@@ -8,69 +8,41 @@
 
 namespace phago {
 
+namespace {
+
+b2Vec2 rotate(b2Vec2 v, float angle) { return b2Mul(b2Rot(angle), v); }
+
+void setOnlyFixture(b2Body* body, const b2FixtureDef& def) {
+  while (b2Fixture* f = body->GetFixtureList()) body->DestroyFixture(f);
+  body->CreateFixture(&def);
+}
+
+} // namespace
+
 Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 centre,
                    float radius, uint32_t id, Rng& rng)
-    : spec_(spec), id_(id), world_(world), anchorPoint_(centre) {
+    : spec_(spec), id_(id), world_(world), linearDamping_(physics.linearDamping), anchorPoint_(centre) {
   restRadius_ = radius - spec.satelliteRadius;
-
-  b2BodyDef body;
-  body.type = b2_dynamicBody;
-  body.linearDamping = physics.linearDamping;
-  body.angularDamping = physics.linearDamping;
-  body.position = centre;
-
-  b2CircleShape circle;
-  b2FixtureDef fixture;
-  fixture.shape = &circle;
-  fixture.friction = 0.2f;
-
-  kernel_ = world.CreateBody(&body);
-  circle.m_radius = spec.kernelRadius;
-  fixture.density = spec.kernelDensity;
-  fixture.filter.categoryBits = kKernel;
-  fixture.filter.maskBits = uint16_t(kEverything & ~kInterlayer);
-  kernel_->CreateFixture(&fixture);
-  tag(kernel_, Kind::Platelet, id);
-
-  interlayer_ = world.CreateBody(&body);
-  circle.m_radius = std::max(spec.kernelRadius, spec.interlayer * restRadius_);
-  fixture.density = spec.density;
-  fixture.filter.categoryBits = kInterlayer;
-  fixture.filter.maskBits = kSatellite;
-  interlayer_->CreateFixture(&fixture);
-  tag(interlayer_, Kind::Platelet, id);
-
   // Slightly distorted, not perfect circles (thesis 4.1.1): a seeded ellipse per platelet.
   const float squash = rng.uniform(0.0f, 0.07f);
   const float tilt = rng.uniform(0.0f, b2_pi);
-  const int n = spec.satellites;
-  circle.m_radius = spec.satelliteRadius;
-  fixture.density = spec.density;
-  fixture.filter.categoryBits = kSatellite;
-  fixture.filter.maskBits = kEverything;
-  body.fixedRotation = true;
-  body.angularDamping = 0;
-  for (int i = 0; i < n; ++i) {
-    const float a = 2 * b2_pi * i / n;
+  for (int i = 0; i < spec.satellites; ++i) {
+    const float a = 2 * b2_pi * i / spec.satellites;
     const float r = restRadius_ * (1 + squash * std::cos(2 * (a - tilt)));
-    body.position = centre + b2Vec2(r * std::cos(a), r * std::sin(a));
-    b2Body* s = world.CreateBody(&body);
-    s->CreateFixture(&fixture);
-    tag(s, Kind::Platelet, id);
-    satellites_.push_back(s);
+    rest_.emplace_back(r * std::cos(a), r * std::sin(a));
   }
-  for (int i = 0; i < n; ++i) {
-    b2Body* s = satellites_[i];
-    b2DistanceJointDef spoke;
-    spoke.Initialize(kernel_, s, kernel_->GetPosition(), s->GetPosition());
-    spoke.frequencyHz = spec.spring.frequencyHz;
-    spoke.dampingRatio = spec.spring.dampingRatio;
-    world.CreateJoint(&spoke);
-    b2Body* next = satellites_[(i + 1) % n];
-    b2DistanceJointDef rim;
-    rim.Initialize(s, next, s->GetPosition(), next->GetPosition());
-    world.CreateJoint(&rim);
-  }
+
+  b2BodyDef body;
+  body.type = b2_dynamicBody;
+  body.linearDamping = linearDamping_;
+  body.angularDamping = linearDamping_;
+  body.position = centre;
+  kernel_ = world.CreateBody(&body);
+  tag(kernel_, Kind::Platelet, id);
+  buildRing();
+
+  mass_ = kernel_->GetMass() + interlayer_->GetMass();
+  for (b2Body* s : satellites_) mass_ += s->GetMass();
 
   b2BodyDef fixed;
   fixed.position = centre;
@@ -82,16 +54,105 @@ Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsS
   rope.localAnchorB.SetZero();
   rope.maxLength = spec.anchor.maxDistance;
   world.CreateJoint(&rope);
-
-  mass_ = kernel_->GetMass() + interlayer_->GetMass();
-  for (b2Body* s : satellites_) mass_ += s->GetMass();
 }
 
 Platelet::~Platelet() {
-  for (b2Body* s : satellites_) world_.DestroyBody(s);
-  world_.DestroyBody(interlayer_);
+  dropRing();
   world_.DestroyBody(kernel_);
   world_.DestroyBody(anchor_);
+}
+
+void Platelet::buildRing() {
+  const b2Vec2 centre = kernel_->GetPosition();
+  const b2Vec2 velocity = kernel_->GetLinearVelocity();
+  const float turn = model_ == Model::Disc ? kernel_->GetAngle() + discTurn_ : 0.0f;
+
+  b2CircleShape circle;
+  b2FixtureDef fixture;
+  fixture.shape = &circle;
+  fixture.friction = 0.2f;
+  circle.m_radius = spec_.kernelRadius;
+  fixture.density = spec_.kernelDensity;
+  fixture.filter.categoryBits = kKernel;
+  fixture.filter.maskBits = uint16_t(kEverything & ~kInterlayer);
+  setOnlyFixture(kernel_, fixture);
+
+  b2BodyDef body;
+  body.type = b2_dynamicBody;
+  body.linearDamping = linearDamping_;
+  body.angularDamping = linearDamping_;
+  body.position = centre;
+  body.linearVelocity = velocity;
+  interlayer_ = world_.CreateBody(&body);
+  circle.m_radius = std::max(spec_.kernelRadius, spec_.interlayer * restRadius_);
+  fixture.density = spec_.density;
+  fixture.filter.categoryBits = kInterlayer;
+  fixture.filter.maskBits = kSatellite;
+  interlayer_->CreateFixture(&fixture);
+  tag(interlayer_, Kind::Platelet, id_);
+
+  circle.m_radius = spec_.satelliteRadius;
+  fixture.filter.categoryBits = kSatellite;
+  fixture.filter.maskBits = kEverything;
+  body.fixedRotation = true;
+  body.angularDamping = 0;
+  for (const b2Vec2& offset : rest_) {
+    body.position = centre + rotate(offset, turn);
+    b2Body* s = world_.CreateBody(&body);
+    s->CreateFixture(&fixture);
+    tag(s, Kind::Platelet, id_);
+    satellites_.push_back(s);
+  }
+  const size_t n = satellites_.size();
+  for (size_t i = 0; i < n; ++i) {
+    b2Body* s = satellites_[i];
+    b2DistanceJointDef spoke;
+    spoke.Initialize(kernel_, s, kernel_->GetPosition(), s->GetPosition());
+    spoke.frequencyHz = spec_.spring.frequencyHz;
+    spoke.dampingRatio = spec_.spring.dampingRatio;
+    world_.CreateJoint(&spoke);
+    b2Body* next = satellites_[(i + 1) % n];
+    b2DistanceJointDef rim;
+    rim.Initialize(s, next, s->GetPosition(), next->GetPosition());
+    world_.CreateJoint(&rim);
+  }
+}
+
+void Platelet::dropRing() {
+  for (b2Body* s : satellites_) world_.DestroyBody(s);
+  satellites_.clear();
+  if (interlayer_) world_.DestroyBody(interlayer_);
+  interlayer_ = nullptr;
+}
+
+float Platelet::orientation() const {
+  const b2Vec2 now = satellites_[0]->GetPosition() - kernel_->GetPosition();
+  return std::atan2(now.y, now.x) - std::atan2(rest_[0].y, rest_[0].x);
+}
+
+void Platelet::setModel(Model model) {
+  if (model == model_) return;
+  if (model == Model::Disc) {
+    discTurn_ = orientation() - kernel_->GetAngle();
+    dropRing();
+    b2CircleShape circle;
+    circle.m_radius = radius();
+    b2FixtureDef fixture;
+    fixture.shape = &circle;
+    fixture.friction = 0.2f;
+    fixture.density = mass_ / (b2_pi * circle.m_radius * circle.m_radius); // same mass as the ring
+    fixture.filter.categoryBits = kSatellite;
+    fixture.filter.maskBits = kEverything;
+    setOnlyFixture(kernel_, fixture);
+  } else {
+    buildRing();
+  }
+  model_ = model;
+}
+
+b2Vec2 Platelet::vertex(int i) const {
+  if (model_ == Model::Ring) return satellites_[size_t(i)]->GetPosition();
+  return kernel_->GetPosition() + rotate(rest_[size_t(i)], kernel_->GetAngle() + discTurn_);
 }
 
 void Platelet::pull() {

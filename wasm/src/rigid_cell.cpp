@@ -86,6 +86,14 @@ void RigidCell::drive(b2Vec2 goal, float speedFactor) {
   outer_[front_]->SetLinearVelocity(spec_.speed * speedFactor * heading);
 }
 
+void RigidCell::setDormant(bool d) {
+  dormant = d;
+  forEachBody([&](b2Body* b) {
+    if (d) b->SetLinearVelocity(b2Vec2_zero);
+    b->SetAwake(!d);
+  });
+}
+
 void RigidCell::setScale(float scale) {
   if (scale == scale_) return;
   const float ratio = scale / scale_;

@@ -23,6 +23,9 @@ public:
   // Sets the front satellite's velocity toward the goal (which turns the cell); switches the
   // front to its counterpart when the goal is nearer that one.
   void drive(b2Vec2 goal, float speedFactor);
+  // Far from the view it sleeps and its AI rests (level of detail); woken before it is seen.
+  void setDormant(bool dormant);
+  bool dormant = false;
   // Scales every shape and joint length about the kernel (absorption and consumption shrink).
   void setScale(float scale);
   // Moves the whole cell toward `target` at `speed`, as one piece (absorption pull).

@@ -21,7 +21,9 @@ constexpr uint32_t kMagic = 0, kVersion = 1, kHeaderWords = 2, kTotalWords = 3, 
                    kTimeStep = 6, kPlayer = 7, kBodies = 8, kOutside = 9, kBoundsMinX = 10, kBoundsMinY = 11,
                    kBoundsMaxX = 12, kBoundsMaxY = 13, kParticleCount = 14, kImproper = 15;
 constexpr uint32_t kTable = 16, kTableEntryWords = 4;
-constexpr uint32_t kWords = kTable + kSectionCount * kTableEntryWords; // 48
+// Header fields added after the section table (header words grew from 48 to 56).
+constexpr uint32_t kFullDetailPlatelets = 48, kDormantRigidCells = 49, kSubsteps = 50;
+constexpr uint32_t kWords = kTable + kSectionCount * kTableEntryWords + 8; // 56
 } // namespace header
 
 constexpr uint32_t kStride[kSectionCount] = {2, 20, 16, 8, 4, 8, 0, 0};

@@ -120,8 +120,66 @@ void World::setInput(b2Vec2 goal, uint32_t buttons) {
   buttons_ = buttons;
 }
 
+bool World::setQuality(const QualitySpec& q, std::string& error) {
+  for (size_t i = 0; i < pop_.amoebas.size(); ++i) {
+    const AmoebaSpec& a = pop_.amoebas[i]->spec();
+    const float spacing = a.chain.linkSpacing * q.linkScale, radius = a.cytoplasm.particleRadius * q.particleScale;
+    if (spacing * a.chain.maxStretch >= 2 * a.chain.linkRadius) {
+      error = "quality: linkScale: amoebas[" + std::to_string(i) + "] would open gaps between its links";
+      return false;
+    }
+    if (radius > a.chain.linkRadius) {
+      error = "quality: particleScale: amoebas[" + std::to_string(i) + "] particles would exceed its links";
+      return false;
+    }
+  }
+  for (size_t i = 0; i < pop_.amoebas.size(); ++i) {
+    const AmoebaSpec& a = pop_.amoebas[i]->spec();
+    pop_.amoebas[i]->reparameterize(a.chain.linkSpacing * q.linkScale, a.cytoplasm.particleRadius * q.particleScale);
+  }
+  quality_ = q;
+  absorption_.setTimeStep(timeStep());
+  updateDetail();
+  writeState();
+  return true;
+}
+
+void World::setView(b2Vec2 centre, b2Vec2 halfExtent) {
+  viewCentre_ = centre;
+  viewHalf_ = halfExtent;
+}
+
+void World::updateDetail() {
+  // Hysteresis: simplified beyond 1.25 times the detail distance, restored within it, so a
+  // camera at the boundary does not make objects switch every step.
+  auto distance = [&](b2Vec2 p) {
+    const b2Vec2 d = b2Abs(p - viewCentre_) - viewHalf_;
+    return b2Max(d, b2Vec2_zero).Length();
+  };
+  const float near = quality_.detailDistance, far = 1.25f * quality_.detailDistance;
+  const Platelet::Model nearModel = quality_.plateletRings ? Platelet::Model::Ring : Platelet::Model::Disc;
+  for (auto& p : pop_.platelets) {
+    const float d = distance(p->kernel()->GetPosition()) - p->radius();
+    if (d > far) p->setModel(Platelet::Model::Disc);
+    else if (d < near) p->setModel(nearModel);
+  }
+  for (auto& r : pop_.rigidCells) {
+    if (r->stage != Stage::Free) continue;
+    const float d = distance(r->position()) - 0.5f * r->length();
+    if (d > far && !r->dormant) r->setDormant(true);
+    else if (d < near && r->dormant) r->setDormant(false);
+  }
+}
+
+int World::fullDetailPlatelets() const {
+  int n = 0;
+  for (const auto& p : pop_.platelets) n += p->model() == Platelet::Model::Ring;
+  return n;
+}
+
 void World::stepOnce() {
-  const float dt = scene_.physics.timeStep;
+  const float dt = timeStep();
+  updateDetail();
   for (auto& a : pop_.amoebas) {
     a->applyGrowth();
     const float speed = absorption_.consuming(*a) ? scene_.absorption.consumeSlowdown : 1.0f;
@@ -135,14 +193,17 @@ void World::stepOnce() {
   }
   // A rigid cell loses its own mobility from the start of its absorption (thesis 3.1.3).
   for (auto& r : pop_.rigidCells)
-    if (r->stage == Stage::Free) r->drive(pop_.wanderers.at(r->id()).goal(r->position(), dt), 1);
+    if (r->stage == Stage::Free && !r->dormant) r->drive(pop_.wanderers.at(r->id()).goal(r->position(), dt), 1);
   for (auto& p : pop_.platelets) p->pull();
   absorption_.beforeStep(pop_);
   const PhysicsSpec& ph = scene_.physics;
-  world_.Step(ph.timeStep, ph.velocityIterations, ph.positionIterations, ph.particleIterations);
+  world_.Step(dt, quality_.velocityIterations ? quality_.velocityIterations : ph.velocityIterations,
+              quality_.positionIterations ? quality_.positionIterations : ph.positionIterations,
+              quality_.particleIterations ? quality_.particleIterations : ph.particleIterations);
   for (auto& a : pop_.amoebas) a->measure(events_);
   absorption_.afterStep(pop_, (buttons_ & PHAGO_BUTTON_CONSUME) ? player_ : nullptr, world_, events_);
   ++frame_;
+  time_ += dt;
 }
 
 void World::step(int steps) {
@@ -174,7 +235,7 @@ void World::writeState() {
   s.begin();
   s.setU32(header::kFrame, frame_);
   s.setF32(header::kTime, float(time()));
-  s.setF32(header::kTimeStep, scene_.physics.timeStep);
+  s.setF32(header::kTimeStep, timeStep());
   s.setU32(header::kPlayer, uint32_t(-1));
   s.setU32(header::kBodies, uint32_t(dynamicBodies()));
   s.setU32(header::kOutside, particlesOutside());
@@ -184,6 +245,11 @@ void World::writeState() {
   s.setF32(header::kBoundsMaxY, dish_.max.y);
   s.setU32(header::kParticleCount, uint32_t(particleCount()));
   s.setU32(header::kImproper, absorption_.improperEntries());
+  s.setU32(header::kFullDetailPlatelets, uint32_t(fullDetailPlatelets()));
+  uint32_t dormant = 0;
+  for (const auto& r : pop_.rigidCells) dormant += r->dormant;
+  s.setU32(header::kDormantRigidCells, dormant);
+  s.setU32(header::kSubsteps, uint32_t(quality_.substeps));
 
   auto vertex = [&](b2Vec2 v) {
     uint32_t* r = s.record();
@@ -194,7 +260,7 @@ void World::writeState() {
   for (const auto& a : pop_.amoebas)
     for (const b2Vec2& v : a->outline()) vertex(v);
   for (const auto& p : pop_.platelets)
-    for (const b2Body* b : p->satellites()) vertex(b->GetPosition());
+    for (int i = 0; i < p->vertexCount(); ++i) vertex(p->vertex(i));
   for (const auto& c : pop_.rigidCells)
     for (const b2Body* b : c->outer()) vertex(b->GetPosition());
 
@@ -238,7 +304,7 @@ void World::writeState() {
     r[0] = p->id();
     r[1] = 0;
     r[2] = firstVertex;
-    r[3] = uint32_t(p->satellites().size());
+    r[3] = uint32_t(p->vertexCount());
     StateBuffer::put(r + 4, p->kernel()->GetPosition().x);
     StateBuffer::put(r + 5, p->kernel()->GetPosition().y);
     StateBuffer::put(r + 6, p->kernelRadius());

@@ -12,6 +12,7 @@
 #include "dish.h"
 #include "events.h"
 #include "population.h"
+#include "quality.h"
 #include "scene.h"
 #include "state_buffer.h"
 
@@ -24,12 +25,19 @@ public:
   ~World();
 
   void setInput(b2Vec2 goal, uint32_t buttons);
+  // Re-parameterises the running world; false (and `error`) if the level does not suit the scene.
+  bool setQuality(const QualitySpec& quality, std::string& error);
+  // The camera's view rectangle, for level of detail. Until set, everything counts as in view.
+  void setView(b2Vec2 centre, b2Vec2 halfExtent);
   // Advances `steps` fixed steps, then rewrites the state buffer.
   void step(int steps);
   const std::vector<uint32_t>& state() const { return state_.words(); }
 
   uint32_t frame() const { return frame_; }
-  double time() const { return frame_ * double(scene_.physics.timeStep); }
+  double time() const { return time_; }
+  float timeStep() const { return scene_.physics.timeStep / float(quality_.substeps); }
+  const QualitySpec& quality() const { return quality_; }
+  int fullDetailPlatelets() const;
   const SceneSpec& scene() const { return scene_; }
   const Dish& dish() const { return dish_; }
   b2World& box2d() { return world_; }
@@ -49,6 +57,7 @@ private:
   explicit World(const SceneSpec& scene);
   bool populate(uint32_t seed, std::string& error);
   void stepOnce();
+  void updateDetail();
   void writeState();
 
   SceneSpec scene_; // owned: objects keep references into it
@@ -60,6 +69,9 @@ private:
   b2Vec2 goal_{0, 0};
   uint32_t buttons_ = 0;
   uint32_t frame_ = 0;
+  double time_ = 0;
+  QualitySpec quality_;
+  b2Vec2 viewCentre_{0, 0}, viewHalf_{1e9f, 1e9f};
   uint32_t nextId_ = 1;
   EventList events_;
   StateBuffer state_;

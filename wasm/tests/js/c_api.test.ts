@@ -18,7 +18,7 @@ function header(world: number) {
 
 describe('phago C API in wasm', () => {
   it('reports its version and builds the demo world', () => {
-    expect(m._phago_api_version()).toBe(1);
+    expect(m._phago_api_version()).toBe(2);
     const w = createWorld(m, demoScene, 3);
     expect(w).toBeGreaterThan(0);
     expect(header(w).magic).toBe(0x47414850);

@@ -15,6 +15,8 @@ export interface CoreModule {
   _phago_world_destroy(w: number): number;
   _phago_world_set_input(w: number, x: number, y: number, buttons: number): number;
   _phago_world_step(w: number, steps: number): number;
+  _phago_world_set_quality(w: number, ptr: number, len: number): number;
+  _phago_world_set_view(w: number, x: number, y: number, hw: number, hh: number): number;
   _phago_world_state(w: number): number;
   _phago_last_error(): number;
   UTF8ToString(p: number): string;

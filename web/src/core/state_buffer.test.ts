@@ -31,7 +31,7 @@ describe('state buffer decoded from the real wasm writer', () => {
     withWorld((w) => {
       w.step(1);
       const s = w.state();
-      expect(s.headerWords).toBe(48);
+      expect(s.headerWords).toBe(56); // 48 in v1, 8 more words after the section table since quality levels
       expect(s.totalWords).toBeGreaterThan(48);
       for (const sec of [Section.Vertices, Section.Amoebas, Section.SoftBodies, Section.Agar, Section.Particles, Section.Events]) {
         if (s.count(sec) === 0) continue;

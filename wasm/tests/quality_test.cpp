@@ -1,0 +1,169 @@
+// Quality levels (public/quality.json) on the demo scene, switching at run time, and level of detail.
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "polygon.h"
+#include "quality.h"
+#include "test_support.h"
+
+using namespace phago;
+using namespace phago::test;
+
+namespace {
+
+std::vector<QualitySpec> levels() {
+  std::ifstream in(PHAGO_QUALITY_FILE);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto file = nlohmann::json::parse(text.str(), nullptr, false);
+  std::vector<QualitySpec> out;
+  for (const auto& level : file["levels"]) {
+    const std::string s = level.dump();
+    QualityResult q = parseQuality(s.data(), uint32_t(s.size()));
+    EXPECT_TRUE(q.ok) << q.error;
+    out.push_back(q.quality);
+  }
+  return out;
+}
+
+void apply(World& w, const QualitySpec& q) {
+  std::string error;
+  ASSERT_TRUE(w.setQuality(q, error)) << error;
+}
+
+bool finite(const World& w) {
+  for (const b2Body* b = const_cast<World&>(w).box2d().GetBodyList(); b; b = b->GetNext())
+    if (!std::isfinite(b->GetPosition().x) || !std::isfinite(b->GetPosition().y)) return false;
+  return true;
+}
+
+} // namespace
+
+TEST(Quality, FileHasTheFourNamedLevels) {
+  const auto l = levels();
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[0].name, "low");
+  EXPECT_EQ(l[1].name, "medium");
+  EXPECT_EQ(l[2].name, "high");
+  EXPECT_EQ(l[3].name, "ultra");
+}
+
+TEST(Quality, EveryLevelRunsTheDemoWithItsInvariants) {
+  for (const QualitySpec& q : levels()) {
+    auto world = makeWorld(readScene("demo"), 4);
+    apply(*world, q);
+    world->setView(world->player()->centroid(), b2Vec2(40, 25));
+    const int steps = int(20 / world->timeStep());
+    for (int i = 0; i < steps; ++i) {
+      const float t = float(i) / float(steps) * 2 * b2_pi;
+      world->setInput(b2Vec2(40 * std::cos(t), 30 * std::sin(t)), PHAGO_BUTTON_MOVE);
+      world->setView(world->player()->centroid(), b2Vec2(40, 25));
+      world->step(1);
+      ASSERT_EQ(world->particlesOutside(), 0u) << q.name << " step " << i;
+      ASSERT_LE(world->player()->maxStretch(), world->player()->spec().chain.maxStretch + 0.02f) << q.name;
+    }
+    EXPECT_TRUE(finite(*world)) << q.name;
+  }
+}
+
+TEST(Quality, SwitchingLevelsAtRunTimeLosesNothing) {
+  auto world = makeWorld(readScene("demo"), 4);
+  const auto l = levels();
+  const size_t platelets = world->platelets().size(), agar = world->agar().size();
+  const float area = world->player()->area();
+  for (int round = 0; round < 2; ++round) {
+    for (const QualitySpec& q : {l[0], l[3], l[1], l[2]}) {
+      apply(*world, q);
+      for (int i = 0; i < 120; ++i) {
+        world->setInput(b2Vec2(30, 10), PHAGO_BUTTON_MOVE);
+        world->step(1);
+        ASSERT_EQ(world->particlesOutside(), 0u) << q.name << " step " << i;
+      }
+      EXPECT_EQ(world->platelets().size(), platelets);
+      EXPECT_EQ(world->agar().size() + world->player()->consumedAgar, agar);
+      EXPECT_NEAR(world->player()->area(), area, 0.03f * area) << "cytoplasm area is kept at " << q.name;
+      EXPECT_EQ(world->timeStep(), world->scene().physics.timeStep / float(q.substeps));
+    }
+  }
+  EXPECT_TRUE(finite(*world));
+}
+
+TEST(Quality, InvalidLevelIsRefusedAndChangesNothing) {
+  auto world = makeWorld(readScene("demo"), 4);
+  QualitySpec q;
+  q.linkScale = 1.3f; // would open gaps between links at the demo's spacing and cap
+  std::string error;
+  const auto links = world->player()->links().size();
+  EXPECT_FALSE(world->setQuality(q, error));
+  EXPECT_EQ(error, "quality: linkScale: amoebas[0] would open gaps between its links");
+  EXPECT_EQ(world->player()->links().size(), links);
+  const std::string bad = R"({"substeps":0})";
+  EXPECT_EQ(parseQuality(bad.data(), uint32_t(bad.size())).error, "quality: substeps: must be an integer between 1 and 8");
+}
+
+TEST(LevelOfDetail, FarPlateletsBecomeDiscsAndReturnWithoutPopOrLoss) {
+  auto world = makeWorld(readScene("demo"), 4);
+  QualitySpec q = levels()[2];
+  apply(*world, q);
+  const size_t count = world->platelets().size();
+  // Everything far away: a tiny view in one corner.
+  world->setView(world->dish().min, b2Vec2(1, 1));
+  world->step(1);
+  EXPECT_LT(world->fullDetailPlatelets(), int(count) / 4);
+  const int bodiesFar = world->dynamicBodies();
+  // Where every platelet is drawn, just before it comes back into view.
+  std::vector<std::vector<b2Vec2>> before;
+  for (const auto& p : world->platelets()) {
+    std::vector<b2Vec2> v;
+    for (int i = 0; i < p->vertexCount(); ++i) v.push_back(p->vertex(i));
+    before.push_back(v);
+  }
+  world->setView(b2Vec2(0, 0), b2Vec2(1e4f, 1e4f));
+  world->step(1);
+  EXPECT_EQ(world->fullDetailPlatelets(), int(count));
+  EXPECT_GT(world->dynamicBodies(), bodiesFar);
+  EXPECT_EQ(world->platelets().size(), count);
+  float worst = 0;
+  for (size_t k = 0; k < count; ++k)
+    for (int i = 0; i < world->platelets()[k]->vertexCount(); ++i)
+      worst = std::fmax(worst, (world->platelets()[k]->vertex(i) - before[k][size_t(i)]).Length());
+  EXPECT_LT(worst, 0.05f) << "restored rings sit where the discs were drawn";
+}
+
+TEST(LevelOfDetail, ARoundTripKeepsPlateletsAtTheirPlaces) {
+  auto world = makeWorld(readScene("demo"), 4);
+  apply(*world, levels()[1]);
+  std::vector<b2Vec2> kernels;
+  for (const auto& p : world->platelets()) kernels.push_back(p->kernel()->GetPosition());
+  for (int trip = 0; trip < 5; ++trip) {
+    world->setView(world->dish().max, b2Vec2(1, 1));
+    world->step(2);
+    world->setView(b2Vec2(0, 0), b2Vec2(1e4f, 1e4f));
+    world->step(2);
+  }
+  float worst = 0;
+  for (size_t k = 0; k < kernels.size(); ++k)
+    worst = std::fmax(worst, (world->platelets()[k]->kernel()->GetPosition() - kernels[k]).Length());
+  EXPECT_LT(worst, 0.2f);
+}
+
+TEST(LevelOfDetail, FarRigidCellsSleepAndWake) {
+  auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":200,"height":100},
+    "rigidCells":[{"at":[[-80,0],[80,0]],"length":12}]})");
+  QualitySpec q;
+  q.detailDistance = 20;
+  apply(*world, q);
+  world->setView(b2Vec2(-80, 0), b2Vec2(10, 10));
+  world->step(1);
+  EXPECT_FALSE(world->rigidCells()[0]->dormant);
+  EXPECT_TRUE(world->rigidCells()[1]->dormant);
+  const b2Vec2 at = world->rigidCells()[1]->position();
+  world->step(60);
+  EXPECT_LT((world->rigidCells()[1]->position() - at).Length(), 0.05f) << "asleep: its AI does not move it";
+  world->setView(b2Vec2(80, 0), b2Vec2(10, 10));
+  world->step(60);
+  EXPECT_FALSE(world->rigidCells()[1]->dormant);
+  EXPECT_GT((world->rigidCells()[1]->position() - at).Length(), 0.1f) << "awake again, its AI moves it";
+}
