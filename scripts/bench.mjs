@@ -1,0 +1,227 @@
+// npm run bench [-- --quick]: the speed/accuracy trade measured in one run.
+// Accuracy of every quality level against a reference (the highest level with 4x the substeps)
+// on the same seed and recorded session; cost natively (g++ -O3), in Node on the real wasm build
+// and in headless Chromium on the real page; sizes; the thesis's Table 4.1 replicated.
+// Writes docs/performance.json, docs/performance.md and docs/performance-pareto.svg.
+import { execFileSync, spawn } from 'node:child_process';
+import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { fileURLToPath } from 'node:url';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const quick = process.argv.includes('--quick');
+const started = Date.now();
+const tmp = mkdtempSync(join(tmpdir(), 'phago-bench-'));
+const say = (text) => process.stderr.write(`[bench ${((Date.now() - started) / 1000).toFixed(0).padStart(3)} s] ${text}\n`);
+
+const quality = JSON.parse(readFileSync(join(root, 'public/quality.json'), 'utf8'));
+const levels = quality.levels;
+const top = levels[levels.length - 1];
+const reference = { ...top, name: 'reference', substeps: top.substeps * 4 };
+const fullDetail = { ...levels.find((l) => l.name === 'high'), name: 'high-full', detailDistance: 1e9 };
+const levelFile = (level) => {
+  const path = join(tmp, `${level.name}.json`);
+  writeFileSync(path, JSON.stringify(level));
+  return path;
+};
+const scene = (name) => join(root, 'public/scenes', `${name}.json`);
+const nativeBench = join(root, 'build/native/phago_bench');
+const native = (...args) => JSON.parse(execFileSync(nativeBench, args, { encoding: 'utf8' }));
+const wasm = (...args) =>
+  JSON.parse(execFileSync(process.execPath, [join(root, 'scripts/bench/wasm_cost.mjs'), ...args], { encoding: 'utf8' }));
+
+const seconds = { accuracy: quick ? 15 : 60, cost: quick ? 4 : 20, table: quick ? 2 : 8, page: quick ? 6 : 15 };
+const result = {
+  generated: new Date().toISOString(),
+  quick,
+  machine: { cpus: (await import('node:os')).cpus().length, node: process.version },
+  levels: levels.map((l) => l.name),
+};
+
+// 1. Accuracy per level, against the reference.
+say(`accuracy: ${levels.length} levels and the reference (${reference.substeps} substeps), ${seconds.accuracy} s sessions`);
+const ref = native('accuracy', scene('demo'), levelFile(reference), String(seconds.accuracy));
+result.reference = { level: reference, ...ref };
+result.accuracy = {};
+for (const level of levels) {
+  const a = native('accuracy', scene('demo'), levelFile(level), String(seconds.accuracy));
+  result.accuracy[level.name] = {
+    areaDrift: a.areaDrift,
+    maxStretch: a.maxStretch,
+    leaksPerMinute: a.leaksPerMinute,
+    returnError: a.returnError,
+    pathDeviation: Math.hypot(a.x10 - ref.x10, a.y10 - ref.y10),
+    energyDrift: Math.abs(a.energyRatio - ref.energyRatio),
+  };
+  say(`  ${level.name}: path deviation ${result.accuracy[level.name].pathDeviation.toFixed(2)} units after 10 s`);
+}
+
+// 2. Cost of each level on the demo scene, natively and in wasm (same session).
+result.cost = {};
+for (const level of levels) {
+  say(`cost: ${level.name} natively and in wasm (${seconds.cost} s)`);
+  const n = native('cost', scene('demo'), levelFile(level), String(seconds.cost));
+  const w = wasm(scene('demo'), levelFile(level), String(seconds.cost));
+  result.cost[level.name] = { native: n, wasm: w, wasmOverNative: w.medianMs / n.medianMs };
+}
+
+// 3. The thesis's Table 4.1: platelets of ~30 bodies and the amoeba, everything at full detail.
+const tableCounts = quick ? [90, 400] : [90, 120, 150, 200, 400, 800];
+result.table41 = [];
+for (const count of tableCounts) {
+  say(`Table 4.1: ${count} platelets natively and in wasm`);
+  const n = native('cost', scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
+  const w = wasm(scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
+  result.table41.push({ platelets: count, dynamicBodies: n.dynamicBodies, nativeMs: n.medianMs, wasmMs: w.medianMs });
+}
+
+// 4. Level of detail on a big dish.
+say('big dish: 3,000 platelets at medium, with level of detail, natively and in wasm');
+const medium = levels.find((l) => l.name === 'medium');
+result.bigDish = {
+  native: native('cost', scene('dish-3000'), levelFile(medium), String(seconds.table)),
+  wasm: wasm(scene('dish-3000'), levelFile(medium), String(seconds.table)),
+};
+
+// 5. The real page in headless Chromium.
+result.page = await pageBench();
+
+// 6. Sizes.
+const wasmBytes = readFileSync(join(root, 'web/src/core/generated/phago_core.wasm'));
+const jsBundle = execFileSync('bash', ['-c', `ls ${join(root, 'dist/assets')}/*.js`], { encoding: 'utf8' }).trim().split('\n');
+result.sizes = {
+  wasm: wasmBytes.length,
+  wasmGzip: gzipSync(wasmBytes, { level: 9 }).length,
+  js: jsBundle.reduce((s, f) => s + statSync(f).size, 0),
+  jsGzip: jsBundle.reduce((s, f) => s + gzipSync(readFileSync(f), { level: 9 }).length, 0),
+};
+
+writeFileSync(join(root, 'docs/performance.json'), JSON.stringify(result, null, 2) + '\n');
+writeFileSync(join(root, 'docs/performance-pareto.svg'), pareto(result));
+writeFileSync(join(root, 'docs/performance.md'), markdown(result));
+say(`done: docs/performance.md, docs/performance.json, docs/performance-pareto.svg`);
+
+async function pageBench() {
+  const { chromium } = await import('@playwright/test');
+  const port = 4390 + Math.floor(Math.random() * 100);
+  const server = spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--port', String(port), '--strictPort', '--bypass-lock'], {
+    cwd: root, stdio: 'ignore',
+  });
+  try {
+    const base = `http://127.0.0.1:${port}/`;
+    for (let i = 0; i < 50; i++) {
+      try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    const browser = await chromium.launch({ executablePath: '/usr/bin/chromium' });
+    const runs = [
+      ...levels.map((l) => ({ scene: 'demo', quality: l.name })),
+      { scene: 'table41-400', quality: 'medium' },
+      { scene: 'dish-3000', quality: 'medium' },
+    ];
+    const out = [];
+    for (const run of runs) {
+      say(`page: ${run.scene} at ${run.quality} in Chromium (${seconds.page} s)`);
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      const t0 = Date.now();
+      await page.goto(`${base}?mode=simulation&scene=${run.scene}&quality=${run.quality}&seed=1`);
+      await page.waitForFunction(() => window.phago?.snapshot().frame > 0, null, { timeout: 60000 });
+      const firstFrameMs = await page.evaluate(() => window.phago.stats()?.firstFrameMs ?? null);
+      await page.mouse.move(900, 300);
+      await page.mouse.down();
+      await page.waitForTimeout(seconds.page * 1000);
+      const stats = await page.evaluate(() => window.phago.stats());
+      const snap = await page.evaluate(() => window.phago.snapshot());
+      await page.mouse.up();
+      await page.close();
+      out.push({ ...run, firstFrameMs, loadToFirstFrameMs: firstFrameMs ?? Date.now() - t0, stats, bodies: snap.counts.bodies });
+    }
+    await browser.close();
+    return out;
+  } finally {
+    server.kill();
+  }
+}
+
+function pareto(r) {
+  const w = 560, h = 360, pad = 56;
+  const pts = levels.map((l) => ({ name: l.name, x: r.cost[l.name].native.msPerFrame, y: r.accuracy[l.name].pathDeviation }));
+  const maxX = Math.max(...pts.map((p) => p.x)) * 1.15, maxY = Math.max(...pts.map((p) => p.y)) * 1.15 || 1;
+  const sx = (x) => pad + (x / maxX) * (w - 2 * pad), sy = (y) => h - pad - (y / maxY) * (h - 2 * pad);
+  const dots = pts.map((p) => `<circle cx="${sx(p.x).toFixed(1)}" cy="${sy(p.y).toFixed(1)}" r="5" fill="#5b4a36"/>` +
+    `<text x="${(sx(p.x) + 8).toFixed(1)}" y="${(sy(p.y) - 8).toFixed(1)}" font-size="13">${p.name}</text>`).join('');
+  const line = pts.map((p, i) => `${i ? 'L' : 'M'}${sx(p.x).toFixed(1)},${sy(p.y).toFixed(1)}`).join(' ');
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" font-family="sans-serif" fill="#333">
+<rect width="${w}" height="${h}" fill="#f6f2ea"/>
+<line x1="${pad}" y1="${h - pad}" x2="${w - pad}" y2="${h - pad}" stroke="#333"/><line x1="${pad}" y1="${pad}" x2="${pad}" y2="${h - pad}" stroke="#333"/>
+<text x="${w / 2}" y="${h - 16}" text-anchor="middle" font-size="13">physics cost per 60 Hz frame, ms (native, demo scene)</text>
+<text x="16" y="${h / 2}" text-anchor="middle" font-size="13" transform="rotate(-90 16 ${h / 2})">path deviation after 10 s (world units)</text>
+<text x="${pad}" y="${h - pad + 16}" font-size="11">0</text><text x="${w - pad}" y="${h - pad + 16}" font-size="11" text-anchor="end">${maxX.toFixed(2)}</text>
+<text x="${pad - 6}" y="${pad + 4}" font-size="11" text-anchor="end">${maxY.toFixed(1)}</text>
+<path d="${line}" stroke="#a08a6a" fill="none" stroke-dasharray="4 3"/>${dots}
+</svg>
+`;
+}
+
+function markdown(r) {
+  const f = (x, d = 3) => (x === null || x === undefined ? '–' : Number(x).toFixed(d));
+  const rows = (head, body) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...body.map((b) => `| ${b.join(' | ')} |`)].join('\n');
+  const page = (scene, q) => r.page.find((p) => p.scene === scene && p.quality === q);
+  const perStep = (p) => (p?.stats ? p.stats.stepMsPerStep ?? null : null);
+  const jsMs = (p) => (p?.stats ? p.stats.updateMs + p.stats.renderMs : null);
+  const wasmRatios = levels.map((l) => r.cost[l.name].wasmOverNative);
+  return `# Performance: speed versus accuracy
+
+Generated by \`npm run bench${r.quick ? ' -- --quick' : ''}\` on ${r.generated.slice(0, 10)} (${r.machine.cpus} cores, Node ${r.machine.node}).
+All figures of one run; the machine is shared and noisy, so compare ratios within this page, not with other runs.
+Levels are defined in \`public/quality.json\`. The reference is \`${reference.name}\`: the \`${top.name}\` level with
+${reference.substeps} substeps. Every run uses seed 1 and the same recorded session (\`wasm/bench/scenario.h\`:
+the player crawls a figure of eight through the demo dish, the camera follows it).
+
+![cost against error per level](performance-pareto.svg)
+
+## Accuracy (demo scene, ${seconds.accuracy} s sessions)
+
+${rows(['level', 'area drift', 'largest link stretch', 'leaks / min', 'platelet return error', 'path deviation at 10 s', 'energy drift'],
+    [...levels.map((l) => { const a = r.accuracy[l.name]; return [l.name, f(a.areaDrift), f(a.maxStretch), f(a.leaksPerMinute, 1), f(a.returnError, 4), f(a.pathDeviation, 2), f(a.energyDrift, 4)]; }),
+      ['reference', f(r.reference.areaDrift), f(r.reference.maxStretch), f(r.reference.leaksPerMinute, 1), f(r.reference.returnError, 4), '0', '0']])}
+
+- area drift: largest |polygon area − initial| / initial of the player's chain over the session;
+- link stretch: largest link length / rest length (the rope cap is ${JSON.parse(readFileSync(scene('demo'), 'utf8')).amoebas[0].chain.maxStretch});
+- platelet return error: distance of a platelet's kernel from its anchor 5 s after a 0.5 s push, world units;
+- path deviation: distance between the player's centroid and the reference's after 10 s of the same input;
+- energy drift: |kinetic energy ratio after 10 s − the reference's| in a closed undamped box of agar.
+
+## Cost per level (demo scene)
+
+${rows(['level', 'native median ms/step', 'native p95', 'wasm (Node) median', 'wasm p95', 'wasm / native', 'steps per frame', 'native ms per frame', 'bodies simulated', 'Chromium ms/step', 'Chromium JS ms/frame (decode + draw calls)'],
+    levels.map((l) => { const c = r.cost[l.name], p = page('demo', l.name); return [l.name, f(c.native.medianMs), f(c.native.p95Ms), f(c.wasm.medianMs), f(c.wasm.p95Ms), f(c.wasmOverNative, 2), l.substeps, f(c.native.msPerFrame), c.native.dynamicBodies, f(perStep(p)), f(jsMs(p), 2)]; }))}
+
+wasm / native ranges from ${f(Math.min(...wasmRatios), 2)} to ${f(Math.max(...wasmRatios), 2)} (target: at most 1.3).
+
+## The thesis's Table 4.1, replicated (full detail, no level of detail)
+
+${rows(['platelets', 'dynamic bodies', 'native ms/step', 'wasm (Node) ms/step', 'thesis (Java, 2018): fps'],
+    r.table41.map((t) => [t.platelets, t.dynamicBodies, f(t.nativeMs, 2), f(t.wasmMs, 2), { 90: '60', 120: '60', 150: '50', 200: '30' }[t.platelets] ?? '–']))}
+
+## Level of detail on a big dish (3,000 platelets, about 90,000 bodies at full detail)
+
+At \`medium\`: ${r.bigDish.native.dynamicBodies} bodies simulated on average (${r.bigDish.native.fullDetailPlatelets} platelets at full detail);
+native median ${f(r.bigDish.native.medianMs, 2)} ms/step (p95 ${f(r.bigDish.native.p95Ms, 2)}), wasm in Node ${f(r.bigDish.wasm.medianMs, 2)} ms/step
+(p95 ${f(r.bigDish.wasm.p95Ms, 2)}). A 60 Hz frame has 16.7 ms.
+
+## The page in headless Chromium
+
+${rows(['scene', 'quality', 'bodies', 'ms per physics step', 'JS ms per frame (decode + draw calls)', 'first frame after navigation, ms'],
+    r.page.map((p) => [p.scene, p.quality, p.bodies, f(perStep(p)), f(jsMs(p), 2), f(p.loadToFirstFrameMs, 0)]))}
+
+Rendering here is software WebGL (SwiftShader), so GPU time says nothing about a real machine; the
+JS column is CPU time spent decoding the state buffer and issuing draw calls.
+
+## Sizes
+
+wasm ${r.sizes.wasm} bytes (${r.sizes.wasmGzip} gzip); JavaScript ${r.sizes.js} bytes (${r.sizes.jsGzip} gzip).
+`;
+}

@@ -1,0 +1,49 @@
+// ms per physics step of the real wasm build in Node, on the same session as the native bench.
+// Usage: node scripts/bench/wasm_cost.mjs <scene.json> <level.json> <seconds>
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
+
+const generated = fileURLToPath(new URL('../../web/src/core/generated/', import.meta.url));
+const { default: createPhagoCore } = await import(`${generated}phago_core.js`);
+const m = await createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_core.wasm`) });
+const [scenePath, levelPath, secondsText] = process.argv.slice(2);
+
+function withString(text, f) {
+  const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+  m.stringToUTF8(text, p, n + 1);
+  try { return f(p, n); } finally { m._free(p); }
+}
+const check = (rc, what) => { if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`); return rc; };
+
+const world = check(withString(readFileSync(scenePath, 'utf8'), (p, n) => m._phago_world_create(p, n, 1)), 'create');
+check(withString(readFileSync(levelPath, 'utf8'), (p, n) => m._phago_world_set_quality(world, p, n)), 'quality');
+
+const header = () => {
+  const b = m._phago_world_state(world) >>> 2;
+  const u = m.HEAPU32, f = m.HEAPF32;
+  const amoebas = b + 16 + 4;
+  const player = u[b + 7] | 0; // i32: -1 when the scene has no player
+  const rec = b + u[amoebas] + u[amoebas + 2] * Math.max(0, player);
+  return { time: f[b + 5], dt: f[b + 6], bodies: u[b + 8], bounds: [f[b + 10], f[b + 11], f[b + 12], f[b + 13]], px: f[rec + 5], py: f[rec + 6] };
+};
+const step = () => {
+  const h = header();
+  const [gx, gy] = routeGoal(...h.bounds, h.time);
+  m._phago_world_set_input(world, gx, gy, 1);
+  m._phago_world_set_view(world, h.px, h.py, VIEW_HALF_WIDTH, VIEW_HALF_HEIGHT);
+  m._phago_world_step(world, 1);
+};
+for (let i = 0; i < 60; i++) step();
+const steps = Math.max(1, Math.floor(Number(secondsText) / header().dt));
+const ms = [];
+let bodies = 0;
+for (let i = 0; i < steps; i++) {
+  const t0 = performance.now();
+  step();
+  ms.push(performance.now() - t0);
+  bodies += header().bodies;
+}
+ms.sort((a, b) => a - b);
+const pick = (p) => ms[Math.min(ms.length - 1, Math.floor(p * ms.length))];
+console.log(JSON.stringify({ steps, medianMs: pick(0.5), p95Ms: pick(0.95), dynamicBodies: Math.round(bodies / steps) }));

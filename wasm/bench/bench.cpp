@@ -1,0 +1,216 @@
+// Native benchmarks of the core (g++ -O3). Each subcommand prints one JSON object.
+//   phago_bench cost <scene.json> <level.json> <seconds>      ms per step while crawling
+//   phago_bench accuracy <scene.json> <level.json> <seconds>  accuracy metrics of one level (the
+//                                                             script compares them with the reference's)
+//   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
+// scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "phago.h"
+#include "polygon.h"
+#include "quality.h"
+#include "scenario.h"
+#include "scene.h"
+#include "world.h"
+
+using namespace phago;
+
+namespace {
+
+std::string readFile(const char* path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "cannot read %s\n", path);
+    std::exit(2);
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+QualitySpec level(const char* path) {
+  const std::string text = readFile(path);
+  QualityResult q = parseQuality(text.data(), uint32_t(text.size()));
+  if (!q.ok) {
+    std::fprintf(stderr, "%s\n", q.error.c_str());
+    std::exit(2);
+  }
+  return q.quality;
+}
+
+std::unique_ptr<World> makeWorld(const char* scenePath, const QualitySpec& q, uint32_t seed) {
+  const std::string text = readFile(scenePath);
+  SceneResult parsed = parseScene(text.data(), uint32_t(text.size()));
+  std::string error;
+  std::unique_ptr<World> w = parsed.ok ? World::create(parsed.scene, seed, error) : nullptr;
+  if (w && !w->setQuality(q, error)) w.reset();
+  if (!w) {
+    std::fprintf(stderr, "%s\n", parsed.ok ? error.c_str() : parsed.error.c_str());
+    std::exit(2);
+  }
+  return w;
+}
+
+// One step of the recorded session: input and camera follow the route and the player.
+void sessionStep(World& w, uint32_t buttons = PHAGO_BUTTON_MOVE) {
+  const b2Vec2 goal = bench::routeGoal(w.dish().min, w.dish().max, w.time());
+  w.setInput(goal, buttons);
+  const b2Vec2 at = w.player() ? w.player()->centroid() : b2Vec2(0, 0);
+  w.setView(at, b2Vec2(bench::kViewHalfWidth, bench::kViewHalfHeight));
+  w.step(1);
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[std::min(v.size() - 1, size_t(p * double(v.size())))];
+}
+
+int cost(int argc, char** argv) {
+  if (argc < 5) return 2;
+  auto w = makeWorld(argv[2], level(argv[3]), 1);
+  const double seconds = std::atof(argv[4]);
+  for (int i = 0; i < 60; ++i) sessionStep(*w); // warm up: caches, sleeping platelets
+  std::vector<double> ms;
+  double bodies = 0;
+  const int steps = std::max(1, int(seconds / w->timeStep()));
+  for (int i = 0; i < steps; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sessionStep(*w);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    bodies += w->dynamicBodies();
+  }
+  std::printf("{\"steps\":%d,\"medianMs\":%.4f,\"p95Ms\":%.4f,\"msPerFrame\":%.4f,\"dynamicBodies\":%.0f,"
+              "\"fullDetailPlatelets\":%d,\"platelets\":%zu,\"particles\":%d}\n",
+              steps, percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.5) * w->quality().substeps,
+              bodies / steps, w->fullDetailPlatelets(), w->platelets().size(), w->particleCount());
+  return 0;
+}
+
+// Accuracy of one level, as differences from the reference level on the same session.
+struct Accuracy {
+  double areaDrift = 0;    // largest |polygon area - initial| / initial over the crawl
+  double maxStretch = 0;   // largest link length / rest length
+  double leaksPerMinute = 0;
+  double returnError = 0;  // platelet's distance from its anchor 5 s after a push
+  b2Vec2 at10s{0, 0};      // player's centroid after 10 s of the session
+  double energyRatio = 0;  // kinetic energy after 10 s / at start, closed undamped box
+};
+
+float kinetic(World& w) {
+  float e = 0;
+  for (const b2Body* b = w.box2d().GetBodyList(); b; b = b->GetNext())
+    e += 0.5f * b->GetMass() * b->GetLinearVelocity().LengthSquared();
+  return e;
+}
+
+Accuracy measure(const char* scenePath, const QualitySpec& q, double seconds) {
+  Accuracy a;
+  {
+    auto w = makeWorld(scenePath, q, 1);
+    const auto& o0 = w->player()->outline();
+    const float area0 = polygonArea(o0.data(), o0.size());
+    uint32_t leaks = 0;
+    while (w->time() < seconds) {
+      sessionStep(*w);
+      const auto& o = w->player()->outline();
+      a.areaDrift = std::fmax(a.areaDrift, std::fabs(polygonArea(o.data(), o.size()) - area0) / area0);
+      a.maxStretch = std::fmax(a.maxStretch, w->player()->maxStretch());
+      for (const Event& e : w->events()) leaks += e.type == EventType::ParticleLeaked;
+      if (a.at10s.x == 0 && w->time() >= 10) a.at10s = w->player()->centroid();
+    }
+    a.leaksPerMinute = leaks * 60 / seconds;
+  }
+  {
+    auto w = makeWorld(scenePath, q, 1);
+    const Platelet& p = *w->platelets()[0];
+    for (int i = 0; i < int(0.5 / w->timeStep()); ++i) {
+      p.kernel()->ApplyForceToCenter(b2Vec2(20 * p.kernel()->GetMass() * 60, 0), true);
+      w->step(1);
+    }
+    const double release = w->time();
+    while (w->time() < release + 5) w->step(1);
+    a.returnError = (p.kernel()->GetPosition() - p.anchor()).Length();
+  }
+  {
+    // A closed box without damping: agar thrown about, nothing to take energy but collisions
+    // and the solver, so the ratio is what the integration keeps.
+    const std::string box = R"({"format":"phago-scene","version":1,"dish":{"width":60,"height":60},
+      "physics":{"linearDamping":0},"agar":[{"count":80,"radius":0.8}]})";
+    SceneResult parsed = parseScene(box.data(), uint32_t(box.size()));
+    std::string error;
+    auto w = World::create(parsed.scene, 1, error);
+    w->setQuality(q, error);
+    uint32_t k = 1;
+    for (const auto& g : w->agar()) {
+      k = k * 1664525u + 1013904223u;
+      const float angle = float(k >> 8) * (2 * b2_pi / 16777216.0f);
+      g->body->SetLinearVelocity(b2Vec2(8 * std::cos(angle), 8 * std::sin(angle)));
+    }
+    const float e0 = kinetic(*w);
+    while (w->time() < 10) w->step(1);
+    a.energyRatio = kinetic(*w) / e0;
+  }
+  return a;
+}
+
+int accuracy(int argc, char** argv) {
+  if (argc < 5) return 2;
+  const Accuracy a = measure(argv[2], level(argv[3]), std::fmax(10.5, std::atof(argv[4])));
+  std::printf("{\"areaDrift\":%.5f,\"maxStretch\":%.4f,\"leaksPerMinute\":%.2f,\"returnError\":%.4f,"
+              "\"x10\":%.4f,\"y10\":%.4f,\"energyRatio\":%.5f}\n",
+              a.areaDrift, a.maxStretch, a.leaksPerMinute, a.returnError, a.at10s.x, a.at10s.y, a.energyRatio);
+  return 0;
+}
+
+int crawl(int argc, char** argv) {
+  if (argc < 3) return 2;
+  const double seconds = argc > 3 ? std::atof(argv[3]) : 120;
+  const uint32_t seed = argc > 4 ? uint32_t(std::atoi(argv[4])) : 1;
+  auto w = makeWorld(argv[2], QualitySpec{}, seed);
+  if (!w->player()) return 2;
+  uint32_t leakEvents = 0, maxOutside = 0;
+  float maxStretch = 0, roundnessMin = 1;
+  double roundnessSum = 0, totalMs = 0;
+  int steps = 0;
+  while (w->time() < seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sessionStep(*w);
+    totalMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++steps;
+    for (const auto& e : w->events()) leakEvents += e.type == EventType::ParticleLeaked;
+    maxOutside = std::max(maxOutside, w->particlesOutside());
+    maxStretch = std::fmax(maxStretch, w->player()->maxStretch());
+    // Roundness 4*pi*A/P^2: 1 for a circle, lower for the irregular outline of a crawling cell.
+    const auto& o = w->player()->outline();
+    float perimeter = 0;
+    for (size_t k = 0; k < o.size(); ++k) perimeter += (o[(k + 1) % o.size()] - o[k]).Length();
+    const float roundness = 4 * b2_pi * polygonArea(o.data(), o.size()) / (perimeter * perimeter);
+    roundnessSum += roundness;
+    roundnessMin = std::fmin(roundnessMin, roundness);
+  }
+  std::printf("{\"seconds\":%.1f,\"steps\":%d,\"bodies\":%d,\"particles\":%d,\"msPerStep\":%.3f,\"leakEvents\":%u,"
+              "\"maxOutside\":%u,\"maxStretch\":%.3f,\"roundness\":%.3f,\"roundnessMin\":%.3f}\n",
+              seconds, steps, w->dynamicBodies(), w->particleCount(), totalMs / steps, leakEvents, maxOutside,
+              maxStretch, roundnessSum / steps, roundnessMin);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const char* cmd = argc > 1 ? argv[1] : "";
+  int rc = 2;
+  if (!std::strcmp(cmd, "cost")) rc = cost(argc, argv);
+  else if (!std::strcmp(cmd, "accuracy")) rc = accuracy(argc, argv);
+  else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
+  if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
+  return rc;
+}
