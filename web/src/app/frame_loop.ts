@@ -18,6 +18,9 @@ export interface FrameTimings {
   frameMs: number;
 }
 
+/** How much of the dish wall the camera may show beyond the walls' inner faces, world units. */
+const WALL_MARGIN = 6;
+
 export class FrameLoop {
   readonly timings: FrameTimings = { stepMs: 0, updateMs: 0, renderMs: 0, frameMs: 0 };
   private readonly clock: FixedStepClock;
@@ -81,6 +84,7 @@ export class FrameLoop {
       if (this.first) camera.snap(s.amoebaCentroidX(p), s.amoebaCentroidY(p));
       else camera.follow(s.amoebaCentroidX(p), s.amoebaCentroidY(p), elapsed);
     }
+    camera.keepInside(s.boundsMinX, s.boundsMinY, s.boundsMaxX, s.boundsMaxY, WALL_MARGIN);
     this.first = false;
     this.renderer.draw(s, camera, s.time, elapsed);
     const t2 = performance.now();

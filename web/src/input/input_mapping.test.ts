@@ -40,6 +40,16 @@ describe('screen to world through the camera', () => {
     expect(after.x).toBeGreaterThan(before.x);
   });
 
+  it('keeps the view over the dish, centring a dish smaller than the view', () => {
+    const c = cam(); // 800 × 600 px at zoom 10: 80 × 60 world units
+    c.x = -1000;
+    c.keepInside(-100, -50, 100, 50, 5);
+    expect(c.x).toBe(-105 + 40);
+    c.zoom = 2; // 400 × 300 units: wider than the dish plus margins
+    c.keepInside(-100, -50, 100, 50, 5);
+    expect([c.x, c.y]).toEqual([0, 0]);
+  });
+
   it('clamps zoom to its limits and eases toward the target', () => {
     const c = cam();
     c.zoomBy(1e6);

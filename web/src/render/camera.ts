@@ -50,6 +50,13 @@ export class Camera {
     this.zoom = Math.exp(Math.log(this.zoom) + (Math.log(this.targetZoom) - Math.log(this.zoom)) * z);
   }
 
+  /** Keeps the view over the dish: at most `margin` world units of wall show beyond each side,
+   * and a dish smaller than the view is centred. */
+  keepInside(minX: number, minY: number, maxX: number, maxY: number, margin: number): void {
+    this.x = clampAxis(this.x, minX - margin, maxX + margin, this.width / 2 / this.zoom);
+    this.y = clampAxis(this.y, minY - margin, maxY + margin, this.height / 2 / this.zoom);
+  }
+
   /** Jumps to (x, y) and the target zoom, e.g. on the first frame. */
   snap(x: number, y: number): void {
     this.x = x;
@@ -68,4 +75,9 @@ export class Camera {
     out.y = (this.y - wy) * this.zoom + this.height / 2;
     return out;
   }
+}
+
+function clampAxis(c: number, lo: number, hi: number, half: number): number {
+  if (hi - lo <= 2 * half) return (lo + hi) / 2;
+  return Math.min(hi - half, Math.max(lo + half, c));
 }

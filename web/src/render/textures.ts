@@ -15,12 +15,19 @@ function canvas2d(w: number, h: number): [HTMLCanvasElement, CanvasRenderingCont
   return [c, ctx];
 }
 
-function toTexture(c: HTMLCanvasElement, repeat = false): Texture {
+interface TextureUse {
+  repeat?: boolean;
+  /** For textures shown much smaller than drawn (they would shimmer); trilinear sampling costs
+   * fill rate, which a software rasteriser feels, so textures that are magnified skip it. */
+  minified?: boolean;
+}
+
+function toTexture(c: HTMLCanvasElement, use: TextureUse = {}): Texture {
   const source = new CanvasSource({
     resource: c,
-    autoGenerateMipmaps: true, // textures are shown far smaller than drawn when zoomed out
+    autoGenerateMipmaps: !!use.minified,
     scaleMode: 'linear',
-    addressMode: repeat ? 'repeat' : 'clamp-to-edge',
+    addressMode: use.repeat ? 'repeat' : 'clamp-to-edge',
   });
   return new Texture({ source });
 }
@@ -129,7 +136,7 @@ export function slideTile(seed: number, size = 512): Texture {
     }
     ctx.stroke();
   }
-  return toTexture(c, true);
+  return toTexture(c, { repeat: true });
 }
 
 /** Broad, very low-contrast unevenness of illumination and medium thickness (tiles too). */
@@ -144,7 +151,7 @@ export function illuminationTile(seed: number, size = 256): Texture {
     else img.data.set([120, 110, 92, Math.round(-n * 34)], i * 4);
   }
   ctx.putImageData(img, 0, 0);
-  return toTexture(c, true);
+  return toTexture(c, { repeat: true });
 }
 
 /** Film grain: per-pixel random light and dark specks around mid alpha, shifted every frame. */
@@ -159,7 +166,7 @@ export function grainTile(seed: number, size = 256): Texture {
     img.data[i * 4 + 3] = Math.min(255, Math.round(Math.abs(n) * 22));
   }
   ctx.putImageData(img, 0, 0);
-  return toTexture(c, true);
+  return toTexture(c, { repeat: true });
 }
 
 /** Screen-space vignette (multiply): the lamp's bright, slightly off-centre spot fading to the edges. */
@@ -219,7 +226,7 @@ export function plateletAtlas(seed: number, cell = 256): Texture[] {
     }
   }
   ctx.putImageData(img, 0, 0);
-  return atlasFrames(toTexture(c), 2, 2, cell);
+  return atlasFrames(toTexture(c, { minified: true }), 2, 2, cell);
 }
 
 /** The platelet kernel's sprite: a faint light spot that keeps the centre pallor on the kernel. */
@@ -254,7 +261,7 @@ export function coccusAtlas(cell = 64): { single: Texture; pair: Texture; dotFra
   dot(h, h, r);
   dot(cell + h - r * 0.47, h, r * 0.5);
   dot(cell + h + r * 0.47, h, r * 0.5);
-  const [single, pair] = atlasFrames(toTexture(c), 2, 1, cell);
+  const [single, pair] = atlasFrames(toTexture(c, { minified: true }), 2, 1, cell);
   return { single: single!, pair: pair!, dotFraction: 0.8 };
 }
 
@@ -282,7 +289,7 @@ export function granule(size = 32): Texture {
   g.addColorStop(1, 'rgba(255,255,255,0)');
   ctx.fillStyle = g;
   ctx.fillRect(0, 0, size, size);
-  return toTexture(c);
+  return toTexture(c, { minified: true });
 }
 
 /** Out-of-focus objects for the depth layer: defocused red cells, debris and small clusters.
