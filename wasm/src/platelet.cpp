@@ -115,6 +115,14 @@ void Platelet::buildRing() {
     b2DistanceJointDef rim;
     rim.Initialize(s, next, s->GetPosition(), next->GetPosition());
     world_.CreateJoint(&rim);
+    // A soft link to the satellite after next resists bending, so a hard push cannot fold the
+    // ring (neighbours swapping order) and crease the texture.
+    b2Body* skip = satellites_[(i + 2) % n];
+    b2DistanceJointDef bend;
+    bend.Initialize(s, skip, s->GetPosition(), skip->GetPosition());
+    bend.frequencyHz = spec_.spring.frequencyHz;
+    bend.dampingRatio = spec_.spring.dampingRatio;
+    world_.CreateJoint(&bend);
   }
 }
 

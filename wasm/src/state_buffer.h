@@ -26,7 +26,7 @@ constexpr uint32_t kFullDetailPlatelets = 48, kDormantRigidCells = 49, kSubsteps
 constexpr uint32_t kWords = kTable + kSectionCount * kTableEntryWords + 8; // 56
 } // namespace header
 
-constexpr uint32_t kStride[kSectionCount] = {2, 20, 16, 8, 4, 8, 0, 0};
+constexpr uint32_t kStride[kSectionCount] = {2, 20, 16, 8, 6, 8, 0, 0};
 
 class StateBuffer {
 public:

@@ -362,8 +362,10 @@ void World::writeState() {
       uint32_t* r = s.record();
       StateBuffer::put(r, pos[i].x);
       StateBuffer::put(r + 1, pos[i].y);
-      StateBuffer::put(r + 2, radius * particleSizeFactor(uint32_t(reinterpret_cast<uintptr_t>(user[i]))));
+      const uint32_t id = uint32_t(reinterpret_cast<uintptr_t>(user[i]));
+      StateBuffer::put(r + 2, radius * particleSizeFactor(id));
       r[3] = uint32_t(color[i].r) | uint32_t(color[i].g) << 8 | uint32_t(color[i].b) << 16 | uint32_t(color[i].a) << 24;
+      r[4] = id;
     }
   }
 

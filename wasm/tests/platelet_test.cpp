@@ -55,3 +55,23 @@ TEST(Platelet, KernelStaysInsideItsRing) {
   for (const b2Vec2& v : ring) minDist = std::fmin(minDist, (v - p.kernel()->GetPosition()).Length());
   EXPECT_GT(minDist, p.kernelRadius());
 }
+
+TEST(Platelet, RingsNeverFoldWhenTheCellCrawlsThroughThem) {
+  // The crawl that once folded a platelet (seed 1, straight right): satellites must keep their
+  // order around the kernel, or the texture creases.
+  auto world = makeWorld(readScene("demo"), 1);
+  for (int i = 0; i < 1200; ++i) {
+    world->setInput(world->player()->centroid() + b2Vec2(40, 0), PHAGO_BUTTON_MOVE);
+    world->step(1);
+    for (const auto& p : world->platelets()) {
+      const b2Vec2 c = p->kernel()->GetPosition();
+      const int n = int(p->satellites().size());
+      for (int k = 0; k < n; ++k) {
+        const b2Vec2 a = p->satellites()[size_t(k)]->GetPosition() - c;
+        const b2Vec2 b = p->satellites()[size_t((k + 1) % n)]->GetPosition() - c;
+        ASSERT_GT(a.x * b.y - a.y * b.x, 0) << "platelet " << p->id() << " satellites " << k << " and " << (k + 1) % n
+                                            << " out of order at step " << i;
+      }
+    }
+  }
+}
