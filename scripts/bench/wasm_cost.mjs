@@ -34,7 +34,7 @@ const step = () => {
   m._phago_world_set_view(world, h.px, h.py, VIEW_HALF_WIDTH, VIEW_HALF_HEIGHT);
   m._phago_world_step(world, 1);
 };
-for (let i = 0; i < 60; i++) step();
+for (let i = 0; i < 600; i++) step(); // warm up: let V8 tier the module up, platelets settle
 const steps = Math.max(1, Math.floor(Number(secondsText) / header().dt));
 const ms = [];
 let bodies = 0;

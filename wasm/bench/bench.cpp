@@ -77,7 +77,7 @@ int cost(int argc, char** argv) {
   if (argc < 5) return 2;
   auto w = makeWorld(argv[2], level(argv[3]), 1);
   const double seconds = std::atof(argv[4]);
-  for (int i = 0; i < 60; ++i) sessionStep(*w); // warm up: caches, sleeping platelets
+  for (int i = 0; i < 600; ++i) sessionStep(*w); // warm up as the wasm bench does: caches, settled platelets
   std::vector<double> ms;
   double bodies = 0;
   const int steps = std::max(1, int(seconds / w->timeStep()));
