@@ -8,6 +8,7 @@ Dish createDish(b2World& world, const DishSpec& spec) {
   b2BodyDef def;
   b2Body* walls = world.CreateBody(&def);
   const float hw = spec.width / 2, hh = spec.height / 2, t = spec.wallThickness;
+  const b2Vec2 c(spec.x, spec.y);
   b2PolygonShape box;
   b2FixtureDef fixture;
   fixture.shape = &box;
@@ -17,10 +18,10 @@ Dish createDish(b2World& world, const DishSpec& spec) {
       {0, -hh - t / 2, hw + t, t / 2}, {0, hh + t / 2, hw + t, t / 2},
       {-hw - t / 2, 0, t / 2, hh + t}, {hw + t / 2, 0, t / 2, hh + t}};
   for (const auto& s : sides) {
-    box.SetAsBox(s.ex, s.ey, b2Vec2(s.cx, s.cy), 0);
+    box.SetAsBox(s.ex, s.ey, c + b2Vec2(s.cx, s.cy), 0);
     walls->CreateFixture(&fixture);
   }
-  return {walls, b2Vec2(-hw, -hh), b2Vec2(hw, hh)};
+  return {walls, c - b2Vec2(hw, hh), c + b2Vec2(hw, hh)};
 }
 
 } // namespace phago

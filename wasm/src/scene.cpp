@@ -130,7 +130,9 @@ void readPhysics(Reader& r, const json& j, PhysicsSpec& s) {
 }
 
 void readDish(Reader& r, const json& j, DishSpec& s) {
-  if (!r.object(j, "dish", {"width", "height", "wallThickness"})) return;
+  if (!r.object(j, "dish", {"x", "y", "width", "height", "wallThickness"})) return;
+  r.number(j, "x", "dish", s.x, -1e5f, 1e5f);
+  r.number(j, "y", "dish", s.y, -1e5f, 1e5f);
   r.number(j, "width", "dish", s.width, 20, 5000);
   r.number(j, "height", "dish", s.height, 20, 5000);
   r.number(j, "wallThickness", "dish", s.wallThickness, 0.1f, 100);
@@ -282,7 +284,7 @@ void readAbsorption(Reader& r, const json& j, AbsorptionSpec& a) {
   r.number(j, "consumeTime", p, a.consumeTime, 0.05f, 60);
   r.number(j, "minScale", p, a.minScale, 0.01f, 0.9f);
   r.number(j, "consumeSlowdown", p, a.consumeSlowdown, 0, 1);
-  r.number(j, "growth", p, a.growth, 0, 10);
+  r.number(j, "growth", p, a.growth, 0, 100);
 }
 
 template <typename Spec, typename Read>
@@ -361,7 +363,7 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("amoebas", "at most one amoeba may be the player");
   for (size_t i = 0; i < s.amoebas.size() && !r.failed(); ++i) {
     const AmoebaSpec& a = s.amoebas[i];
-    if (std::fabs(a.x) + a.radius > s.dish.width / 2 || std::fabs(a.y) + a.radius > s.dish.height / 2)
+    if (std::fabs(a.x - s.dish.x) + a.radius > s.dish.width / 2 || std::fabs(a.y - s.dish.y) + a.radius > s.dish.height / 2)
       r.fail("amoebas[" + std::to_string(i) + "]", "lies outside the dish");
   }
   out.ok = !r.failed();

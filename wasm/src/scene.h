@@ -20,6 +20,7 @@ struct PhysicsSpec {
 };
 
 struct DishSpec {
+  float x = 0, y = 0; // centre
   float width = 170, height = 120, wallThickness = 2;
 };
 

@@ -1,3 +1,5 @@
+#include <cctype>
+
 #include "test_support.h"
 
 using namespace phago;
@@ -72,7 +74,13 @@ INSTANTIATE_TEST_SUITE_P(
                  "scene: amoebas: at most one amoeba may be the player", false},
         BadScene{HEAD R"("agar":[{"at":[[1,"x"]]}]})", "scene: agar[0].at[0]: must be [x, y]", false},
         BadScene{HEAD R"("agar":[{"radius":[2,1]}]})",
-                 "scene: agar[0].radius: must be [min, max] with 0.1 <= min <= max <= 5", false}));
+                 "scene: agar[0].radius: must be [min, max] with 0.1 <= min <= max <= 5", false}),
+    // Test names from the expected message, so ctest lists what each case checks.
+    [](const ::testing::TestParamInfo<BadScene>& info) {
+      std::string name;
+      for (const char* c = info.param.error + 7; *c; ++c) name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+      return name.substr(0, 60) + "_" + std::to_string(info.index);
+    });
 
 TEST(Scene, ObjectsThatDoNotFitAreAnErrorNotACrash) {
   std::string error;

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -26,10 +27,14 @@ inline SceneSpec parseOrFail(const std::string& json) {
   return r.scene;
 }
 
+// A test cannot go on without its world: failing to build one ends the test (GoogleTest reports
+// the exception) rather than crashing on a null world.
 inline std::unique_ptr<World> makeWorld(const std::string& json, uint32_t seed = 1) {
+  SceneResult r = parseScene(json.data(), uint32_t(json.size()));
+  if (!r.ok) throw std::runtime_error(r.error);
   std::string error;
-  auto w = World::create(parseOrFail(json), seed, error);
-  EXPECT_TRUE(w) << error;
+  auto w = World::create(r.scene, seed, error);
+  if (!w) throw std::runtime_error(error);
   return w;
 }
 

@@ -1,0 +1,92 @@
+#include "invariants.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "polygon.h"
+#include "world.h"
+
+namespace phago {
+
+namespace {
+
+constexpr float kStretchTolerance = 0.02f;
+// Far above anything the scenes reach (a cell crawling, platelets pushed), far below an explosion.
+constexpr float kMaxKineticEnergyPerBody = 5e4f;
+
+bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+std::string str(float f) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "%g", double(f));
+  return buf;
+}
+
+std::optional<Violation> checkState(const World& w) {
+  const std::vector<uint32_t>& s = w.state();
+  if (s.size() < header::kWords) return Violation{"state buffer", "header", "shorter than the header"};
+  if (s[header::kTotalWords] != s.size()) return Violation{"state buffer", "header", "total words differ from the buffer"};
+  for (uint32_t k = 0; k < kSectionCount; ++k) {
+    const uint32_t* e = &s[header::kTable + k * header::kTableEntryWords];
+    if (e[0] + uint64_t(e[1]) * e[2] > s.size())
+      return Violation{"state buffer", "section " + std::to_string(k), "runs past the end"};
+  }
+  const uint32_t* table = &s[header::kTable];
+  if (table[kAmoebas * 4 + 1] != w.amoebas().size() ||
+      table[kSoftBodies * 4 + 1] != w.platelets().size() + w.rigidCells().size() ||
+      table[kAgarSection * 4 + 1] != w.agar().size() || table[kParticles * 4 + 1] != uint32_t(w.particleCount()))
+    return Violation{"state buffer", "section table", "counts differ from the world"};
+  // Every float word of the position-bearing sections is finite.
+  for (uint32_t k : {uint32_t(kVertices), uint32_t(kParticles), uint32_t(kAgarSection)}) {
+    const uint32_t* e = &s[header::kTable + k * header::kTableEntryWords];
+    for (uint32_t i = 0; i < e[1]; ++i)
+      for (uint32_t j = 0; j < 2; ++j) {
+        float f;
+        std::memcpy(&f, &s[e[0] + i * e[2] + j], 4);
+        if (!std::isfinite(f)) return Violation{"finite", "state section " + std::to_string(k), "record " + std::to_string(i)};
+      }
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Violation> checkInvariants(const World& w) {
+  b2World& box = const_cast<World&>(w).box2d();
+  const b2Vec2 lo = w.dish().min, hi = w.dish().max;
+  const float margin = w.scene().dish.wallThickness;
+  int bodies = 0;
+  float energy = 0;
+  for (const b2Body* b = box.GetBodyList(); b; b = b->GetNext()) {
+    if (b->GetType() != b2_dynamicBody) continue;
+    ++bodies;
+    const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
+    const std::string who = "body of kind " + std::to_string(uint32_t(kindOf(b))) + " id " + std::to_string(idOf(b));
+    if (!finite(p) || !finite(v) || !std::isfinite(b->GetAngle())) return Violation{"finite", who, "position or velocity"};
+    if (p.x < lo.x - margin || p.y < lo.y - margin || p.x > hi.x + margin || p.y > hi.y + margin)
+      return Violation{"inside the dish", who, "at (" + str(p.x) + ", " + str(p.y) + ")"};
+    energy += 0.5f * b->GetMass() * v.LengthSquared();
+  }
+  if (energy > kMaxKineticEnergyPerBody * float(std::max(1, bodies)))
+    return Violation{"bounded kinetic energy", "world", str(energy)};
+
+  for (const auto& a : w.amoebas()) {
+    const std::string who = "amoeba " + std::to_string(a->id());
+    const b2ParticleSystem& ps = a->particles();
+    for (int32 i = 0; i < ps.GetParticleCount(); ++i)
+      if (!finite(ps.GetPositionBuffer()[i]) || !finite(ps.GetVelocityBuffer()[i]))
+        return Violation{"finite", who + " particle " + std::to_string(i), "position or velocity"};
+    if (a->outside() > 0) return Violation{"particle inside its cell", who, std::to_string(a->outside()) + " outside"};
+    if (a->maxStretch() > a->spec().chain.maxStretch + kStretchTolerance)
+      return Violation{"link within its cap", who, "stretch " + str(a->maxStretch())};
+  }
+  for (const auto& r : w.rigidCells()) {
+    std::vector<b2Vec2> ring;
+    for (const b2Body* b : r->outer()) ring.push_back(b->GetPosition());
+    if (!pointInPolygon(ring.data(), ring.size(), r->position()))
+      return Violation{"kernel inside its ring", "rigid cell " + std::to_string(r->id()), ""};
+  }
+  return checkState(w);
+}
+
+} // namespace phago
