@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test suite in order and stops at the first failure:
 #   1. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
-#   2. vitest: TypeScript unit tests and Node tests that load the real wasm build
-#   3. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
+#   2. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
+#   3. vitest: TypeScript unit tests and Node tests that load the real wasm build
+#   4. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
 # Run `bash scripts/setup.sh --test` first (`npm test` does both).
 # Extra arguments are passed to Playwright, e.g. `bash scripts/test.sh --grep zoom`.
 set -euo pipefail
@@ -14,7 +15,7 @@ t_all=$SECONDS
 stage_no=0
 stage() {
   stage_no=$((stage_no + 1))
-  printf '\n==================== [test %d/3] %s ====================\n' "$stage_no" "$*"
+  printf '\n==================== [test %d/4] %s ====================\n' "$stage_no" "$*"
   t_stage=$SECONDS
 }
 passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
@@ -26,12 +27,17 @@ stage "native GoogleTest (build/native)"
 ctest --test-dir build/native --output-on-failure --no-tests=error -j "$(nproc)" --timeout 600
 passed "native tests"
 
-# --- 2. vitest ----------------------------------------------------------------------------------
+# --- 2. fuzz corpus -----------------------------------------------------------------------------
+stage "fuzz seed corpus under ASan + UBSan (build/fuzz)"
+bash scripts/fuzz.sh --replay
+passed "fuzz corpus"
+
+# --- 3. vitest ----------------------------------------------------------------------------------
 stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts)"
 node node_modules/vitest/vitest.mjs run
 passed "vitest"
 
-# --- 3. Playwright ------------------------------------------------------------------------------
+# --- 4. Playwright ------------------------------------------------------------------------------
 stage "Playwright e2e in /usr/bin/chromium (tests/e2e)"
 [ -f dist/index.html ] || { echo "dist/index.html missing: run 'bash scripts/setup.sh'" >&2; exit 1; }
 # A free port for the preview server Playwright starts (4173 unless taken, e.g. by another run).
