@@ -3,6 +3,7 @@
 //   phago_bench accuracy <scene.json> <level.json> <seconds>  accuracy metrics of one level (the
 //                                                             script compares them with the reference's)
 //   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
+//   phago_bench soak <scene.json> <level.json> <minutes>      seeded AI play, invariants every step
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
@@ -14,11 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "invariants.h"
 #include "phago.h"
 #include "polygon.h"
 #include "quality.h"
 #include "scenario.h"
 #include "scene.h"
+#include "wanderer.h"
 #include "world.h"
 
 using namespace phago;
@@ -203,6 +206,40 @@ int crawl(int argc, char** argv) {
   return 0;
 }
 
+int soak(int argc, char** argv) {
+  if (argc < 5) return 2;
+  const QualitySpec q = level(argv[3]);
+  auto w = makeWorld(argv[2], q, 1);
+  if (!w->player()) return 2;
+  const double minutes = std::atof(argv[4]);
+  Wanderer ai(1, w->dish().min, w->dish().max);
+  uint64_t steps = 0, violations = 0;
+  std::string first;
+  int reported = 0;
+  while (w->time() < minutes * 60) {
+    // Crawls to random goals; every third ten seconds it holds consume as well.
+    const uint32_t consume = (int(w->time() / 10) % 3 == 2) ? PHAGO_BUTTON_CONSUME : 0;
+    w->setInput(ai.goal(w->player()->centroid(), w->timeStep()), PHAGO_BUTTON_MOVE | consume);
+    w->setView(w->player()->centroid(), b2Vec2(bench::kViewHalfWidth, bench::kViewHalfHeight));
+    w->step(1);
+    ++steps;
+    if (auto v = checkInvariants(*w)) {
+      if (!violations++) first = describe(*v) + " at step " + std::to_string(steps);
+    }
+    if (int(w->time() / 60) > reported) {
+      reported = int(w->time() / 60);
+      std::fprintf(stderr, "  %s: %d of %.0f simulated minutes, %llu steps checked, %llu violations, %u eaten\n",
+                   q.name.c_str(), reported, minutes, (unsigned long long)steps, (unsigned long long)violations,
+                   w->player()->consumedAgar + w->player()->consumedRigid);
+    }
+  }
+  std::printf("{\"level\":\"%s\",\"minutes\":%.1f,\"stepsChecked\":%llu,\"violations\":%llu,\"first\":\"%s\","
+              "\"consumed\":%u,\"area\":%.1f}\n",
+              q.name.c_str(), minutes, (unsigned long long)steps, (unsigned long long)violations, first.c_str(),
+              w->player()->consumedAgar + w->player()->consumedRigid, w->player()->area());
+  return violations ? 1 : 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -211,6 +248,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "cost")) rc = cost(argc, argv);
   else if (!std::strcmp(cmd, "accuracy")) rc = accuracy(argc, argv);
   else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
+  else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
   if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
   return rc;
 }
