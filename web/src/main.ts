@@ -1,89 +1,129 @@
-// Page entry: read ?scene=&seed=, load the core and the scene, build the view, run the loop.
-// Every failure ends in a visible message in #error; the page itself stays alive.
-import { FrameLoop, type FrameTimings } from './app/frame_loop';
+// Page entry: read the URL, check the browser can run Phago, load the wasm core (with progress),
+// the quality levels and the scene, then hand over to the session (app/session.ts). Every failure
+// ends in a visible message in #error; the page itself stays alive.
+import { parseQualityDoc, type QualityDoc } from './app/quality';
+import { Session, type SessionStats } from './app/session';
+import { browserStore, defaultSettings, loadSettings } from './app/settings';
 import { takeSnapshot, type Snapshot } from './app/snapshot';
-import { parseLaunchParams } from './app/url_params';
-import { loadPhagoCore } from './core/phago_core';
-import { InputController } from './input/input_controller';
+import { parseLaunchParams, type LaunchParams } from './app/url_params';
+import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from './core/phago_core';
 import { Camera } from './render/camera';
-import { SceneRenderer } from './render/scene_renderer';
-
-/** Initial view width in world units (a few platelets across the cell). */
-const INITIAL_VIEW_WIDTH = 85;
+import { Ui } from './ui/ui';
 
 interface PhagoPage {
   snapshot(): Snapshot;
-  /** Per-frame CPU timings and draw calls; diagnostic, not part of the stable snapshot. */
-  stats(): (FrameTimings & { drawCalls: number }) | null;
+  /** Per-frame CPU timings, draw calls and the active quality level; diagnostic, not part of the
+   * stable snapshot. */
+  stats(): SessionStats | null;
 }
 
-const $ = (id: string): HTMLElement => {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`index.html lacks #${id}`);
-  return el;
-};
-const host = $('view'), loading = $('loading'), errorBox = $('error');
-
-const camera = new Camera(16);
-let loop: FrameLoop | null = null;
-let renderer: SceneRenderer | null = null;
+let session: Session | null = null;
 let error: string | null = null;
+let params: LaunchParams | null = null;
+const idleCamera = new Camera(16);
 
-function showError(e: unknown): void {
+const ui = new Ui({
+  choose: (m) => session?.choose(m),
+  resume: () => session?.resume(),
+  restart: () => session?.restart(),
+  newDish: () => session?.newDish(),
+  menu: () => session?.menu(),
+  pause: () => session?.pause('user'),
+  changeSettings: (p) => session?.changeSettings(p),
+  consumeButton: (h) => session?.consumeButton(h),
+});
+
+function fail(e: unknown): void {
   error = e instanceof Error ? e.message : String(e);
-  errorBox.textContent = error;
-  errorBox.hidden = false;
-  loading.hidden = true;
-  loop?.stop();
+  session?.stop();
+  ui.showFatal(error);
   console.error(e);
 }
 
 // Typed locally: the e2e helpers declare their own (narrower) view of window.phago.
 (window as unknown as { phago: PhagoPage }).phago = {
-  snapshot: () => takeSnapshot(loop ? loop.latest : null, camera, error),
-  stats: () => (loop && renderer ? { ...loop.timings, drawCalls: renderer.drawCalls } : null),
+  snapshot: () =>
+    session
+      ? session.snapshot(error)
+      : takeSnapshot({
+          state: null, camera: idleCamera, error, notice: null, mode: params?.mode ?? 'simulation', appState: 'menu',
+          score: 0, timeLeft: null, timeLimit: null, best: null, seed: params?.seed ?? 1, scene: null,
+          hashAtStart: null, quality: null, qualityAuto: false,
+        }),
+  stats: () => session?.stats() ?? null,
 };
 
-async function fetchScene(name: string): Promise<string> {
-  const url = `${import.meta.env.BASE_URL}scenes/${name}.json`;
+async function fetchText(url: string, what: string): Promise<string> {
   const res = await fetch(url);
   // Static servers with an SPA fallback answer a missing file with index.html and HTTP 200.
   const html = (res.headers.get('content-type') ?? '').includes('text/html');
-  if (!res.ok || html) throw new Error(`scene "${name}" not found: ${url} answered ${res.ok ? 'with a web page, not JSON' : `HTTP ${res.status}`}`);
+  if (!res.ok || html) throw new Error(`${what} not found: ${url} answered ${res.ok ? 'with a web page, not JSON' : `HTTP ${res.status}`}`);
   return res.text();
 }
 
-/** The one field the front end reads from the scene itself (the core validates the rest). */
-function backgroundCount(sceneText: string): number {
-  const scene = JSON.parse(sceneText) as { background?: { count?: unknown } };
-  const count = scene.background?.count;
-  return typeof count === 'number' && Number.isFinite(count) && count > 0 ? Math.min(500, Math.floor(count)) : 0;
+const fetchScene = (name: string) => fetchText(`${import.meta.env.BASE_URL}scenes/${name}.json`, `scene "${name}"`);
+
+async function fetchQuality(): Promise<QualityDoc> {
+  return parseQualityDoc(await fetchText(`${import.meta.env.BASE_URL}quality.json`, 'quality levels (quality.json)'));
+}
+
+/** Fetches the .wasm with download progress, then instantiates the core from the bytes. */
+async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
+  const url = wasmAssetUrl();
+  if (!url || typeof ReadableStream === 'undefined') return loadPhagoCore();
+  const res = await fetch(url);
+  if (!res.ok || !res.body) throw new Error(`the physics core (${url}) could not be loaded: HTTP ${res.status}`);
+  const total = Number(res.headers.get('content-length') ?? 0);
+  const reader = res.body.getReader();
+  const chunks: Uint8Array[] = [];
+  let received = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    chunks.push(value);
+    received += value.length;
+    if (total > 0) progress(Math.min(1, received / total));
+  }
+  const bytes = new Uint8Array(received);
+  let at = 0;
+  for (const c of chunks) {
+    bytes.set(c, at);
+    at += c.length;
+  }
+  progress(1);
+  return loadPhagoCore({ wasmBinary: bytes });
+}
+
+function webAssemblyAvailable(): boolean {
+  return typeof WebAssembly === 'object' && typeof WebAssembly.instantiate === 'function' && typeof WebAssembly.Module === 'function';
 }
 
 async function start(): Promise<void> {
-  const params = parseLaunchParams(location.search);
-  const [core, sceneText] = await Promise.all([loadPhagoCore(), fetchScene(params.scene)]);
-  // The core validates first, so a malformed scene gets its message naming the field.
-  const world = core.createWorld(sceneText, params.seed);
-  try {
-    world.step(0); // writes the initial state: the dish bounds place the depth layer
-    const s = world.state();
-    renderer = await SceneRenderer.create({
-      host,
-      seed: params.seed,
-      backgroundCount: backgroundCount(sceneText),
-      bounds: { minX: s.boundsMinX, minY: s.boundsMinY, maxX: s.boundsMaxX, maxY: s.boundsMaxY },
-    });
-  } catch (e) {
-    world.destroy();
-    throw e;
+  params = parseLaunchParams(location.search);
+  if (!webAssemblyAvailable()) {
+    throw new Error(
+      'This browser cannot run WebAssembly, which Phago needs for its physics. Use a current version of Chrome, Edge, Firefox or Safari, ' +
+        'or turn WebAssembly back on if a security setting disabled it, then reload.',
+    );
   }
-  camera.setViewport(renderer.width, renderer.height);
-  camera.targetZoom = camera.zoom = camera.clampZoom(renderer.width / INITIAL_VIEW_WIDTH);
-  const input = new InputController(renderer.canvas);
-  loop = new FrameLoop(world, input, camera, renderer, showError);
-  loop.start();
-  loading.hidden = true;
+  const progress = (f: number, label: string) => ui.loading.progress(f, label);
+  progress(0.02, 'Loading the physics core…');
+  const [core, qualityDoc] = await Promise.all([
+    loadCore((f) => progress(0.02 + 0.73 * f, 'Loading the physics core…')),
+    fetchQuality(),
+  ]);
+  progress(0.76, 'Loading the dish…');
+  const store = browserStore();
+  const prefersReduced = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+  session = new Session({
+    core, qualityDoc, params, ui, store,
+    host: document.getElementById('view')!,
+    settings: loadSettings(store, defaultSettings(prefersReduced)),
+    fetchScene,
+    fail,
+  });
+  await session.boot(progress);
+  ui.loading.hide();
 }
 
-start().catch(showError);
+start().catch(fail);

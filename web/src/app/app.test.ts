@@ -1,7 +1,7 @@
 // The frame loop's fixed-step clock and the launch parameters.
 import { describe, expect, it } from 'vitest';
-import { FixedStepClock, MAX_STEPS_PER_FRAME } from './fixed_step';
-import { parseLaunchParams } from './url_params';
+import { FixedStepClock, MAX_SIM_SECONDS_PER_FRAME } from './fixed_step';
+import { parseLaunchParams, sceneFor } from './url_params';
 
 describe('fixed-step clock', () => {
   it('turns real time into whole steps and carries the remainder', () => {
@@ -12,26 +12,58 @@ describe('fixed-step clock', () => {
     expect(c.advance(0.6 / 60)).toBe(1);
   });
 
-  it('caps the steps per frame and drops the backlog of a stalled tab', () => {
+  it('caps the simulated time per frame and drops the backlog of a stalled tab', () => {
     const c = new FixedStepClock(1 / 60);
-    expect(c.advance(10)).toBe(MAX_STEPS_PER_FRAME);
+    expect(c.advance(10)).toBe(Math.round(MAX_SIM_SECONDS_PER_FRAME * 60));
     expect(c.advance(0)).toBe(0);
     expect(c.advance(-1)).toBe(0);
+  });
+
+  it('caps in seconds, not steps: two substeps (half the step) get twice the steps per frame', () => {
+    const one = new FixedStepClock(1 / 60), two = new FixedStepClock(1 / 120);
+    const a = one.advance(10), b = two.advance(10);
+    expect(b).toBe(2 * a);
+    expect(a / 60).toBeCloseTo(b / 120, 9);
+    expect(a / 60).toBeCloseTo(MAX_SIM_SECONDS_PER_FRAME, 9);
+  });
+
+  it('stops at a limit (the end of a round) and forgets time on reset', () => {
+    const c = new FixedStepClock(1 / 60);
+    expect(c.advance(3 / 60, 1)).toBe(1);
+    expect(c.advance(0)).toBe(0); // the rest was dropped, not saved for later
+    c.advance(0.9 / 60);
+    c.reset();
+    expect(c.advance(0.2 / 60)).toBe(0);
   });
 });
 
 describe('URL parameters', () => {
-  it('defaults to the demo scene and accepts plain names and integer seeds', () => {
-    expect(parseLaunchParams('')).toEqual({ scene: 'demo', seed: 1 });
-    expect(parseLaunchParams('?scene=test-invalid&seed=4242')).toEqual({ scene: 'test-invalid', seed: 4242 });
+  it('defaults: no scene (the mode picks it), seed 1, start screen, 90-second round, quality from settings', () => {
+    expect(parseLaunchParams('')).toEqual({ scene: null, seed: 1, mode: null, timeLimit: 90, quality: null });
+    expect(parseLaunchParams('?scene=test-invalid&seed=4242')).toMatchObject({ scene: 'test-invalid', seed: 4242 });
   });
 
-  it('refuses path characters and non-integer seeds, naming the value', () => {
+  it('picks the demo scene for the simulation and the game scene for the game unless ?scene= is given', () => {
+    expect(sceneFor({ scene: null }, 'simulation')).toBe('demo');
+    expect(sceneFor({ scene: null }, 'game')).toBe('game');
+    expect(sceneFor({ scene: 'zoo' }, 'game')).toBe('zoo');
+  });
+
+  it('reads ?mode=, ?timeLimit= and ?quality=', () => {
+    expect(parseLaunchParams('?mode=game&timeLimit=2.5&quality=low')).toMatchObject({ mode: 'game', timeLimit: 2.5, quality: 'low' });
+    expect(parseLaunchParams('?mode=simulation').mode).toBe('simulation');
+  });
+
+  it('refuses path characters, non-integer seeds, unknown modes and bad time limits, naming the value', () => {
     expect(() => parseLaunchParams('?scene=..%2Findex')).toThrow(/scene/);
     expect(() => parseLaunchParams('?scene=Demo')).toThrow(/scene/);
     expect(() => parseLaunchParams('?seed=abc')).toThrow(/seed.*abc/);
     expect(() => parseLaunchParams('?seed=-1')).toThrow(/seed/);
     expect(() => parseLaunchParams('?seed=1.5')).toThrow(/seed/);
     expect(() => parseLaunchParams('?seed=99999999999')).toThrow(/seed/);
+    expect(() => parseLaunchParams('?mode=arcade')).toThrow(/mode.*arcade/);
+    for (const bad of ['abc', '0', '-5', '1e3', '3601', '', ' 30']) {
+      expect(() => parseLaunchParams(`?timeLimit=${encodeURIComponent(bad)}`), bad).toThrow(/timeLimit.*seconds/);
+    }
   });
 });

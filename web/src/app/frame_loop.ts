@@ -1,14 +1,17 @@
-// One frame, one direction: input in → one step(n) call → state buffer out → draw.
+// One frame, one direction: input in → view rectangle → one step(n) call → state buffer out → draw.
+// The loop itself knows nothing of menus or rounds: the session tells it through FrameHooks whether
+// the physics runs this frame and how many steps it may take, and hears about every step.
 import type { PhagoWorld } from '../core/phago_core';
+import { MAX_STEPS_PER_CALL } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
 import type { InputController } from '../input/input_controller';
 import type { Camera, Point } from '../render/camera';
 import type { SceneRenderer } from '../render/scene_renderer';
 import { FixedStepClock } from './fixed_step';
 
-/** CPU time of the last frame's parts, milliseconds (exponential moving averages). */
+/** CPU time of the frame's parts, milliseconds (exponential moving averages), and frame facts. */
 export interface FrameTimings {
-  /** The core's step(n) call (physics). */
+  /** The core's step(n) calls of a frame (physics), frames without steps included. */
   stepMs: number;
   /** Reading the state buffer into the layers (decode, geometry, particles). */
   updateMs: number;
@@ -16,25 +19,55 @@ export interface FrameTimings {
   renderMs: number;
   /** Everything the frame did in JS, from input to render. */
   frameMs: number;
+  /** Physics ms divided by the steps of that frame, over frames that stepped. */
+  stepMsPerStep: number;
+  /** Steps per frame, over frames that stepped. */
+  stepsPerFrame: number;
+  /** Frames per second (from the time between animation frames). */
+  fps: number;
+  /** performance.now() at the first drawn frame, or null before it. */
+  firstFrameMs: number | null;
+}
+
+export interface FrameHooks {
+  /** Whether the physics runs this frame (false in menus, while paused, after a round). */
+  running(): boolean;
+  /** Whether the picture's own animation (drifting background) continues while the physics is
+   * stopped; true behind the start screen, false when paused. */
+  ambient(): boolean;
+  /** The most steps this frame may take, e.g. the steps left before a round's clock reaches 0. */
+  stepLimit(state: StateBuffer): number;
+  /** After every running frame: the new state; when `steps` > 0 its events are those of these
+   * steps, when 0 the buffer is the previous frame's (its events were already seen). */
+  afterStep(state: StateBuffer, steps: number, stepMs: number, wallMs: number): void;
+  /** After every drawn frame, running or not. */
+  afterFrame(state: StateBuffer, now: number): void;
 }
 
 /** How much of the dish wall the camera may show beyond the walls' inner faces, world units. */
 const WALL_MARGIN = 6;
+/** Moving-average weight of the newest frame. */
+const EMA = 0.05;
 
 export class FrameLoop {
-  readonly timings: FrameTimings = { stepMs: 0, updateMs: 0, renderMs: 0, frameMs: 0 };
+  readonly timings: FrameTimings = {
+    stepMs: 0, updateMs: 0, renderMs: 0, frameMs: 0, stepMsPerStep: 0, stepsPerFrame: 0, fps: 0, firstFrameMs: null,
+  };
   private readonly clock: FixedStepClock;
   private readonly goal: Point = { x: 0, y: 0 };
   private last = -1;
   private handle = 0;
   private state: StateBuffer;
   private first = true;
+  private running = false;
+  private steppedFrames = 0;
 
   constructor(
-    private readonly world: PhagoWorld,
+    private world: PhagoWorld,
     private readonly input: InputController,
     private readonly camera: Camera,
     private readonly renderer: SceneRenderer,
+    private readonly hooks: FrameHooks,
     private readonly onError: (error: unknown) => void,
   ) {
     this.state = world.state(); // the caller has stepped the world at least once (step(0) is enough)
@@ -46,12 +79,41 @@ export class FrameLoop {
     return this.state;
   }
 
+  get currentWorld(): PhagoWorld {
+    return this.world;
+  }
+
+  /** Swaps in a new world (a restart); the camera jumps to its player on the next frame. */
+  setWorld(world: PhagoWorld): void {
+    this.world = world;
+    this.state = world.state();
+    this.clock.timeStep = this.state.timeStep;
+    this.clock.reset();
+    this.first = true;
+  }
+
+  /** Re-reads the state after a call that rewrote it outside a frame (a quality change). */
+  refresh(): void {
+    this.state = this.world.state();
+    if (this.state.timeStep > 0) this.clock.timeStep = this.state.timeStep;
+    this.clock.reset();
+  }
+
+  /** Forgets accumulated real time, so a resumed world does not jump ahead. */
+  resetClock(): void {
+    this.clock.reset();
+  }
+
   start(): void {
+    if (this.running) return;
+    this.running = true;
     const tick = (now: number) => {
+      if (!this.running) return;
       try {
         this.frame(now);
         this.handle = requestAnimationFrame(tick);
       } catch (e) {
+        this.running = false;
         this.onError(e);
       }
     };
@@ -59,25 +121,38 @@ export class FrameLoop {
   }
 
   stop(): void {
+    this.running = false;
     cancelAnimationFrame(this.handle);
   }
 
   private frame(now: number): void {
-    const elapsed = this.last < 0 ? 0 : Math.min(1, (now - this.last) / 1000);
+    const wallMs = this.last < 0 ? 0 : now - this.last;
+    const elapsed = Math.min(1, wallMs / 1000);
     this.last = now;
     const t0 = performance.now();
-
-    // Input in: the cursor is converted every frame, since the camera moves under a still mouse.
     const camera = this.camera;
+    const world = this.world;
+    const running = this.hooks.running();
     camera.setViewport(this.renderer.width, this.renderer.height);
-    camera.zoomBy(this.input.takeZoom(elapsed));
-    camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
-    this.world.setInput(this.goal.x, this.goal.y, this.input.buttons);
 
-    this.world.step(this.clock.advance(elapsed));
-    const s = (this.state = this.world.state());
+    let steps = 0;
+    const zoom = this.input.takeZoom(elapsed);
+    if (running) {
+      // Input in: the cursor is converted every frame, since the camera moves under a still mouse.
+      camera.zoomBy(zoom);
+      camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
+      world.setInput(this.goal.x, this.goal.y, this.input.buttons);
+      // The view rectangle drives the core's level of detail.
+      world.setView(camera.x, camera.y, camera.width / 2 / camera.zoom, camera.height / 2 / camera.zoom);
+      steps = this.clock.advance(elapsed, this.hooks.stepLimit(this.state));
+      for (let left = steps; left > 0; left -= MAX_STEPS_PER_CALL) world.step(Math.min(left, MAX_STEPS_PER_CALL));
+    } else {
+      this.clock.reset();
+    }
+    const s = (this.state = world.state());
     if (s.timeStep > 0) this.clock.timeStep = s.timeStep;
     const t1 = performance.now();
+    if (running) this.hooks.afterStep(s, steps, t1 - t0, wallMs);
 
     const p = s.playerIndex;
     if (p >= 0 && p < s.amoebaCount) {
@@ -86,13 +161,24 @@ export class FrameLoop {
     }
     camera.keepInside(s.boundsMinX, s.boundsMinY, s.boundsMaxX, s.boundsMaxY, WALL_MARGIN);
     this.first = false;
-    this.renderer.draw(s, camera, s.time, elapsed);
+    const dt = running || this.hooks.ambient() ? elapsed : 0;
+    this.renderer.draw(s, camera, s.time, dt);
     const t2 = performance.now();
 
-    const k = 0.05, tm = this.timings;
-    tm.stepMs += (t1 - t0 - tm.stepMs) * k;
-    tm.updateMs += (this.renderer.updateMs - tm.updateMs) * k;
-    tm.renderMs += (this.renderer.renderMs - tm.renderMs) * k;
-    tm.frameMs += (t2 - t0 - tm.frameMs) * k;
+    const tm = this.timings;
+    if (tm.firstFrameMs === null) tm.firstFrameMs = t2;
+    tm.stepMs += (t1 - t0 - tm.stepMs) * EMA;
+    if (steps > 0) {
+      // The first stepped frames seed the averages, so early readings are not dragged toward 0.
+      const k = this.steppedFrames < 10 ? 1 / (this.steppedFrames + 1) : EMA;
+      tm.stepMsPerStep += ((t1 - t0) / steps - tm.stepMsPerStep) * k;
+      tm.stepsPerFrame += (steps - tm.stepsPerFrame) * k;
+      this.steppedFrames++;
+    }
+    tm.updateMs += (this.renderer.updateMs - tm.updateMs) * EMA;
+    tm.renderMs += (this.renderer.renderMs - tm.renderMs) * EMA;
+    tm.frameMs += (t2 - t0 - tm.frameMs) * EMA;
+    if (wallMs > 0) tm.fps += (1000 / wallMs - tm.fps) * (tm.fps === 0 ? 1 : 0.1);
+    this.hooks.afterFrame(s, t2);
   }
 }

@@ -2,43 +2,133 @@
 // units; fields are only ever added, never renamed or removed.
 import { SOFT_BODY_PLATELET, type StateBuffer } from '../core/state_buffer';
 import type { Camera } from '../render/camera';
+import * as F from './state_fields';
+import { fnv1aWords, hashHex } from './state_hash';
+import type { Mode } from './url_params';
+
+export type AppState = 'menu' | 'playing' | 'paused' | 'over';
+
+export interface NearestAgar {
+  x: number;
+  y: number;
+  radius: number;
+  /** From the player's centroid to the pellet's centre. */
+  distance: number;
+}
+
+export interface NearestRigidCell {
+  x: number;
+  y: number;
+  /** End-to-end length at its current scale. */
+  length: number;
+  distance: number;
+  /** The player could absorb it now (the green arrow). */
+  absorbable: boolean;
+}
 
 export interface Snapshot {
   frame: number;
   time: number;
-  mode: 'simulation';
+  mode: Mode;
   player: { x: number; y: number; area: number; particles: number; links: number } | null;
-  counts: { amoebas: number; platelets: number; agar: number; particles: number; bodies: number };
+  counts: { amoebas: number; platelets: number; agar: number; particles: number; bodies: number; rigidCells: number };
   leaked: number;
   camera: { x: number; y: number; zoom: number };
   error: string | null;
+  // Absorption (issue 3).
+  absorbed: { agar: number; rigidCells: number };
+  consumed: { agar: number; rigidCells: number };
+  improper: number;
+  // The game (issue 4).
+  state: AppState;
+  paused: boolean;
+  score: number;
+  timeLeft: number | null;
+  timeLimit: number | null;
+  best: number | null;
+  seed: number;
+  scene: string | null;
+  // Determinism and quality (issue 5).
+  hash: string | null;
+  hashAtStart: string | null;
+  quality: string | null;
+  qualityAuto: boolean;
+  substeps: number;
+  timeStep: number;
+  detail: { fullPlatelets: number; sleepingRigidCells: number };
+  nearestAgar: NearestAgar | null;
+  nearestRigidCell: NearestRigidCell | null;
+  absorbableRigidCells: number;
+  notice: string | null;
 }
 
-export function takeSnapshot(s: StateBuffer | null, camera: Camera, error: string | null): Snapshot {
-  const cam = { x: camera.x, y: camera.y, zoom: camera.zoom };
+/** What the page knows besides the state buffer. */
+export interface SnapshotContext {
+  state: StateBuffer | null;
+  camera: Camera;
+  error: string | null;
+  notice: string | null;
+  mode: Mode;
+  appState: AppState;
+  score: number;
+  timeLeft: number | null;
+  timeLimit: number | null;
+  best: number | null;
+  seed: number;
+  scene: string | null;
+  hashAtStart: string | null;
+  quality: string | null;
+  qualityAuto: boolean;
+}
+
+export function takeSnapshot(c: SnapshotContext): Snapshot {
+  const s = c.state;
+  const base = {
+    mode: c.mode,
+    camera: { x: c.camera.x, y: c.camera.y, zoom: c.camera.zoom },
+    error: c.error,
+    state: c.appState,
+    paused: c.appState === 'paused',
+    score: c.score,
+    timeLeft: c.timeLeft,
+    timeLimit: c.timeLimit,
+    best: c.best,
+    seed: c.seed,
+    scene: c.scene,
+    hashAtStart: c.hashAtStart,
+    quality: c.quality,
+    qualityAuto: c.qualityAuto,
+    notice: c.notice,
+  };
   if (!s) {
     return {
-      frame: 0, time: 0, mode: 'simulation', player: null,
-      counts: { amoebas: 0, platelets: 0, agar: 0, particles: 0, bodies: 0 },
-      leaked: 0, camera: cam, error,
+      ...base,
+      frame: 0, time: 0, player: null,
+      counts: { amoebas: 0, platelets: 0, agar: 0, particles: 0, bodies: 0, rigidCells: 0 },
+      leaked: 0,
+      absorbed: { agar: 0, rigidCells: 0 },
+      consumed: { agar: 0, rigidCells: 0 },
+      improper: 0,
+      hash: null,
+      substeps: 1,
+      timeStep: 0,
+      detail: { fullPlatelets: 0, sleepingRigidCells: 0 },
+      nearestAgar: null,
+      nearestRigidCell: null,
+      absorbableRigidCells: 0,
     };
   }
-  const p = s.playerIndex;
+  const p = F.playerIndex(s);
   let platelets = 0;
   for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SOFT_BODY_PLATELET) platelets++;
+  const px = p >= 0 ? s.amoebaCentroidX(p) : 0, py = p >= 0 ? s.amoebaCentroidY(p) : 0;
   return {
+    ...base,
     frame: s.frame,
     time: s.time,
-    mode: 'simulation',
     player:
-      p >= 0 && p < s.amoebaCount
-        ? {
-            x: s.amoebaCentroidX(p),
-            y: s.amoebaCentroidY(p),
-            area: s.amoebaArea(p),
-            particles: s.amoebaParticleCount(p),
-            links: s.amoebaVertexCount(p),
-          }
+      p >= 0
+        ? { x: px, y: py, area: s.amoebaArea(p), particles: s.amoebaParticleCount(p), links: s.amoebaVertexCount(p) }
         : null,
     counts: {
       amoebas: s.amoebaCount,
@@ -46,9 +136,51 @@ export function takeSnapshot(s: StateBuffer | null, camera: Camera, error: strin
       agar: s.agarCount,
       particles: s.particlesInWorld,
       bodies: s.dynamicBodies,
+      rigidCells: F.rigidCellCount(s),
     },
     leaked: s.leaked,
-    camera: cam,
-    error,
+    absorbed: p >= 0 ? { agar: F.agarInside(s, p), rigidCells: F.rigidInside(s, p) } : { agar: 0, rigidCells: 0 },
+    consumed: p >= 0 ? { agar: F.agarConsumed(s, p), rigidCells: F.rigidConsumed(s, p) } : { agar: 0, rigidCells: 0 },
+    improper: F.improperEntries(s),
+    hash: stateHash(s),
+    substeps: F.substeps(s),
+    timeStep: s.timeStep,
+    detail: { fullPlatelets: F.fullDetailPlatelets(s), sleepingRigidCells: F.dormantRigidCells(s) },
+    nearestAgar: p >= 0 ? nearestAgar(s, px, py) : null,
+    nearestRigidCell: p >= 0 ? nearestRigidCell(s, px, py) : null,
+    absorbableRigidCells: F.absorbableRigidCells(s),
   };
+}
+
+/** FNV-1a over every word of the state buffer, as 8 hex digits. */
+export function stateHash(s: StateBuffer): string {
+  return hashHex(fnv1aWords(s.u32, s.baseWord, s.totalWords));
+}
+
+/** The free (not absorbed) agar pellet nearest to (x, y). */
+export function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar | null {
+  let best: NearestAgar | null = null;
+  for (let i = 0; i < s.agarCount; i++) {
+    if (F.agarStage(s, i) !== F.STAGE_FREE) continue;
+    const d = Math.hypot(s.agarX(i) - x, s.agarY(i) - y);
+    if (!best || d < best.distance) best = { x: s.agarX(i), y: s.agarY(i), radius: s.agarRadius(i), distance: d };
+  }
+  return best;
+}
+
+/** The free rigid cell nearest to (x, y), preferring one the player could absorb now. */
+export function nearestRigidCell(s: StateBuffer, x: number, y: number): NearestRigidCell | null {
+  let best: NearestRigidCell | null = null;
+  for (let i = 0; i < s.softBodyCount; i++) {
+    if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || F.softBodyStage(s, i) !== F.STAGE_FREE) continue;
+    const cx = s.softBodyKernelX(i), cy = s.softBodyKernelY(i);
+    const c: NearestRigidCell = {
+      x: cx, y: cy,
+      length: 2 * s.softBodyRestRadius(i),
+      distance: Math.hypot(cx - x, cy - y),
+      absorbable: (F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE) !== 0,
+    };
+    if (!best || (c.absorbable && !best.absorbable) || (c.absorbable === best.absorbable && c.distance < best.distance)) best = c;
+  }
+  return best;
 }

@@ -1,22 +1,50 @@
-// ?scene=<name>&seed=<n>: which scene file to load and the seed for all randomness.
+// Launch parameters from the URL. Every value is validated here; a bad one throws a ParamError
+// whose message names the parameter and the value, and the page shows it. `?quality=` is the one
+// exception: its names come from public/quality.json, so it is checked later (quality.ts) and a bad
+// value falls back with a visible notice instead of stopping the page.
+//
+//   ?mode=simulation|game   skip the start screen
+//   ?scene=<name>           public/scenes/<name>.json (default: demo for simulation, game for game)
+//   ?seed=<n>               0 … 2³²−1, the seed of all randomness (default 1)
+//   ?timeLimit=<seconds>    length of a game round, 1 … 3600 (default 90)
+//   ?quality=<level>|auto   a level of public/quality.json, or auto
+
+export type Mode = 'simulation' | 'game';
 
 export interface LaunchParams {
-  scene: string;
+  /** The scene named by ?scene=, or null to use the mode's own scene (sceneFor). */
+  scene: string | null;
   seed: number;
+  /** The mode named by ?mode=, or null to show the start screen. */
+  mode: Mode | null;
+  /** Seconds of simulated time in a game round. */
+  timeLimit: number;
+  /** ?quality= as given (not yet checked against quality.json), or null. */
+  quality: string | null;
 }
 
 export const DEFAULT_SCENE = 'demo';
+/** The scene a game round is played in when ?scene= is not given. */
+export const GAME_SCENE = 'game';
 export const DEFAULT_SEED = 1;
+/** Thesis 3.3.2: "The user plays as an amoeboid cell that has 90 seconds to increase its score." */
+export const DEFAULT_TIME_LIMIT = 90;
+export const MIN_TIME_LIMIT = 1;
+export const MAX_TIME_LIMIT = 3600;
 
 export class ParamError extends Error {
   override name = 'ParamError';
 }
 
+export function sceneFor(params: Pick<LaunchParams, 'scene'>, mode: Mode): string {
+  return params.scene ?? (mode === 'game' ? GAME_SCENE : DEFAULT_SCENE);
+}
+
 export function parseLaunchParams(search: string): LaunchParams {
   const q = new URLSearchParams(search);
-  const scene = q.get('scene') ?? DEFAULT_SCENE;
+  const scene = q.get('scene');
   // A plain name only: it becomes part of a URL path, so no dots, slashes or escapes.
-  if (!/^[a-z0-9-]+$/.test(scene)) {
+  if (scene !== null && !/^[a-z0-9-]+$/.test(scene)) {
     throw new ParamError(`invalid ?scene=${JSON.stringify(scene)}: a scene name uses only a-z, 0-9 and "-"`);
   }
   const seedText = q.get('seed');
@@ -27,5 +55,25 @@ export function parseLaunchParams(search: string): LaunchParams {
     }
     seed = Number(seedText);
   }
-  return { scene, seed };
+  const modeText = q.get('mode');
+  let mode: Mode | null = null;
+  if (modeText !== null) {
+    if (modeText !== 'simulation' && modeText !== 'game') {
+      throw new ParamError(`invalid ?mode=${JSON.stringify(modeText)}: the mode is "simulation" or "game"`);
+    }
+    mode = modeText;
+  }
+  const limitText = q.get('timeLimit');
+  let timeLimit = DEFAULT_TIME_LIMIT;
+  if (limitText !== null) {
+    const v = Number(limitText);
+    if (!/^\d+(\.\d+)?$/.test(limitText) || !(v >= MIN_TIME_LIMIT && v <= MAX_TIME_LIMIT)) {
+      throw new ParamError(
+        `invalid ?timeLimit=${JSON.stringify(limitText)}: the round length is a number of seconds from ${MIN_TIME_LIMIT} to ${MAX_TIME_LIMIT}, e.g. ?timeLimit=30`,
+      );
+    }
+    timeLimit = v;
+  }
+  const quality = q.get('quality');
+  return { scene, seed, mode, timeLimit, quality };
 }

@@ -24,6 +24,8 @@ interface PhagoModule {
   _phago_world_set_input(world: number, goalX: number, goalY: number, buttons: number): number;
   _phago_world_step(world: number, steps: number): number;
   _phago_world_state(world: number): number;
+  _phago_world_set_quality?(world: number, json: number, length: number): number;
+  _phago_world_set_view?(world: number, x: number, y: number, halfWidth: number, halfHeight: number): number;
   _phago_last_error(): number;
   _malloc(bytes: number): number;
   _free(pointer: number): void;
@@ -48,8 +50,17 @@ export class PhagoError extends Error {
 const glue = import.meta.glob<{ default: ModuleFactory }>('./generated/phago_core.js');
 
 export interface LoadOptions {
-  /** The .wasm bytes, for Node (the glue is built for the web and would fetch a URL). */
+  /** The .wasm bytes, for Node (the glue is built for the web and would fetch a URL), or fetched
+   * by the page itself to show download progress. */
   wasmBinary?: Uint8Array;
+}
+
+// The URL of the .wasm asset (hashed by Vite), so the page can fetch it with progress.
+const wasmUrls = import.meta.glob<string>('./generated/phago_core.wasm', { query: '?url', import: 'default', eager: true });
+
+/** Where the page can fetch the core's .wasm bytes, or null before the core is built. */
+export function wasmAssetUrl(): string | null {
+  return wasmUrls['./generated/phago_core.wasm'] ?? null;
 }
 
 export async function loadPhagoCore(options: LoadOptions = {}): Promise<PhagoCore> {
@@ -104,6 +115,33 @@ export class PhagoWorld {
   /** Advances `steps` fixed steps (0..MAX_STEPS_PER_CALL); 0 only rewrites the state buffer. */
   step(steps: number): void {
     check(this.module, this.module._phago_world_step(this.live(), steps | 0), 'phago_world_step');
+  }
+
+  /** Re-parameterises the running world with one level of public/quality.json (API v2): the
+   * level object as JSON text. Objects are kept; an invalid level changes nothing and throws a
+   * PhagoError naming the field. */
+  setQuality(levelJson: string): void {
+    const m = this.module;
+    if (!m._phago_world_set_quality) throw new PhagoError(-5, 'phago_world_set_quality: this core build predates API v2');
+    const length = m.lengthBytesUTF8(levelJson);
+    const pointer = m._malloc(length + 1);
+    if (pointer === 0) throw new PhagoError(-4, 'out of wasm memory for the quality level');
+    let status: number;
+    try {
+      m.stringToUTF8(levelJson, pointer, length + 1);
+      status = m._phago_world_set_quality(this.live(), pointer, length);
+    } finally {
+      m._free(pointer);
+    }
+    check(m, status, 'phago_world_set_quality');
+  }
+
+  /** The camera's view rectangle in world units (centre and half extents), for the core's level
+   * of detail (API v2). A core without it ignores the call. */
+  setView(x: number, y: number, halfWidth: number, halfHeight: number): void {
+    const m = this.module;
+    if (!m._phago_world_set_view) return;
+    check(m, m._phago_world_set_view(this.live(), x, y, halfWidth, halfHeight), 'phago_world_set_view');
   }
 
   /** The decoded state of the last step; valid until the next step or destroy. */

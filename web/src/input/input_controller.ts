@@ -1,16 +1,33 @@
 // Collects DOM input into plain state the frame loop reads once per frame: the held pointer's
 // screen position (converted to world units every frame, since the camera moves under a still
-// cursor), held buttons and a pending zoom factor.
+// cursor), held buttons and a pending zoom factor. Mouse, touch and pen all go through pointer
+// events: one held pointer crawls, two touching fingers pinch to zoom (and stop the crawl until
+// every finger is lifted). One-shot keys (pause, overlays) are passed to `onCommand`.
 import { buttonBits, type HeldControls } from './buttons';
-import { keyAction, KEY_ZOOM_RATE, KEY_ZOOM_STEP, wheelZoomFactor } from './key_map';
+import { keyAction, keyCommand, KEY_ZOOM_RATE, KEY_ZOOM_STEP, pinchZoomFactor, wheelZoomFactor, type KeyCommand } from './key_map';
 
 export class InputController implements HeldControls {
   move = false;
-  consume = false;
+  /** Q held or the on-screen consume button held. */
+  get consume(): boolean {
+    return this.consumeKey || this.consumeButton;
+  }
   /** Pointer position in CSS pixels relative to the canvas. */
   screenX = 0;
   screenY = 0;
+  /** The kind of the last pointer that touched the view ("mouse", "touch", "pen"). */
+  lastPointerType = 'mouse';
+  /** Called on one-shot keys (Esc/P, F, H), not on repeats. */
+  onCommand: ((command: KeyCommand) => void) | null = null;
+  /** Called whenever a touch or pen first touches the view (to show touch controls). */
+  onTouchSeen: (() => void) | null = null;
+  private consumeKey = false;
+  private consumeButton = false;
   private heldPointer: number | null = null;
+  private readonly touches = new Map<number, { x: number; y: number }>();
+  private pinchDistance = 0;
+  /** After a pinch the crawl stays off until every finger has been lifted. */
+  private pinched = false;
   private zoomIn = false;
   private zoomOut = false;
   private pendingZoom = 1;
@@ -38,12 +55,25 @@ export class InputController implements HeldControls {
     return buttonBits(this);
   }
 
-  /** The zoom factor to apply this frame: taps and wheel since the last call plus held keys. */
+  /** The on-screen consume button (touch) is held or released. */
+  setConsumeButton(held: boolean): void {
+    this.consumeButton = held;
+  }
+
+  /** The zoom factor to apply this frame: taps, wheel and pinch since the last call plus held keys. */
   takeZoom(dt: number): number {
     let f = this.pendingZoom;
     this.pendingZoom = 1;
     if (this.zoomIn !== this.zoomOut) f *= Math.pow(KEY_ZOOM_RATE, this.zoomIn ? dt : -dt);
     return f;
+  }
+
+  /** Lets go of everything (menus opening, window blur). */
+  releaseAll(): void {
+    this.heldPointer = null;
+    this.touches.clear();
+    this.pinched = false;
+    this.move = this.consumeKey = this.consumeButton = this.zoomIn = this.zoomOut = false;
   }
 
   dispose(): void {
@@ -57,6 +87,22 @@ export class InputController implements HeldControls {
   }
 
   private onPointerDown(e: PointerEvent): void {
+    this.lastPointerType = e.pointerType || 'mouse';
+    if (e.pointerType === 'touch' || e.pointerType === 'pen') this.onTouchSeen?.();
+    if (e.pointerType === 'touch') {
+      this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      this.target.setPointerCapture?.(e.pointerId);
+      e.preventDefault();
+      if (this.touches.size >= 2) {
+        // Second finger: a pinch, not a crawl.
+        this.heldPointer = null;
+        this.move = false;
+        this.pinched = true;
+        this.pinchDistance = this.touchSpread();
+        return;
+      }
+      if (this.pinched) return;
+    }
     // Left mouse button, or the primary contact of touch and pen (both report button 0).
     if (e.button !== 0 || this.heldPointer !== null) return;
     this.heldPointer = e.pointerId;
@@ -67,13 +113,34 @@ export class InputController implements HeldControls {
   }
 
   private onPointerMove(e: PointerEvent): void {
+    const t = this.touches.get(e.pointerId);
+    if (t) {
+      t.x = e.clientX;
+      t.y = e.clientY;
+      if (this.touches.size >= 2) {
+        const d = this.touchSpread();
+        this.pendingZoom *= pinchZoomFactor(this.pinchDistance, d);
+        this.pinchDistance = d;
+        return;
+      }
+    }
     if (this.heldPointer === null || e.pointerId === this.heldPointer) this.setPosition(e);
   }
 
   private onPointerUp(e: PointerEvent): void {
+    if (this.touches.delete(e.pointerId)) {
+      if (this.touches.size >= 2) this.pinchDistance = this.touchSpread();
+      if (this.touches.size === 0) this.pinched = false;
+    }
     if (e.pointerId !== this.heldPointer) return;
     this.heldPointer = null;
     this.move = false;
+  }
+
+  /** Distance between the first two touching fingers, CSS px. */
+  private touchSpread(): number {
+    const [a, b] = [...this.touches.values()];
+    return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
   }
 
   private onWheel(e: WheelEvent): void {
@@ -82,19 +149,25 @@ export class InputController implements HeldControls {
   }
 
   private onKey(e: KeyboardEvent, down: boolean): void {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const t = e.target as HTMLElement | null;
+    const inField = !!t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
+    const command = keyCommand(e.code);
+    if (command) {
+      if (down && !e.repeat && (!inField || command === 'pause')) {
+        e.preventDefault();
+        this.onCommand?.(command);
+      }
+      return;
+    }
     const action = keyAction(e.code);
-    if (!action || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (!action || (inField && down)) return;
     e.preventDefault();
-    if (action === 'consume') this.consume = down;
+    if (action === 'consume') this.consumeKey = down;
     else {
       if (down && !e.repeat) this.pendingZoom *= action === 'zoomIn' ? KEY_ZOOM_STEP : 1 / KEY_ZOOM_STEP;
       if (action === 'zoomIn') this.zoomIn = down;
       else this.zoomOut = down;
     }
-  }
-
-  private releaseAll(): void {
-    this.heldPointer = null;
-    this.move = this.consume = this.zoomIn = this.zoomOut = false;
   }
 }

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { Buttons } from '../core/phago_core';
 import { Camera, DEFAULT_LIMITS } from '../render/camera';
 import { buttonBits } from './buttons';
-import { keyAction, KEY_ZOOM_STEP, wheelZoomFactor } from './key_map';
+import { keyAction, keyCommand, KEY_ZOOM_STEP, pinchZoomFactor, wheelZoomFactor } from './key_map';
 
 describe('screen to world through the camera', () => {
   const cam = () => {
@@ -87,5 +87,23 @@ describe('buttons and keys', () => {
     expect(wheelZoomFactor(-100, 0)).toBeGreaterThan(1);
     expect(wheelZoomFactor(3, 1)).toBeCloseTo(wheelZoomFactor(48, 0), 9);
     expect(wheelZoomFactor(1e9, 0)).toBeGreaterThan(0.4);
+  });
+});
+
+describe('page commands and touch', () => {
+  it('binds Esc and P to pause, F to the FPS overlay, H to help; Q/A/D stay controls', () => {
+    expect(keyCommand('Escape')).toBe('pause');
+    expect(keyCommand('KeyP')).toBe('pause');
+    expect(keyCommand('KeyF')).toBe('fps');
+    expect(keyCommand('KeyH')).toBe('help');
+    expect(keyCommand('KeyQ')).toBeNull();
+    expect(keyAction('KeyP')).toBeNull();
+  });
+
+  it('zooms by the change of the fingers\' spread when pinching, bounded per event', () => {
+    expect(pinchZoomFactor(100, 150)).toBeCloseTo(1.5, 9);
+    expect(pinchZoomFactor(200, 100)).toBeCloseTo(0.5, 9);
+    expect(pinchZoomFactor(100, 1000)).toBe(2);
+    expect(pinchZoomFactor(0, 100)).toBe(1);
   });
 });

@@ -1,6 +1,9 @@
 // Keyboard bindings, by physical key (KeyboardEvent.code) so they hold on any layout.
 
+/** Held controls of the cell and the camera. */
 export type KeyAction = 'zoomIn' | 'zoomOut' | 'consume';
+/** One-shot commands of the page (pause menu, overlays). */
+export type KeyCommand = 'pause' | 'fps' | 'help';
 
 const BINDINGS: Readonly<Record<string, KeyAction>> = {
   KeyA: 'zoomOut',
@@ -8,9 +11,32 @@ const BINDINGS: Readonly<Record<string, KeyAction>> = {
   KeyQ: 'consume',
 };
 
+const COMMANDS: Readonly<Record<string, KeyCommand>> = {
+  Escape: 'pause',
+  KeyP: 'pause',
+  KeyF: 'fps',
+  KeyH: 'help',
+};
+
 export function keyAction(code: string): KeyAction | null {
   return BINDINGS[code] ?? null;
 }
+
+export function keyCommand(code: string): KeyCommand | null {
+  return COMMANDS[code] ?? null;
+}
+
+/** The keys as the help panel lists them (one source for the panel and the docs). */
+export const KEY_HELP: readonly { keys: string[]; action: string }[] = [
+  { keys: ['Hold left mouse', 'Touch and hold'], action: 'Crawl toward the pointer (same speed however far it is)' },
+  { keys: ['Q', 'EAT button'], action: 'Hold to consume what is inside the cell (the cell slows while it eats)' },
+  { keys: ['A', 'Wheel down', 'Pinch in'], action: 'Zoom out' },
+  { keys: ['D', 'Wheel up', 'Pinch out'], action: 'Zoom in' },
+  { keys: ['Esc', 'P'], action: 'Pause and resume' },
+  { keys: ['F'], action: 'Show or hide the FPS and physics-time overlay' },
+  { keys: ['H'], action: 'Show this help' },
+  { keys: ['Tab', 'Enter'], action: 'Move between and press buttons in menus' },
+];
 
 /** Zoom applied at once on a key press, so a quick tap always changes the view. */
 export const KEY_ZOOM_STEP = 1.15;
@@ -23,4 +49,11 @@ export function wheelZoomFactor(deltaY: number, deltaMode: number): number {
   // deltaMode 1 = lines, 2 = pages; turn both into rough pixels.
   const pixels = deltaMode === 1 ? deltaY * 16 : deltaMode === 2 ? deltaY * 400 : deltaY;
   return Math.exp(-Math.max(-500, Math.min(500, pixels)) * WHEEL_ZOOM_PER_PIXEL);
+}
+
+/** Zoom factor of a pinch whose fingers moved from `before` to `after` apart (CSS px); bounded
+ * per event so a glitching touch screen cannot throw the view. */
+export function pinchZoomFactor(before: number, after: number): number {
+  if (!(before > 8) || !(after > 8)) return 1;
+  return Math.max(0.5, Math.min(2, after / before));
 }

@@ -1,0 +1,110 @@
+// The rules of a game round (thesis 3.3.2, Appendix B.2), as one small pure module: scoring,
+// the clock and the record of what was eaten. docs/game.md documents the same table; the tests in
+// game_rules.test.ts pin it.
+//
+// Score comes only from consuming (the core's "consumed" event, state buffer event type 4): an
+// object that is merely absorbed scores nothing. Agar gives a few points; a rigid cell many more,
+// scaled by its size (its full-size area, the event's `size`).
+
+/** Event kinds of the state buffer (docs/state-buffer.md, events `kind`). */
+export const KIND_AGAR = 1;
+export const KIND_RIGID_CELL = 2;
+
+export const SCORING = {
+  /** Points for one consumed agar pellet, whatever its size. */
+  agarPoints: 5,
+  /** Points per square world unit of a consumed rigid cell's full-size area … */
+  rigidPointsPerArea: 2,
+  /** … rounded to a multiple of this … */
+  rigidRounding: 5,
+  /** … and never less than this. */
+  rigidMinPoints: 25,
+} as const;
+
+/** Points for consuming one object of `kind` with full-size area `size`; 0 for anything else. */
+export function pointsFor(kind: number, size: number): number {
+  if (kind === KIND_AGAR) return SCORING.agarPoints;
+  if (kind === KIND_RIGID_CELL) {
+    const area = Number.isFinite(size) && size > 0 ? size : 0;
+    const raw = area * SCORING.rigidPointsPerArea;
+    return Math.max(SCORING.rigidMinPoints, Math.round(raw / SCORING.rigidRounding) * SCORING.rigidRounding);
+  }
+  return 0;
+}
+
+/** Area of a rigid cell of end-to-end `length` and width `length × aspect` (its initial ellipse,
+ * thesis 3.3.1); scenes default to aspect 0.42. */
+export function rigidCellArea(length: number, aspect = 0.42): number {
+  return (Math.PI / 4) * length * length * aspect;
+}
+
+export interface EatenTally {
+  count: number;
+  points: number;
+}
+
+export interface RoundSummary {
+  score: number;
+  timeLimit: number;
+  agar: EatenTally;
+  rigidCells: EatenTally & { areas: number[] };
+}
+
+/** One round: a time limit in simulated seconds, the score and what was eaten. The clock is the
+ * world's simulated time since the round's world was created, so it stands still whenever the
+ * physics does (paused, hidden tab) and a slow machine gets the same amount of play. */
+export class GameRound {
+  score = 0;
+  readonly agar: EatenTally = { count: 0, points: 0 };
+  readonly rigidCells: EatenTally & { areas: number[] } = { count: 0, points: 0, areas: [] };
+
+  constructor(readonly timeLimit: number) {
+    if (!(timeLimit > 0)) throw new RangeError(`a round needs a positive time limit, not ${timeLimit}`);
+  }
+
+  timeLeft(simTime: number): number {
+    return Math.max(0, this.timeLimit - Math.max(0, simTime));
+  }
+
+  isOver(simTime: number): boolean {
+    return this.timeLeft(simTime) <= 1e-6;
+  }
+
+  /** Whole steps of `timeStep` still to run before the clock reaches zero. */
+  stepsLeft(simTime: number, timeStep: number): number {
+    if (!(timeStep > 0)) return 0;
+    return Math.max(0, Math.ceil(this.timeLeft(simTime) / timeStep - 1e-4));
+  }
+
+  /** Records one consumed object and returns the points it gave. */
+  consume(kind: number, size: number): number {
+    const points = pointsFor(kind, size);
+    if (kind === KIND_AGAR) {
+      this.agar.count++;
+      this.agar.points += points;
+    } else if (kind === KIND_RIGID_CELL) {
+      this.rigidCells.count++;
+      this.rigidCells.points += points;
+      this.rigidCells.areas.push(size);
+    }
+    this.score += points;
+    return points;
+  }
+
+  summary(): RoundSummary {
+    return {
+      score: this.score,
+      timeLimit: this.timeLimit,
+      agar: { ...this.agar },
+      rigidCells: { ...this.rigidCells, areas: [...this.rigidCells.areas] },
+    };
+  }
+}
+
+/** Time left as the HUD shows it: "1:30", "0:42", and tenths in the last ten seconds ("9.4"). */
+export function formatTimeLeft(seconds: number): string {
+  const s = Math.max(0, Number.isFinite(seconds) ? seconds : 0);
+  if (s < 10) return (Math.floor(s * 10) / 10).toFixed(1);
+  const whole = Math.ceil(s - 1e-9);
+  return `${Math.floor(whole / 60)}:${String(whole % 60).padStart(2, '0')}`;
+}

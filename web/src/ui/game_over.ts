@@ -1,0 +1,59 @@
+// The end of a round: final score, best score, what was eaten, play again without reloading.
+import type { RoundSummary } from '../app/game_rules';
+import type { Panel } from './dialogs';
+import { h, setChildren, setText } from './dom';
+
+export interface GameOverActions {
+  again(): void;
+  newDish(): void;
+  menu(): void;
+}
+
+export class GameOverPanel implements Panel {
+  readonly el: HTMLElement;
+  readonly sub = false;
+  private readonly score: HTMLElement;
+  private readonly best: HTMLElement;
+  private readonly eaten: HTMLElement;
+  private readonly dish: HTMLElement;
+
+  constructor(actions: GameOverActions) {
+    this.score = h('div', { class: 'final-score', id: 'final-score' });
+    this.best = h('p', { class: 'best', id: 'final-best' });
+    this.eaten = h('ul', { class: 'eaten', id: 'final-eaten', 'aria-label': 'What you ate' });
+    this.dish = h('p', { class: 'panel-note' });
+    this.el = h(
+      'section',
+      { id: 'game-over', class: 'panel panel-over', role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'over-title', hidden: true },
+      h('h2', { id: 'over-title', class: 'panel-title' }, "Time's up!"),
+      h('p', { class: 'final-label' }, 'Final score'),
+      this.score,
+      this.best,
+      this.eaten,
+      h(
+        'div',
+        { class: 'stack' },
+        h('button', { class: 'btn btn-primary', id: 'over-again', 'data-autofocus': true, onclick: () => actions.again() }, 'Play again'),
+        h('button', { class: 'btn', id: 'over-new-dish', onclick: () => actions.newDish() }, 'New dish'),
+        h('button', { class: 'btn', id: 'over-menu', onclick: () => actions.menu() }, 'Main menu'),
+      ),
+      this.dish,
+    );
+  }
+
+  show(summary: RoundSummary, best: number, newBest: boolean, seed: number): void {
+    setText(this.score, String(summary.score));
+    this.best.classList.toggle('new-best', newBest);
+    setText(this.best, newBest && summary.score > 0 ? `New best score!` : `Best: ${best}`);
+    const a = summary.agar, r = summary.rigidCells;
+    const items: HTMLElement[] = [];
+    if (a.count > 0) items.push(h('li', {}, h('span', {}, `${a.count} agar pellet${a.count === 1 ? '' : 's'}`), h('span', { class: 'pts' }, `+${a.points}`)));
+    if (r.count > 0) {
+      const sizes = r.areas.map((x) => Math.round(x)).join(', ');
+      items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (size ${sizes})`), h('span', { class: 'pts' }, `+${r.points}`)));
+    }
+    if (items.length === 0) items.push(h('li', { class: 'none' }, 'Nothing digested this time. Swallow agar (the dark dots), then hold Q to digest it.'));
+    setChildren(this.eaten, ...items);
+    setText(this.dish, `Dish #${seed} · Play again keeps the same dish; New dish shuffles it.`);
+  }
+}

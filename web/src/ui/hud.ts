@@ -1,0 +1,78 @@
+// The head-up display (thesis 3.3.2): score and time left over the microscope view, a line of
+// advice for newcomers (game mode), and a pause button (touch users have no Esc key).
+import { formatTimeLeft } from '../app/game_rules';
+import type { Mode } from '../app/url_params';
+import { h, setText } from './dom';
+
+export class Hud {
+  readonly el: HTMLElement;
+  private readonly game: HTMLElement;
+  private readonly score: HTMLElement;
+  private readonly gain: HTMLElement;
+  private readonly time: HTMLElement;
+  private readonly timeBox: HTMLElement;
+  private readonly best: HTMLElement;
+  private readonly tip: HTMLElement;
+  private readonly simLabel: HTMLElement;
+  private lastScore = -1;
+  private gainTimer = 0;
+
+  constructor(pause: () => void) {
+    this.score = h('span', { class: 'hud-value', id: 'hud-score', 'aria-live': 'off' }, '0');
+    this.gain = h('span', { class: 'hud-gain', id: 'hud-gain', 'aria-hidden': 'true' });
+    this.time = h('span', { class: 'hud-value', id: 'hud-time' }, '1:30');
+    this.best = h('span', { class: 'hud-best', id: 'hud-best' });
+    this.timeBox = h('div', { class: 'hud-box hud-timebox' }, h('span', { class: 'hud-label' }, 'Time left'), this.time);
+    this.game = h(
+      'div',
+      { class: 'hud-game', id: 'hud-game' },
+      h('div', { class: 'hud-box hud-scorebox' }, h('span', { class: 'hud-label' }, 'Score'), this.score, this.gain, this.best),
+      this.timeBox,
+    );
+    this.tip = h('div', { class: 'hud-tip', id: 'hud-tip', role: 'status' });
+    this.simLabel = h('div', { class: 'hud-sim', id: 'hud-sim' }, 'Simulation');
+    const pauseButton = h('button', { class: 'hud-pause', id: 'hud-pause', title: 'Pause (Esc)', 'aria-label': 'Pause (Esc or P)', onclick: () => pause() },
+      h('span', { class: 'pause-icon', 'aria-hidden': 'true' }));
+    this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, pauseButton);
+  }
+
+  set visible(v: boolean) {
+    this.el.hidden = !v;
+  }
+
+  setMode(mode: Mode): void {
+    this.game.hidden = mode !== 'game';
+    this.tip.hidden = mode !== 'game';
+    this.simLabel.hidden = mode !== 'simulation';
+    this.lastScore = -1;
+    setText(this.gain, '');
+  }
+
+  update(score: number, timeLeft: number, best: number): void {
+    if (score !== this.lastScore) {
+      setText(this.score, String(score));
+      this.lastScore = score;
+    }
+    setText(this.time, formatTimeLeft(timeLeft));
+    this.timeBox.classList.toggle('low', timeLeft < 10);
+    setText(this.best, best > 0 ? `best ${best}` : '');
+  }
+
+  setTip(text: string): void {
+    setText(this.tip, text);
+    this.tip.classList.toggle('empty', text === '');
+  }
+
+  /** "+N" next to the score, restarting its animation. */
+  flashGain(points: number): void {
+    this.gain.textContent = `+${points}`;
+    this.gain.classList.remove('show');
+    void this.gain.offsetWidth; // restart the CSS animation
+    this.gain.classList.add('show');
+    clearTimeout(this.gainTimer);
+    this.gainTimer = window.setTimeout(() => {
+      this.gain.classList.remove('show');
+      this.gain.textContent = '';
+    }, 1500);
+  }
+}

@@ -1,0 +1,71 @@
+// Settings, remembered in localStorage: quality (the levels of public/quality.json and auto),
+// effects on/off, reduced motion, the FPS overlay.
+import { AUTO, type QualityDoc } from '../app/quality';
+import type { Settings } from '../app/settings';
+import type { Panel } from './dialogs';
+import { h, setText } from './dom';
+
+export class SettingsPanel implements Panel {
+  readonly el: HTMLElement;
+  readonly sub = true;
+  private readonly quality: HTMLSelectElement;
+  private readonly qualityNote: HTMLElement;
+  private readonly effects: HTMLInputElement;
+  private readonly reducedMotion: HTMLInputElement;
+  private readonly showFps: HTMLInputElement;
+  private doc: QualityDoc | null = null;
+  private active = '';
+
+  constructor(private readonly change: (patch: Partial<Settings>) => void, close: () => void) {
+    this.quality = h('select', { id: 'setting-quality', 'aria-describedby': 'setting-quality-note' });
+    this.quality.addEventListener('change', () => this.change({ quality: this.quality.value }));
+    this.qualityNote = h('p', { class: 'setting-note', id: 'setting-quality-note' });
+    const check = (id: string, key: 'effects' | 'reducedMotion' | 'showFps') => {
+      const input = h('input', { type: 'checkbox', id });
+      input.addEventListener('change', () => this.change({ [key]: input.checked }));
+      return input;
+    };
+    this.effects = check('setting-effects', 'effects');
+    this.reducedMotion = check('setting-reduced-motion', 'reducedMotion');
+    this.showFps = check('setting-fps', 'showFps');
+    const toggle = (input: HTMLInputElement, label: string, note: string) =>
+      h('label', { class: 'toggle', for: input.id }, input, h('span', {}, h('b', {}, label), h('small', {}, note)));
+    this.el = h(
+      'section',
+      { id: 'settings', class: 'panel panel-settings', role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'settings-title', hidden: true },
+      h('h2', { id: 'settings-title', class: 'panel-title' }, 'Settings'),
+      h('div', { class: 'setting' }, h('label', { for: 'setting-quality' }, h('b', {}, 'Quality')), this.quality, this.qualityNote),
+      toggle(this.effects, 'Effects', 'Blur and the out-of-focus background layer'),
+      toggle(this.reducedMotion, 'Reduced motion', 'Still background, no flicker, no animated menus'),
+      toggle(this.showFps, 'Show FPS', 'Frame rate and physics time overlay (also F)'),
+      h('div', { class: 'row' }, h('button', { class: 'btn btn-primary', id: 'settings-close', onclick: () => close() }, 'Done')),
+    );
+  }
+
+  /** Fills the panel from the current settings; `active` is the level running now. */
+  update(settings: Settings, doc: QualityDoc | null, choice: string, active: string): void {
+    if (doc && doc !== this.doc) {
+      this.doc = doc;
+      this.quality.replaceChildren(
+        h('option', { value: AUTO }, 'Auto (fit this machine)'),
+        ...doc.levels.map((l) => h('option', { value: l.name }, l.label + (l.name === doc.default ? ' (default)' : ''))),
+      );
+    }
+    this.active = active;
+    this.quality.value = choice;
+    this.effects.checked = settings.effects;
+    this.reducedMotion.checked = settings.reducedMotion;
+    this.showFps.checked = settings.showFps;
+    this.describe(choice);
+  }
+
+  private describe(choice: string): void {
+    const doc = this.doc;
+    if (!doc) return;
+    const level = doc.levels.find((l) => l.name === (choice === AUTO ? this.active : choice));
+    const text = choice === AUTO
+      ? `Picks the most accurate level whose physics fits half of each frame on this machine, and steps down if it stops fitting. Now: ${level?.label ?? this.active}.`
+      : (level?.description ?? '');
+    setText(this.qualityNote, text);
+  }
+}

@@ -1,0 +1,59 @@
+// The start screen: choose Game or Simulation (thesis B.1), with the controls explained.
+import type { Mode } from '../app/url_params';
+import type { Panel } from './dialogs';
+import { h, kbd } from './dom';
+
+export interface StartScreenActions {
+  choose(mode: Mode): void;
+  settings(): void;
+  help(): void;
+}
+
+export class StartScreen implements Panel {
+  readonly el: HTMLElement;
+  readonly sub = false;
+  private readonly gameText: HTMLElement;
+
+  constructor(actions: StartScreenActions) {
+    this.gameText = h('span', { class: 'mode-text' });
+    const game = h(
+      'button',
+      { class: 'mode mode-game', id: 'start-game', 'data-autofocus': true, onclick: () => actions.choose('game') },
+      h('span', { class: 'mode-name' }, 'Game'),
+      this.gameText,
+    );
+    const sim = h(
+      'button',
+      { class: 'mode mode-sim', id: 'start-simulation', onclick: () => actions.choose('simulation') },
+      h('span', { class: 'mode-name' }, 'Simulation'),
+      h('span', { class: 'mode-text' }, 'The sandbox: no rules, no timer, no hints. Crawl, engulf and watch the cells move.'),
+    );
+    this.el = h(
+      'section',
+      { id: 'start', class: 'panel panel-start', role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'start-title', hidden: true },
+      h('h1', { id: 'start-title', class: 'title' }, 'Phago'),
+      h('p', { class: 'subtitle' }, 'A single cell under a light microscope, on real physics.'),
+      h('div', { class: 'modes' }, game, sim),
+      h(
+        'ul',
+        { class: 'brief', 'aria-label': 'Controls' },
+        h('li', {}, h('b', {}, 'Hold the mouse'), ' or ', h('b', {}, 'touch and hold'), ': your cell crawls toward the pointer.'),
+        h('li', {}, 'Push into a dark dot (agar) or a smaller cell to ', h('b', {}, 'swallow'), ' it.'),
+        h('li', {}, 'Hold ', kbd('Q'), ' (or the ', h('b', {}, 'EAT'), ' button) to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
+        h('li', {}, kbd('A'), ' ', kbd('D'), ', wheel or pinch: zoom · ', kbd('Esc'), ' pause · ', kbd('H'), ' help'),
+      ),
+      h(
+        'div',
+        { class: 'row' },
+        h('button', { class: 'btn', id: 'start-settings', onclick: () => actions.settings() }, 'Settings'),
+        h('button', { class: 'btn', id: 'start-help', onclick: () => actions.help() }, 'Controls and rules'),
+      ),
+    );
+    this.setTimeLimit(90);
+  }
+
+  setTimeLimit(seconds: number): void {
+    const t = seconds < 120 || seconds % 60 !== 0 ? `${seconds}-second` : `${seconds / 60}-minute`;
+    this.gameText.textContent = `A ${t} round: swallow agar and smaller cells, digest them for points, grow big enough for the large ones.`;
+  }
+}

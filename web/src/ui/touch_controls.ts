@@ -1,0 +1,47 @@
+// The on-screen consume button for touch and pen (Q on a keyboard): hold it to digest.
+import { h } from './dom';
+
+export class TouchControls {
+  readonly el: HTMLElement;
+  private readonly eat: HTMLButtonElement;
+
+  constructor(setHeld: (held: boolean) => void) {
+    this.eat = h(
+      'button',
+      { class: 'eat', id: 'touch-eat', 'aria-label': 'Eat: hold to digest what is inside (Q)' },
+      h('span', { class: 'eat-label' }, 'EAT'),
+      h('small', {}, 'hold'),
+    );
+    const down = (e: Event) => {
+      e.preventDefault();
+      this.eat.classList.add('held');
+      setHeld(true);
+    };
+    const up = () => {
+      this.eat.classList.remove('held');
+      setHeld(false);
+    };
+    this.eat.addEventListener('pointerdown', (e) => {
+      this.eat.setPointerCapture?.(e.pointerId);
+      down(e);
+    });
+    for (const type of ['pointerup', 'pointercancel', 'lostpointercapture']) this.eat.addEventListener(type, up);
+    this.eat.addEventListener('contextmenu', (e) => e.preventDefault());
+    // Held from the keyboard too (Space / Enter while focused).
+    this.eat.addEventListener('keydown', (e) => {
+      if ((e.key === ' ' || e.key === 'Enter') && !e.repeat) down(e);
+    });
+    this.eat.addEventListener('keyup', (e) => {
+      if (e.key === ' ' || e.key === 'Enter') up();
+    });
+    this.el = h('div', { class: 'touch-controls', id: 'touch-controls', hidden: true }, this.eat);
+  }
+
+  set visible(v: boolean) {
+    this.el.hidden = !v;
+  }
+
+  get visible(): boolean {
+    return !this.el.hidden;
+  }
+}
