@@ -14,10 +14,15 @@ namespace {
 using phago::World;
 
 std::string g_error;
-// Handles index this table (handle = index + 1); a destroyed slot stays null, so a stale
-// handle is reported as unknown rather than reaching another world.
-std::vector<std::unique_ptr<World>> g_worlds;
-constexpr size_t kMaxWorlds = 1024;
+// A handle is a slot and the slot's generation: (generation << 16) | (slot + 1). Slots are
+// reused after destroy with the next generation, so a stale handle is unknown, never another world.
+struct Slot {
+  std::unique_ptr<World> world;
+  int32_t generation = 0;
+};
+std::vector<Slot> g_slots;
+constexpr size_t kMaxWorlds = 1024; // alive at once
+constexpr int32_t kMaxGeneration = 0x7fff;
 
 int32_t fail(phago_status status, std::string message) {
   g_error = std::move(message);
@@ -25,8 +30,10 @@ int32_t fail(phago_status status, std::string message) {
 }
 
 World* find(int32_t handle) {
-  if (handle <= 0 || size_t(handle) > g_worlds.size()) return nullptr;
-  return g_worlds[size_t(handle) - 1].get();
+  if (handle <= 0) return nullptr;
+  const size_t slot = size_t(handle & 0xffff) - 1;
+  if (slot >= g_slots.size() || g_slots[slot].generation != (handle >> 16)) return nullptr;
+  return g_slots[slot].world.get();
 }
 
 int32_t unknown(int32_t handle) {
@@ -45,21 +52,25 @@ const char* phago_last_error(void) { return g_error.c_str(); }
 
 int32_t phago_world_create(const char* scene_json, uint32_t length, uint32_t seed) {
   if (!scene_json) return fail(PHAGO_E_INVALID_ARGUMENT, "scene_json is null");
-  if (g_worlds.size() >= kMaxWorlds)
-    return fail(PHAGO_E_LIMIT, "more than " + std::to_string(kMaxWorlds) + " worlds created");
+  size_t slot = 0;
+  while (slot < g_slots.size() && g_slots[slot].world) ++slot;
+  if (slot >= kMaxWorlds) return fail(PHAGO_E_LIMIT, "more than " + std::to_string(kMaxWorlds) + " worlds alive");
   phago::SceneResult parsed = phago::parseScene(scene_json, length);
   if (!parsed.ok) return fail(parsed.limit ? PHAGO_E_LIMIT : PHAGO_E_SCENE, parsed.error);
   std::string error;
   std::unique_ptr<World> world = World::create(parsed.scene, seed, error);
   if (!world) return fail(PHAGO_E_SCENE, error);
-  g_worlds.push_back(std::move(world));
+  if (slot == g_slots.size()) g_slots.emplace_back();
+  Slot& s = g_slots[slot];
+  s.world = std::move(world);
+  s.generation = s.generation % kMaxGeneration + 1;
   g_error.clear();
-  return int32_t(g_worlds.size());
+  return (s.generation << 16) | int32_t(slot + 1);
 }
 
 int32_t phago_world_destroy(int32_t handle) {
   if (!find(handle)) return unknown(handle);
-  g_worlds[size_t(handle) - 1].reset();
+  g_slots[size_t(handle & 0xffff) - 1].world.reset();
   return PHAGO_OK;
 }
 
