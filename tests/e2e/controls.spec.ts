@@ -4,7 +4,7 @@ import { expect, test } from '@playwright/test';
 import { mainCanvas, screenOf, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
 test.beforeEach(async ({ page }) => {
-  await page.goto('/');
+  await page.goto('/?mode=simulation');
   await waitForRunning(page, 10);
 });
 

@@ -32,7 +32,7 @@ test('the same ?seed= gives the same world, frame for frame, across two loads', 
   for (let i = 0; i < 2; i++) {
     const context = await browser.newContext();
     const page = await context.newPage();
-    runs.push(await recordRun(page, '/?scene=demo&seed=4242', 90));
+    runs.push(await recordRun(page, '/?mode=simulation&scene=demo&seed=4242', 90));
     await context.close();
   }
   const common = [...runs[0].keys()].filter((f) => runs[1].has(f)).sort((a, b) => a - b);

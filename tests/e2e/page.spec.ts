@@ -4,7 +4,7 @@ import { collectErrors, mainCanvas, pixelStats, snapshot, waitForRunning, waitFr
 
 test('the page loads and runs for a second with no console error or failed request', async ({ page }) => {
   const errors = collectErrors(page);
-  await page.goto('/');
+  await page.goto('/?mode=simulation');
   await waitForRunning(page);
   await waitFrames(page, 60);
   expect((await snapshot(page)).error).toBeNull();
@@ -12,7 +12,7 @@ test('the page loads and runs for a second with no console error or failed reque
 });
 
 test('the canvas is not blank: its pixels vary like a microscope picture, not a flat fill', async ({ page }, testInfo) => {
-  await page.goto('/');
+  await page.goto('/?mode=simulation');
   await waitForRunning(page);
   await waitFrames(page, 30);
   const canvas = await mainCanvas(page);
@@ -36,7 +36,7 @@ test('the canvas is not blank: its pixels vary like a microscope picture, not a 
 });
 
 test('the picture changes over time (the simulation is animated, not a still)', async ({ page }) => {
-  await page.goto('/');
+  await page.goto('/?mode=simulation');
   await waitForRunning(page);
   const canvas = await mainCanvas(page);
   const a = await canvas.screenshot();
@@ -46,7 +46,7 @@ test('the picture changes over time (the simulation is animated, not a still)', 
 });
 
 test('the snapshot has every documented field with the right type', async ({ page }) => {
-  await page.goto('/');
+  await page.goto('/?mode=simulation');
   await waitForRunning(page, 2);
   const s = await snapshot(page);
   const isInt = (v: unknown) => typeof v === 'number' && Number.isInteger(v);
@@ -86,7 +86,7 @@ test('the snapshot has every documented field with the right type', async ({ pag
 
 test('the demo scene builds what demo.json lists', async ({ page, request }) => {
   const scene = await (await request.get('/scenes/demo.json')).json();
-  await page.goto('/?scene=demo');
+  await page.goto('/?mode=simulation&scene=demo');
   const s = await waitForRunning(page);
   const listed = (key: string) =>
     (scene[key] ?? []).reduce((n: number, g: { count?: number }) => n + (g.count ?? 1), 0);
