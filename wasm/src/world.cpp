@@ -50,6 +50,31 @@ bool World::populate(uint32_t seed, std::string& error) {
   }
   if (player_) goal_ = player_->centroid();
 
+  // The largest objects are placed first, while there is room.
+  for (size_t gi = 0; gi < scene_.rigidCells.size(); ++gi) {
+    const RigidCellGroupSpec& g = scene_.rigidCells[gi];
+    auto add = [&](b2Vec2 c, float length) {
+      const float angle = rng.uniform(0, 2 * b2_pi);
+      pop_.rigidCells.push_back(std::make_unique<RigidCell>(world_, g, physics, c, length, angle, nextId_++));
+      pop_.wanderers.emplace(pop_.rigidCells.back()->id(),
+                             Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max));
+    };
+    for (const auto& at : g.at) {
+      const float length = rng.uniform(g.length.min, g.length.max);
+      placer.reserve(b2Vec2(at.first, at.second), 0.5f * length);
+      add(b2Vec2(at.first, at.second), length);
+    }
+    for (int i = 0; i < g.count; ++i) {
+      const float length = rng.uniform(g.length.min, g.length.max);
+      b2Vec2 c;
+      if (!placer.place(rng, 0.5f * length, g.clearance, c)) {
+        error = "scene: rigidCells[" + std::to_string(gi) + "].count: only " + std::to_string(i) + " of " +
+                std::to_string(g.count) + " fit in the dish";
+        return false;
+      }
+      add(c, length);
+    }
+  }
   for (size_t gi = 0; gi < scene_.platelets.size(); ++gi) {
     const PlateletGroupSpec& g = scene_.platelets[gi];
     for (const auto& at : g.at) {
@@ -88,30 +113,6 @@ bool World::populate(uint32_t seed, std::string& error) {
     }
   }
 
-  for (size_t gi = 0; gi < scene_.rigidCells.size(); ++gi) {
-    const RigidCellGroupSpec& g = scene_.rigidCells[gi];
-    auto add = [&](b2Vec2 c, float length) {
-      const float angle = rng.uniform(0, 2 * b2_pi);
-      pop_.rigidCells.push_back(std::make_unique<RigidCell>(world_, g, physics, c, length, angle, nextId_++));
-      pop_.wanderers.emplace(pop_.rigidCells.back()->id(),
-                             Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max));
-    };
-    for (const auto& at : g.at) {
-      const float length = rng.uniform(g.length.min, g.length.max);
-      placer.reserve(b2Vec2(at.first, at.second), 0.5f * length);
-      add(b2Vec2(at.first, at.second), length);
-    }
-    for (int i = 0; i < g.count; ++i) {
-      const float length = rng.uniform(g.length.min, g.length.max);
-      b2Vec2 c;
-      if (!placer.place(rng, 0.5f * length, g.clearance, c)) {
-        error = "scene: rigidCells[" + std::to_string(gi) + "].count: only " + std::to_string(i) + " of " +
-                std::to_string(g.count) + " fit in the dish";
-        return false;
-      }
-      add(c, length);
-    }
-  }
   return true;
 }
 

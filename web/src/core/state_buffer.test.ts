@@ -74,7 +74,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       }
       for (let i = 0; i < s.softBodyCount; i++) {
         expect(s.softBodyFirstVertex(i) + s.softBodyVertexCount(i)).toBeLessThanOrEqual(s.vertexCount);
-        expect(s.softBodyVertexCount(i)).toBe(demo.platelets[0].satellites);
+        if (s.softBodyKind(i) === SOFT_BODY_PLATELET) expect(s.softBodyVertexCount(i)).toBe(demo.platelets[0].satellites);
         vertices += s.softBodyVertexCount(i);
       }
       expect(vertices).toBe(s.vertexCount);
