@@ -440,7 +440,7 @@ export class Session implements UiActions {
     r.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'EAT' : 'Q' });
   }
 
-  /** One line of advice for a newcomer, from what is happening now. */
+  /** One short line of advice for a newcomer, from what is happening now. */
   private tip(s: StateBuffer): string {
     const p = F.playerIndex(s);
     if (p < 0) return '';
@@ -451,11 +451,23 @@ export class Session implements UiActions {
     if (flags & FLAG_SWALLOWING) return 'Swallowing the cell…';
     if (agar + rigid > 0) {
       const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
-      return `Hold ${key} to digest what you swallowed (${what}): only digesting scores`;
+      return `${what} inside: hold ${key} to digest for points`;
     }
-    if (!this.moved) return this.touchUsed ? 'Touch and hold where you want your cell to crawl' : 'Hold the mouse button where you want your cell to crawl';
-    if (F.absorbableRigidCells(s) > 0) return 'A green arrow marks a cell small enough to swallow: push into it';
-    return 'Push into the dark dots (agar) to swallow them; digest to grow';
+    if (!this.moved) return this.touchUsed ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl';
+    if (this.absorbableInView(s)) return 'Green arrow: small enough to swallow. Push into it';
+    return 'Push into the dark dots (agar) to swallow them';
+  }
+
+  /** Whether a rigid cell the player could absorb now is on screen (and the renderer marks it). */
+  private absorbableInView(s: StateBuffer): boolean {
+    const r = this.renderer as Partial<RendererExtras> | null;
+    if (!r || typeof r.setHints !== 'function') return false;
+    const c = this.camera, hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
+    for (let i = 0; i < s.softBodyCount; i++) {
+      if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
+      if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
+    }
+    return false;
   }
 
   // ---- inspection --------------------------------------------------------------------------------

@@ -1,0 +1,46 @@
+// Start-up (issue 4): a loading indicator with progress, and a clear message instead of a blank
+// page when the browser lacks WebAssembly or WebGL.
+import { expect, test } from '@playwright/test';
+import { snap } from './game_helpers';
+
+test.use({ viewport: { width: 480, height: 300 } });
+
+test('a loading indicator shows progress while the core loads, then goes away', async ({ page }) => {
+  // Slow the wasm download a little so the indicator can be seen.
+  await page.route('**/*.wasm', async (route) => {
+    await new Promise((r) => setTimeout(r, 600));
+    await route.continue();
+  });
+  await page.goto('/?mode=simulation&scene=test-feed');
+  const loading = page.locator('#loading');
+  await expect(loading).toBeVisible();
+  await expect(loading).toContainText(/Loading/);
+  await expect(loading).toContainText(/%/);
+  await expect(loading).toBeHidden({ timeout: 45_000 });
+  expect((await snap(page)).error).toBeNull();
+});
+
+test('without WebAssembly the page says so instead of staying blank', async ({ page }) => {
+  await page.addInitScript(() => {
+    // @ts-expect-error: removing the global on purpose
+    delete window.WebAssembly;
+  });
+  await page.goto('/?mode=game');
+  await expect(page.getByText(/cannot run WebAssembly/)).toBeVisible();
+  await expect(page.getByText(/Phago cannot start/)).toBeVisible();
+  expect((await snap(page)).error).toMatch(/WebAssembly/);
+});
+
+test('without WebGL the page says so instead of staying blank', async ({ page }) => {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      if (/webgl/i.test(type)) return null;
+      return (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof original;
+  });
+  await page.goto('/?mode=game');
+  await expect(page.getByText(/WebGL/).first()).toBeVisible({ timeout: 30_000 });
+  await expect(page.getByText(/Phago cannot start/)).toBeVisible();
+  expect((await snap(page)).error).toMatch(/WebGL/);
+});
