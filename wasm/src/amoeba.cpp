@@ -52,7 +52,7 @@ float particleSizeFactor(uint32_t particleId) {
 }
 
 Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng)
-    : spec_(spec), id_(id), world_(world), rng_(rng.next() | uint64_t(rng.next()) << 32), timeStep_(physics.timeStep),
+    : spec_(spec), id_(id), world_(world), rng_(rng.next64()), timeStep_(physics.timeStep),
       linearDamping_(physics.linearDamping) {
   goal_ = b2Vec2(spec.x, spec.y);
   buildChain();
@@ -145,7 +145,8 @@ void Amoeba::applyGrowth() {
   for (int i = 0; i < batch; ++i) {
     b2ParticleDef def;
     def.flags = b2_waterParticle | b2_viscousParticle;
-    def.position = at + b2Vec2(rng_.uniform(-jitter, jitter), rng_.uniform(-jitter, jitter));
+    const float dx = rng_.uniform(-jitter, jitter), dy = rng_.uniform(-jitter, jitter); // in this order on every compiler
+    def.position = at + b2Vec2(dx, dy);
     def.color = grownTint(rng_);
     def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
     particles_->CreateParticle(def);
@@ -195,7 +196,8 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
         const int32 source = int32(rng_.next() % uint32_t(count));
         b2ParticleDef def;
         def.flags = b2_waterParticle | b2_viscousParticle;
-        def.position = pos[source] + b2Vec2(rng_.uniform(-0.5f, 0.5f) * particleRadius, rng_.uniform(-0.5f, 0.5f) * particleRadius);
+        const float dx = rng_.uniform(-0.5f, 0.5f), dy = rng_.uniform(-0.5f, 0.5f);
+        def.position = pos[source] + particleRadius * b2Vec2(dx, dy);
         def.color = particles_->GetColorBuffer()[source];
         def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
         particles_->CreateParticle(def);

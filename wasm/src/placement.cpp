@@ -40,7 +40,11 @@ bool Placer::place(Rng& rng, float r, float clearance, b2Vec2& out) {
   const float lo_y = min_.y + r + clearance, hi_y = max_.y - r - clearance;
   if (lo_x > hi_x || lo_y > hi_y) return false;
   for (int attempt = 0; attempt < 2000; ++attempt) {
-    const b2Vec2 c(rng.uniform(lo_x, hi_x), rng.uniform(lo_y, hi_y));
+    // Two statements: the order of evaluation of function arguments differs between compilers
+    // (g++ and em++ disagree), and the same seed must give the same world in every build.
+    const float x = rng.uniform(lo_x, hi_x);
+    const float y = rng.uniform(lo_y, hi_y);
+    const b2Vec2 c(x, y);
     if (free(c, r, clearance)) {
       reserve(c, r);
       out = c;

@@ -19,6 +19,10 @@ public:
     uint32_t rot = uint32_t(old >> 59u);
     return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
   }
+  uint64_t next64() {
+    const uint64_t lo = next();
+    return lo | uint64_t(next()) << 32;
+  }
   float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); } // [0, 1)
   float uniform(float lo, float hi) { return lo + (hi - lo) * uniform(); }
 

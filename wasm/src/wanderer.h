@@ -15,7 +15,8 @@ public:
     timer_ -= dt;
     if (timer_ <= 0 || (goal_ - at).LengthSquared() < 4) {
       const b2Vec2 margin = 0.1f * (max_ - min_);
-      goal_.Set(rng_.uniform(min_.x + margin.x, max_.x - margin.x), rng_.uniform(min_.y + margin.y, max_.y - margin.y));
+      const float x = rng_.uniform(min_.x + margin.x, max_.x - margin.x); // x first on every compiler
+      goal_.Set(x, rng_.uniform(min_.y + margin.y, max_.y - margin.y));
       timer_ = rng_.uniform(3, 8);
     }
     return goal_;

@@ -89,3 +89,14 @@ TEST(Scene, ObjectsThatDoNotFitAreAnErrorNotACrash) {
   EXPECT_FALSE(world);
   EXPECT_EQ(error, "scene: platelets[0].count: only 1 of 50 fit in the dish");
 }
+
+TEST(Scene, NativeBuildPlacesTheDemoWorldAsTheWasmBuildDoes) {
+  // wasm/tests/js/c_api.test.ts expects the same numbers from the wasm build. Function
+  // arguments are evaluated in different orders by g++ and em++, so the core never draws two
+  // random numbers within one expression.
+  auto world = makeWorld(readScene("demo"), 1);
+  const b2Vec2 p = world->platelets()[0]->kernel()->GetPosition();
+  EXPECT_FLOAT_EQ(p.x, -66.8835907f);
+  EXPECT_FLOAT_EQ(p.y, 24.2650375f);
+
+}

@@ -3,6 +3,8 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { type CoreModule, createWorld, demoScene, lastError, loadCore } from './load_core';
 
+// Where the native build puts platelet 0 of the demo scene with seed 1 (scene_test.cpp).
+const FIRST_PLATELET_SEED_1 = [Math.fround(-66.8835907), Math.fround(24.2650375)];
 const OK = 0, INVALID = -1, UNKNOWN = -2, SCENE = -3, LIMIT = -4;
 const MOVE = 1;
 
@@ -91,5 +93,19 @@ describe('phago C API in wasm', () => {
     };
     expect(run(11)).toEqual(run(11));
     expect(run(11)).not.toEqual(run(12));
+  });
+});
+
+describe('the wasm build and the native build', () => {
+  it('place the demo world identically (no compiler-dependent evaluation order)', () => {
+    // Platelet centres of seed 1, as the native build places them (wasm/tests/scene_test.cpp
+    // checks the same numbers natively): both builds must make the same world from a seed.
+    const w = createWorld(m, demoScene, 1);
+    const b = m._phago_world_state(w) >>> 2;
+    const soft = b + 16 + 2 * 4;
+    const rec = b + m.HEAPU32[soft]!; // the first soft body: platelet 0
+    const kernel = [m.HEAPF32[rec + 4]!, m.HEAPF32[rec + 5]!];
+    m._phago_world_destroy(w);
+    expect(kernel).toEqual(FIRST_PLATELET_SEED_1);
   });
 });

@@ -131,6 +131,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       for (let i = 0; i < s.softBodyCount; i++) {
         expect(inside(s.softBodyKernelX(i), s.softBodyKernelY(i))).toBe(true);
         expect(s.softBodyRestRadius(i)).toBeGreaterThan(s.softBodyKernelRadius(i));
+        if (s.softBodyKind(i) !== SOFT_BODY_PLATELET) continue; // rigid cells carry a heading, not an anchor
         expect(Math.hypot(s.softBodyKernelX(i) - s.softBodyAnchorX(i), s.softBodyKernelY(i) - s.softBodyAnchorY(i)))
           .toBeLessThanOrEqual(demo.platelets[0].anchor.maxDistance + 0.5);
       }
@@ -164,7 +165,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       const expected = snapshot(before);
       // Larger worlds force the heap to grow, which replaces the ArrayBuffer. Keep making them
       // until it happens (the initial heap holds a few), then re-read the first world.
-      const big = JSON.stringify({ ...demo, dish: { ...demo.dish, width: 560, height: 400 }, platelets: [{ ...demo.platelets[0], count: 600 }] });
+      const big = JSON.stringify({ ...demo, dish: { ...demo.dish, width: 560, height: 400 }, platelets: [{ ...demo.platelets[0], count: 600 }], rigidCells: [] });
       const others: PhagoWorld[] = [];
       try {
         while (others.length < 12 && w.state().f32.buffer === oldBuffer) {
