@@ -167,8 +167,9 @@ export async function holdKey(page: Page, key: string, done: (s: GameSnapshot) =
   }
 }
 
-/** Opens `url` and waits until the page is in `state` with a world. */
+/** Opens `url` and waits until the page is in `state` with a world and a running frame loop. */
 export async function openAt(page: Page, url: string, state: GameSnapshot['state'] = 'playing'): Promise<GameSnapshot> {
   await page.goto(url);
+  await page.waitForFunction(() => (window as unknown as PhagoWindow).phago?.stats?.() != null || !!(window as unknown as PhagoWindow).phago?.snapshot().error, null, { timeout: 45_000, polling: 100 });
   return until(page, (s, st) => s.state === st && s.hashAtStart !== null, state, 45_000, `page in state ${state}`);
 }

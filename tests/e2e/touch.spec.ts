@@ -5,7 +5,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { canvasBox, openAt, screenPoint, snap, until } from './game_helpers';
 
-test.use({ viewport: { width: 360, height: 640 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+test.use({ viewport: { width: 320, height: 568 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
 
 async function touch(page: Page) {
   const cdp = await page.context().newCDPSession(page);
@@ -49,7 +49,7 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   for (const sel of ['#hud-game', '#hud-tip', '#hud-pause', '#touch-eat']) {
     const b = (await page.locator(sel).boundingBox())!;
     expect(b.x, `${sel} left`).toBeGreaterThanOrEqual(0);
-    expect(b.x + b.width, `${sel} right`).toBeLessThanOrEqual(360);
+    expect(b.x + b.width, `${sel} right`).toBeLessThanOrEqual(320);
   }
 
   // The pause button works by touch; the pause panel's buttons are finger-sized.
@@ -82,11 +82,11 @@ test('two fingers pinch to zoom', async ({ page }) => {
 });
 
 test('the start screen fits a phone and its text is large enough', async ({ page }) => {
-  await openAt(page, '/', 'menu');
+  await openAt(page, '/?scene=test-feed', 'menu');
   const start = page.locator('#start');
   await expect(start).toBeVisible();
   const b = (await start.boundingBox())!;
-  expect(b.width).toBeLessThanOrEqual(360);
+  expect(b.width).toBeLessThanOrEqual(320);
   for (const sel of ['.brief li', '.mode-text', '#start-settings']) {
     const size = await page.locator(sel).first().evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
     expect(size, `${sel} font size`).toBeGreaterThanOrEqual(14);

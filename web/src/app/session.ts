@@ -284,7 +284,7 @@ export class Session implements UiActions {
     this.best = recordBest(this.d.store, this.sceneName ?? '', round.timeLimit, round.score);
     this.ui.hud.update(round.score, 0, this.best);
     this.ui.hud.setTip('');
-    this.ui.over.show(round.summary(), this.best, round.score > before, this.seed);
+    this.ui.over.show(round.summary(), this.best, round.score > before, this.seed, this.touchUsed ? 'EAT' : 'Q');
     this.ui.dialogs.replace(this.ui.over);
   }
 

@@ -41,7 +41,7 @@ export class GameOverPanel implements Panel {
     );
   }
 
-  show(summary: RoundSummary, best: number, newBest: boolean, seed: number): void {
+  show(summary: RoundSummary, best: number, newBest: boolean, seed: number, consumeKey = 'Q'): void {
     setText(this.score, String(summary.score));
     this.best.classList.toggle('new-best', newBest);
     setText(this.best, newBest && summary.score > 0 ? `New best score!` : `Best: ${best}`);
@@ -52,7 +52,7 @@ export class GameOverPanel implements Panel {
       const sizes = r.areas.map((x) => Math.round(x)).join(', ');
       items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (size ${sizes})`), h('span', { class: 'pts' }, `+${r.points}`)));
     }
-    if (items.length === 0) items.push(h('li', { class: 'none' }, 'Nothing digested this time. Swallow agar (the dark dots), then hold Q to digest it.'));
+    if (items.length === 0) items.push(h('li', { class: 'none' }, `Nothing digested this time. Swallow agar (the dark dots), then hold ${consumeKey} to digest it.`));
     setChildren(this.eaten, ...items);
     setText(this.dish, `Dish #${seed} · Play again keeps the same dish; New dish shuffles it.`);
   }
