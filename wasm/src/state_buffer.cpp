@@ -38,6 +38,12 @@ void StateBuffer::finish() {
     }
   }
   words_[header::kTotalWords] = uint32_t(words_.size());
+  // FNV-1a over every byte of the buffer with the hash word zero: the determinism fingerprint
+  // that replays and cross-build checks compare.
+  uint32_t h = 2166136261u;
+  for (uint32_t w : words_)
+    for (int b = 0; b < 4; ++b) h = (h ^ ((w >> (8 * b)) & 0xffu)) * 16777619u;
+  words_[header::kHash] = h;
 }
 
 } // namespace phago

@@ -22,7 +22,7 @@ constexpr uint32_t kMagic = 0, kVersion = 1, kHeaderWords = 2, kTotalWords = 3, 
                    kBoundsMaxX = 12, kBoundsMaxY = 13, kParticleCount = 14, kImproper = 15;
 constexpr uint32_t kTable = 16, kTableEntryWords = 4;
 // Header fields added after the section table (header words grew from 48 to 56).
-constexpr uint32_t kFullDetailPlatelets = 48, kDormantRigidCells = 49, kSubsteps = 50;
+constexpr uint32_t kFullDetailPlatelets = 48, kDormantRigidCells = 49, kSubsteps = 50, kHash = 51;
 constexpr uint32_t kWords = kTable + kSectionCount * kTableEntryWords + 8; // 56
 } // namespace header
 

@@ -100,3 +100,26 @@ TEST(Scene, NativeBuildPlacesTheDemoWorldAsTheWasmBuildDoes) {
   EXPECT_FLOAT_EQ(p.y, 24.2650375f);
 
 }
+
+TEST(Scene, StateHashCoversTheWholeBufferAndRepeatsForTheSameInputs) {
+  auto a = makeWorld(readScene("demo"), 3), b = makeWorld(readScene("demo"), 3);
+  for (int i = 0; i < 20; ++i) {
+    for (World* w : {a.get(), b.get()}) {
+      w->setInput(b2Vec2(-40, float(i)), PHAGO_BUTTON_MOVE);
+      w->step(3);
+    }
+    ASSERT_EQ(a->state()[header::kHash], b->state()[header::kHash]);
+  }
+  std::vector<uint32_t> words = a->state();
+  const uint32_t hash = words[header::kHash];
+  words[header::kHash] = 0;
+  uint32_t h = 2166136261u;
+  for (uint32_t w : words)
+    for (int k = 0; k < 4; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 16777619u;
+  EXPECT_EQ(hash, h);
+  a->setInput(b2Vec2(-40, 0.001f), PHAGO_BUTTON_MOVE);
+  a->step(1);
+  b->setInput(b2Vec2(-40, 0), PHAGO_BUTTON_MOVE);
+  b->step(1);
+  EXPECT_NE(a->state()[header::kHash], b->state()[header::kHash]) << "a different input must change the hash";
+}
