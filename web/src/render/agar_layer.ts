@@ -1,41 +1,35 @@
-// Agar pellets drawn as bacteria (cocci): tiny crisp dark dots, some as pairs. One draw call.
-import { Particle, ParticleContainer } from 'pixi.js';
+// Agar pellets drawn as bacteria (cocci): tiny crisp dark dots, some as pairs, in the shared
+// particle batch. Absorbed and consumed pellets keep drawing inside the cell at their (shrinking)
+// radius.
 import { Section, type StateBuffer } from '../core/state_buffer';
+import type { Atlas } from './atlas';
+import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
-import { resizeParticles } from './particle_pool';
-import { coccusAtlas } from './textures';
+import { agarStage, Stage } from './state_fields';
+import { COCCUS_DOT_FRACTION } from './textures';
 
 /** Share of agar drawn as a diplococcus (a pair of dots). */
 const PAIR_SHARE = 0.35;
 
 export class AgarLayer {
-  readonly view: ParticleContainer;
-  private readonly atlas = coccusAtlas();
-  private readonly pool: Particle[] = [];
+  constructor(private readonly atlas: Atlas) {}
 
-  constructor() {
-    // Records may reorder when pellets are eaten, so every property is refreshed each frame.
-    this.view = new ParticleContainer({
-      dynamicProperties: { vertex: true, position: true, rotation: true, uvs: true, color: false },
-    });
-    this.view.blendMode = 'multiply';
-  }
-
-  update(s: StateBuffer): void {
+  update(s: StateBuffer, batch: ParticleBatch): void {
     const n = s.agarCount;
-    resizeParticles(this.view, this.pool, n, () => new Particle({ texture: this.atlas.single, anchorX: 0.5, anchorY: 0.5 }));
     const f = s.f32, u = s.u32;
-    const texSize = this.atlas.single.frame.width;
+    const single = this.atlas.frames.coccus, pair = this.atlas.frames.diplococcus;
+    const texSize = single.frame.width;
     for (let i = 0; i < n; i++) {
       const r = s.record(Section.Agar, i);
       const id = u[r + 3]!;
-      const p = this.pool[i]!;
+      const p = batch.next(hash01(id) < PAIR_SHARE ? pair : single);
       p.x = f[r]!;
       p.y = f[r + 1]!;
-      p.texture = hash01(id) < PAIR_SHARE ? this.atlas.pair : this.atlas.single;
       p.rotation = hash01(id * 31 + 7) * Math.PI * 2;
-      // The single dot's radius is dotFraction of half the cell; match it to the physical radius.
-      p.scaleX = p.scaleY = (f[r + 2]! * 2) / (texSize * this.atlas.dotFraction);
+      // The single dot's radius is its fraction of half the cell; match it to the physical radius.
+      p.scaleX = p.scaleY = (f[r + 2]! * 2) / (texSize * COCCUS_DOT_FRACTION);
+      // Being digested, a coccus pales.
+      p.color = agarStage(s, i) === Stage.Consuming ? 0xb0ffffff : 0xffffffff;
     }
   }
 }

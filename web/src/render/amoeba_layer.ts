@@ -1,139 +1,123 @@
 // Amoeboid cells (neutrophils, thesis 3.2.2): the chain outline pushed out by the link radius,
-// smoothed and filled translucent with a darker membrane; the interior drawn from the cell's own
-// particles (their sizes and tints come from the core) blurred into a continuous cytoplasm, with
-// crisp fine granules on top and a lobed nucleus (visual only). The leading edge stays clearer.
-import { AlphaFilter, Container, Graphics, Particle, ParticleContainer, Rectangle, Sprite } from 'pixi.js';
-import { KawaseBlurFilter } from 'pixi-filters';
+// smoothed, and drawn as one mesh (multiplied): a band across the outline carrying the soft halo,
+// the dark membrane line and the refractive bright line just inside it (one texture profile), and
+// the body's fill, triangulated by ear clipping inside the band. The interior is drawn from the
+// cell's own particles (sizes and tints from the core) as Gaussian splats multiplied on: their
+// absorbances add, so they read as one continuous, blurred cytoplasm without a filter pass, and
+// particles of another tint (grown by consumption) keep it. Over them crisp fine granules and a
+// lobed nucleus (visual only). Particles toward the heading fade, so the leading edge stays clear.
+import { Container } from 'pixi.js';
+import earcut from 'earcut';
 import { AMOEBA_FLAG_MOVING, Section, type StateBuffer } from '../core/state_buffer';
-import { resizeParticles } from './particle_pool';
+import type { Atlas } from './atlas';
+import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
+import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
-import { granule, softDot } from './textures';
+import { boosted, packColor } from './colour';
+import { particleIdAt } from './state_fields';
+import { TransmissionMesh, white } from './transmission_mesh';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
 const SUBDIVISIONS = 3;
-/** Cytoplasm blur radius in world units (scaled to pixels by the zoom each frame). */
-const BLUR_WORLD = 0.55;
 const NUCLEUS_LOBES = 4;
 /** Lobes differ in size, as in a real segmented nucleus. */
 const LOBE_SIZES = [0.85, 1.1, 1, 0.75];
 /** Nucleus lobe tint: a slightly cool grey, darker than the cytoplasm. */
-const NUCLEUS_TINT = 0xd2ced4;
+const NUCLEUS_TINT = 0xd4ced2; // bytes r, g, b = 0xd2, 0xce, 0xd4
+/** Splat radius per drawn particle radius, and its peak opacity in the body. */
+const SPLAT_SCALE = 3.2;
+const SPLAT_ALPHA = 0.3;
+/** Radius of the crisp dots drawn when the blur effect is off, per drawn particle radius. */
+const DOT_SCALE = 1.05;
 
 interface CellLook {
-  /** The update pass that last saw this cell. */
   pass: number;
   dirX: number;
   dirY: number;
   /** Nucleus centre, eased so it lags behind the body like a real nucleus. */
   nx: number;
   ny: number;
-  lobes: Sprite[];
-  strands: Sprite[];
+}
+
+export interface AmoebaOptions {
+  /** Soft, blended cytoplasm (splats) rather than crisp dots. */
+  blur: boolean;
+  reducedMotion: boolean;
 }
 
 export class AmoebaLayer {
   readonly view = new Container();
-  private readonly body = new Graphics();
-  private readonly membrane = new Graphics();
-  private readonly cytoplasm = new Container();
-  private readonly dots: ParticleContainer;
-  private readonly nuclei = new Container();
-  private readonly granules: ParticleContainer;
-  private readonly blur = new KawaseBlurFilter({ strength: 4, quality: 3, clamp: false });
-  private readonly dotTexture = softDot(64, 0.45);
-  private readonly granuleTexture = granule();
-  private readonly lobeTexture = softDot(64, 0.75);
-  private readonly dotPool: Particle[] = [];
-  private readonly granulePool: Particle[] = [];
+  private readonly mesh: TransmissionMesh;
   private readonly looks = new Map<number, CellLook>();
   private outline: number[] = [];
-  private inner: number[] = [];
   private normals = new Float32Array(0);
   private ring = new Float32Array(0);
-  private blurPx = 0;
+  private flat = new Float64Array(0);
   private pass = 0;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
-  private readonly makeDot = () => new Particle({ texture: this.dotTexture, anchorX: 0.5, anchorY: 0.5 });
-  private readonly makeGranule = () => new Particle({ texture: this.granuleTexture, anchorX: 0.5, anchorY: 0.5 });
-  /** World-space box around all cells this frame, for the blur's area. */
-  private readonly extent = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
-  private readonly area = new Rectangle();
+  private readonly bandU0: number;
+  private readonly bandU1: number;
+  private readonly bandV: number;
 
-  constructor() {
-    this.body.blendMode = 'multiply';
-    this.dots = new ParticleContainer({ dynamicProperties: { vertex: true, position: true, color: true, rotation: false, uvs: false } });
-    this.granules = new ParticleContainer({ dynamicProperties: { vertex: true, position: true, color: true, rotation: false, uvs: false } });
-    this.granules.blendMode = 'multiply';
-    this.cytoplasm.addChild(this.dots);
-    // Blur with normal blending into an offscreen target, then multiply the result onto the
-    // scene in a last pass (Kawase's own intermediate passes must not multiply).
-    this.cytoplasm.filters = [this.blur, new AlphaFilter({ alpha: 1, blendMode: 'multiply' })];
-    // The nucleus sits over the blurred cytoplasm, soft-edged but sharper than it.
-    this.view.addChild(this.body, this.cytoplasm, this.nuclei, this.granules, this.membrane);
+  constructor(private readonly atlas: Atlas) {
+    this.mesh = new TransmissionMesh(atlas.texture);
+    this.view.addChild(this.mesh.mesh);
+    const r = atlas.uv('membrane'), texel = 1 / atlas.texture.source.width;
+    this.bandU0 = r.u + texel * 0.5;
+    this.bandU1 = r.u + r.w - texel * 0.5;
+    this.bandV = r.v + r.h / 2;
   }
 
-  update(s: StateBuffer, zoom: number, time: number, dt: number): void {
-    const px = Math.min(24, Math.max(1, BLUR_WORLD * zoom));
-    if (Math.abs(px - this.blurPx) > 0.25) {
-      this.blurPx = px;
-      this.blur.strength = px;
-    }
-    this.body.clear();
-    this.membrane.clear();
-    const e = this.extent;
-    e.minX = e.minY = Infinity;
-    e.maxX = e.maxY = -Infinity;
-    const n = s.particleCount;
-    resizeParticles(this.dots, this.dotPool, n, this.makeDot);
-    resizeParticles(this.granules, this.granulePool, n, this.makeGranule);
+  update(s: StateBuffer, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
     const pass = ++this.pass;
+    // Outline points of all cells this frame, to size the mesh.
+    let points = 0;
+    for (let a = 0; a < s.amoebaCount; a++) {
+      const n = s.amoebaVertexCount(a);
+      if (n >= 3) points += n * SUBDIVISIONS;
+    }
+    const mesh = this.mesh;
+    // Per point: an outer and an inner band vertex. Indices: the band (2 triangles per point) and
+    // the fill (at most points - 2 triangles per cell; padded with degenerate ones).
+    if (mesh.allocate(points * 2, points * 6 + points * 3)) {
+      mesh.colors.fill(white(1));
+      for (let v = 0; v < points; v++) {
+        mesh.uvs[v * 4] = this.bandU0;
+        mesh.uvs[v * 4 + 1] = this.bandV;
+        mesh.uvs[v * 4 + 2] = this.bandU1;
+        mesh.uvs[v * 4 + 3] = this.bandV;
+      }
+      mesh.uploadUVs();
+      mesh.uploadColors();
+    }
+    let vertex = 0, index = 0;
     for (let a = 0; a < s.amoebaCount; a++) {
       const look = this.look(s.amoebaId(a), s, a);
       look.pass = pass;
-      this.drawCell(s, a, look, time, dt);
+      const written = this.drawOutline(s, a, vertex, index);
+      vertex += written.vertices;
+      index = written.index;
+      this.drawInterior(s, a, look, batch, time, dt, options);
     }
-    // Particle containers have no bounds of their own; the blur needs the area it covers.
-    const pad = 3;
-    const a = this.area, any = Number.isFinite(e.minX);
-    a.x = any ? e.minX - pad : 0;
-    a.y = any ? e.minY - pad : 0;
-    a.width = any ? e.maxX - e.minX + 2 * pad : 0;
-    a.height = any ? e.maxY - e.minY + 2 * pad : 0;
-    this.cytoplasm.boundsArea = a;
-    for (const [id, look] of this.looks) {
-      if (look.pass === pass) continue; // the cell is gone (eaten, destroyed)
-      for (const sp of [...look.lobes, ...look.strands]) sp.destroy();
-      this.looks.delete(id);
+    mesh.indices.fill(0, index);
+    if (points > 0) {
+      mesh.uploadPositions();
+      mesh.uploadIndices();
     }
+    for (const [id, look] of this.looks) if (look.pass !== pass) this.looks.delete(id); // eaten, destroyed
   }
 
   private look(id: number, s: StateBuffer, a: number): CellLook {
     let look = this.looks.get(id);
     if (!look) {
-      const make = () => {
-        const sp = new Sprite(this.lobeTexture);
-        sp.anchor.set(0.5);
-        sp.tint = NUCLEUS_TINT;
-        sp.blendMode = 'multiply';
-        this.nuclei.addChild(sp);
-        return sp;
-      };
-      look = {
-        pass: 0,
-        dirX: 1,
-        dirY: 0,
-        nx: s.amoebaCentroidX(a),
-        ny: s.amoebaCentroidY(a),
-        lobes: Array.from({ length: NUCLEUS_LOBES }, make),
-        strands: Array.from({ length: NUCLEUS_LOBES - 1 }, make),
-      };
+      look = { pass: 0, dirX: 1, dirY: 0, nx: s.amoebaCentroidX(a), ny: s.amoebaCentroidY(a) };
       this.looks.set(id, look);
     }
     return look;
   }
 
-  private drawCell(s: StateBuffer, a: number, look: CellLook, time: number, dt: number): void {
-    const f = s.f32;
+  private drawInterior(s: StateBuffer, a: number, look: CellLook, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
+    const f = s.f32, u = s.u32;
     const cx = s.amoebaCentroidX(a), cy = s.amoebaCentroidY(a);
     const radius = Math.sqrt(Math.max(1, s.amoebaArea(a)) / Math.PI);
 
@@ -150,92 +134,109 @@ export class AmoebaLayer {
     const dl = Math.hypot(look.dirX, look.dirY) || 1;
     const dx = look.dirX / dl, dy = look.dirY / dl;
 
-    this.drawOutline(s, a);
-
-    // Particles: soft dots (blurred into cytoplasm) and crisp granules, both fading at the front.
+    const frames = this.atlas.frames;
+    const splat = options.blur ? frames.splat : frames.lobe;
+    const splatPx = splat.frame.width;
+    const granulePx = frames.granule.frame.width;
     const first = s.amoebaFirstParticle(a), count = s.amoebaParticleCount(a);
     const invR = 1 / radius;
+    // Cytoplasm: one splat per particle; then the granules over all of them.
     for (let i = first; i < first + count; i++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = s.u32[r + 3]!;
+      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
+      const id = particleIdAt(s, i, r);
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
-      const red = tint & 0xff, green = (tint >>> 8) & 0xff, blue = (tint >>> 16) & 0xff;
-      const lum = (red + green + blue) / 765;
-      const dot = this.dotPool[i]!;
-      dot.x = x;
-      dot.y = y;
-      dot.scaleX = dot.scaleY = (pr * 3.2) / 64;
-      dot.color = packColor(tint, 0.8 - 0.7 * front);
-      // A fixed per-particle offset breaks up the lattice LiquidFun fills a cell with.
-      const g = this.granulePool[i]!;
-      g.x = x + (hash01(i * 2 + 1) - 0.5) * pr * 1.6;
-      g.y = y + (hash01(i * 2 + 2) - 0.5) * pr * 1.6;
-      g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.75)) / 32;
-      g.color = packColor(tint, (lum < 0.6 ? 0.7 : 0.5) * (1 - 0.9 * front));
+      const p = batch.next(splat);
+      p.x = x;
+      p.y = y;
+      const size = options.blur ? pr * SPLAT_SCALE * (0.9 + 0.2 * hash01(id)) : pr * DOT_SCALE;
+      p.scaleX = p.scaleY = (size * 2) / splatPx;
+      p.color = boosted(tint, (options.blur ? SPLAT_ALPHA : 0.75) * (1 - 0.85 * front));
     }
-
-    this.drawNucleus(look, cx, cy, dx, dy, radius, time, dt);
+    for (let i = first; i < first + count; i++) {
+      const r = s.record(Section.Particles, i);
+      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
+      const id = particleIdAt(s, i, r);
+      const along = ((x - cx) * dx + (y - cy) * dy) * invR;
+      const front = smooth(0.2, 0.85, along);
+      const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
+      // A fixed per-particle offset breaks up the lattice LiquidFun fills a cell with.
+      const g = batch.next(frames.granule);
+      g.x = x + (hash01(id * 2 + 1) - 0.5) * pr * 1.6;
+      g.y = y + (hash01(id * 2 + 2) - 0.5) * pr * 1.6;
+      g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.7) * (0.8 + 0.4 * hash01(id * 5 + 3))) / granulePx;
+      g.color = packColor(tint, (lum < 0.6 ? 0.7 : 0.45) * (1 - 0.9 * front));
+    }
+    this.drawNucleus(look, batch, cx, cy, dx, dy, radius, options.reducedMotion ? 0 : time, dt);
   }
 
-  /** Outline = chain centres pushed out along the local normal by the link radius, then smoothed. */
-  private drawOutline(s: StateBuffer, a: number): void {
+  /** Band and fill of one cell's outline into the mesh at `vertex`/`index`. The outline is the
+   * chain centres pushed out along the local normal by the link radius, then smoothed. */
+  private drawOutline(s: StateBuffer, a: number, vertex: number, index: number): { vertices: number; index: number } {
     const f = s.f32;
     const n = s.amoebaVertexCount(a);
-    if (n < 3) return;
+    if (n < 3) return { vertices: 0, index };
     const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
-    if (this.normals.length < n * 2) this.normals = new Float32Array(n * 2);
-    const vx = (i: number) => f[s.record(Section.Vertices, first + ((i + n) % n))]!;
-    const vy = (i: number) => f[s.record(Section.Vertices, first + ((i + n) % n)) + 1]!;
-    const pts = this.outline, inner = this.inner;
-    pts.length = inner.length = 0;
+    const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
+    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride]!;
+    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + 1]!;
     if (this.ring.length < n * 2) this.ring = new Float32Array(n * 2);
     const ring = this.ring;
     for (let i = 0; i < n; i++) {
       // Counter-clockwise chain: the outward normal is the tangent turned clockwise.
       const tx = vx(i + 1) - vx(i - 1), ty = vy(i + 1) - vy(i - 1);
       const tl = Math.hypot(tx, ty) || 1;
-      const nx = ty / tl, ny = -tx / tl;
-      this.normals[i * 2] = nx;
-      this.normals[i * 2 + 1] = ny;
-      ring[i * 2] = vx(i) + nx * lr;
-      ring[i * 2 + 1] = vy(i) + ny * lr;
+      ring[i * 2] = vx(i) + (ty / tl) * lr;
+      ring[i * 2 + 1] = vy(i) + (-tx / tl) * lr;
     }
+    const pts = this.outline;
+    pts.length = 0;
     catmullRom(ring, n, SUBDIVISIONS, pts);
-    const e = this.extent;
-    for (let i = 0; i < pts.length; i += 2) {
-      e.minX = Math.min(e.minX, pts[i]!);
-      e.maxX = Math.max(e.maxX, pts[i]!);
-      e.minY = Math.min(e.minY, pts[i + 1]!);
-      e.maxY = Math.max(e.maxY, pts[i + 1]!);
+    const m = pts.length / 2;
+    if (this.normals.length < m * 2) this.normals = new Float32Array(m * 2);
+    if (this.flat.length < m * 2) this.flat = new Float64Array(m * 2);
+    const pos = this.mesh.positions, ind = this.mesh.indices, flat = this.flat;
+    const out = BAND_OUTSIDE * lr, inn = BAND_INSIDE * lr;
+    for (let i = 0; i < m; i++) {
+      const i0 = ((i - 1 + m) % m) * 2, i1 = ((i + 1) % m) * 2;
+      const tx = pts[i1]! - pts[i0]!, ty = pts[i1 + 1]! - pts[i0 + 1]!;
+      const tl = Math.hypot(tx, ty) || 1;
+      const nx = ty / tl, ny = -tx / tl;
+      const x = pts[i * 2]!, y = pts[i * 2 + 1]!;
+      const v = vertex + i * 2;
+      pos[v * 2] = x + nx * out;
+      pos[v * 2 + 1] = y + ny * out;
+      pos[v * 2 + 2] = flat[i * 2] = x - nx * inn;
+      pos[v * 2 + 3] = flat[i * 2 + 1] = y - ny * inn;
     }
-    for (let i = 0; i < n; i++) {
-      ring[i * 2]! -= this.normals[i * 2]! * lr * 0.45;
-      ring[i * 2 + 1]! -= this.normals[i * 2 + 1]! * lr * 0.45;
+    for (let i = 0; i < m; i++) {
+      const o0 = vertex + i * 2, o1 = vertex + ((i + 1) % m) * 2;
+      ind[index++] = o0;
+      ind[index++] = o1;
+      ind[index++] = o0 + 1;
+      ind[index++] = o0 + 1;
+      ind[index++] = o1;
+      ind[index++] = o1 + 1;
     }
-    catmullRom(ring, n, SUBDIVISIONS, inner);
-    // Body: faint grey fill, a soft halo and a crisp dark membrane line (all multiplied).
-    this.body
-      .poly(pts, true)
-      .fill({ color: 0xe9e7e2, alpha: 1 })
-      // Two overlapping translucent strokes approximate a soft, out-of-focus halo.
-      .stroke({ width: lr * 1.2, color: 0xc2bcb2, alpha: 0.22 })
-      .poly(pts, true)
-      .stroke({ width: lr * 0.7, color: 0xc2bcb2, alpha: 0.25 })
-      .poly(pts, true)
-      .stroke({ width: lr * 0.24, color: 0x6e6860, alpha: 0.6 });
-    // The refractive bright line just inside the membrane.
-    this.membrane.poly(inner, true).stroke({ width: lr * 0.3, color: 0xfffdf6, alpha: 0.35 });
+    // The fill: the band's inner edge, ear-clipped; its vertices sample the profile's inner end,
+    // which is the body colour.
+    const tris = earcut(m * 2 === flat.length ? flat : flat.subarray(0, m * 2));
+    for (let k = 0; k < tris.length && k < (m - 2) * 3; k++) ind[index++] = vertex + tris[k]! * 2 + 1;
+    const pad = (m - 2) * 3 - Math.min(tris.length, (m - 2) * 3);
+    for (let k = 0; k < pad; k++) ind[index++] = vertex;
+    return { vertices: m * 2, index };
   }
 
   /** A segmented nucleus: lobes on an arc behind the centre joined by thin strands, slowly writhing. */
-  private drawNucleus(look: CellLook, cx: number, cy: number, dx: number, dy: number, radius: number, time: number, dt: number): void {
+  private drawNucleus(look: CellLook, batch: ParticleBatch, cx: number, cy: number, dx: number, dy: number, radius: number, time: number, dt: number): void {
     const k = 1 - Math.exp(-dt * 1.5);
     look.nx += (cx - dx * radius * 0.18 - look.nx) * k;
     look.ny += (cy - dy * radius * 0.18 - look.ny) * k;
     const px = -dy, py = dx; // across the heading
     const span = radius * 0.62, lobeR = radius * 0.15;
     const pos = this.lobeXY;
+    const tex = this.atlas.frames.lobe, texPx = tex.frame.width;
     for (let i = 0; i < NUCLEUS_LOBES; i++) {
       const t = i / (NUCLEUS_LOBES - 1) - 0.5; // -0.5..0.5 across
       // A C-shaped arc opening toward the front, writhing slowly.
@@ -244,20 +245,22 @@ export class AmoebaLayer {
       const y = look.ny + py * t * span * 1.6 + dy * bend;
       pos[i * 2] = x;
       pos[i * 2 + 1] = y;
-      const lobe = look.lobes[i]!;
-      lobe.position.set(x, y);
+      const lobe = batch.next(tex);
+      lobe.x = x;
+      lobe.y = y;
       const wob = 1 + 0.12 * Math.sin(time * 0.9 + i * 2.3);
       const size = LOBE_SIZES[i % LOBE_SIZES.length]!;
-      lobe.width = lobeR * 2.2 * wob * size;
-      lobe.height = (lobeR * 2.7 * size) / wob;
+      lobe.scaleX = (lobeR * 2.2 * wob * size) / texPx;
+      lobe.scaleY = (lobeR * 2.7 * size) / wob / texPx;
       lobe.rotation = Math.atan2(py, px) + Math.sin(time * 0.5 + i) * 0.4;
-      lobe.alpha = 0.9;
+      lobe.color = packColor(NUCLEUS_TINT, 0.9);
     }
     for (let i = 0; i < NUCLEUS_LOBES - 1; i++) {
-      const st = look.strands[i]!;
-      st.position.set((pos[i * 2]! + pos[i * 2 + 2]!) / 2, (pos[i * 2 + 1]! + pos[i * 2 + 3]!) / 2);
-      st.width = st.height = lobeR * 0.6;
-      st.alpha = 0.6;
+      const st = batch.next(tex);
+      st.x = (pos[i * 2]! + pos[i * 2 + 2]!) / 2;
+      st.y = (pos[i * 2 + 1]! + pos[i * 2 + 3]!) / 2;
+      st.scaleX = st.scaleY = (lobeR * 0.6) / texPx;
+      st.color = packColor(NUCLEUS_TINT, 0.6);
     }
   }
 }
@@ -267,11 +270,6 @@ const smooth = (e0: number, e1: number, x: number): number => {
   return t * t * (3 - 2 * t);
 };
 
-/** The buffer's tint is RGBA bytes r, g, b, a in memory order, which is Pixi's particle colour
- * layout (ABGR as a little-endian u32); only the alpha byte is replaced. */
-function packColor(tint: number, alpha: number): number {
-  return ((tint & 0xffffff) | (Math.round(Math.max(0, Math.min(1, alpha)) * 255) << 24)) >>> 0;
-}
 
 /** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`. */
 function catmullRom(ring: Float32Array, n: number, sub: number, out: number[]): void {

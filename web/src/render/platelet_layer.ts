@@ -2,12 +2,14 @@
 // kernel, one vertex per outer satellite pushed outward by the satellite radius (Fig. 3.8), mapped
 // onto the inscribed circle of a square texture. Between two satellites one more vertex sits on a
 // Catmull-Rom curve through them, so a squeezed platelet bends smoothly instead of showing a
-// zigzag of chords. All platelets share one geometry and one atlas, so they cost one draw call;
-// the kernels add one more (a batch of sprites).
-import { Container, Mesh, MeshGeometry, Sprite, Texture } from 'pixi.js';
+// zigzag of chords. All platelets share one geometry and the atlas, so they cost one draw call.
+// The fan's centre is the (mobile) kernel and maps to the texture's pale centre, so the central
+// pallor follows the kernel as it moves.
+import { Container } from 'pixi.js';
 import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
+import type { Atlas } from './atlas';
 import { hash01 } from './rng';
-import { kernelGlow, plateletAtlas } from './textures';
+import { TransmissionMesh, white } from './transmission_mesh';
 
 /** How far the outline's push-out varies around a platelet, as a fraction of the satellite radius:
  * the thesis (4.1.1) found perfectly round platelets too regular. */
@@ -15,28 +17,21 @@ const IRREGULARITY = 0.45;
 
 export class PlateletLayer {
   readonly view = new Container();
-  private readonly atlas: Texture[];
-  private readonly whole: Texture;
-  private readonly glow = kernelGlow();
-  private mesh: Mesh<MeshGeometry> | null = null;
-  private positions = new Float32Array(0);
+  private readonly mesh: TransmissionMesh;
   /** Per vertex: the push-out factor that makes each platelet slightly irregular. */
   private push = new Float32Array(0);
-  private readonly kernels = new Container();
   /** Soft-body record index of each drawn platelet; rebuilt when the topology changes. */
   private records: number[] = [];
   private signature: number | null = null;
 
-  constructor(seed: number) {
-    this.atlas = plateletAtlas(seed);
-    this.whole = new Texture({ source: this.atlas[0]!.source });
-    this.kernels.blendMode = 'normal';
-    this.view.addChild(this.kernels);
+  constructor(private readonly atlas: Atlas) {
+    this.mesh = new TransmissionMesh(atlas.texture);
+    this.view.addChild(this.mesh.mesh);
   }
 
   update(s: StateBuffer): void {
     this.ensureTopology(s);
-    const f = s.f32, u = s.u32, pos = this.positions, push = this.push;
+    const f = s.f32, u = s.u32, pos = this.mesh.positions, push = this.push;
     const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
     let p = 0;
     for (let k = 0; k < this.records.length; k++) {
@@ -61,12 +56,8 @@ export class PlateletLayer {
         pos[m * 2 + 1] = (9 * (pos[b * 2 + 1]! + pos[c * 2 + 1]!) - pos[a * 2 + 1]! - pos[d * 2 + 1]!) / 16;
       }
       p = ring + 2 * n;
-      const glow = this.kernels.children[k] as Sprite;
-      glow.position.set(kx, ky);
-      glow.rotation = f[r + 8]!;
-      glow.width = glow.height = f[r + 11]! * 1.1;
     }
-    this.mesh?.geometry.getBuffer('aPosition').update();
+    if (p > 0) this.mesh.uploadPositions();
   }
 
   /** (Re)builds the shared geometry when platelets or their satellite counts change. */
@@ -89,17 +80,18 @@ export class PlateletLayer {
       verts += 2 * s.softBodyVertexCount(i) + 1;
       tris += 2 * s.softBodyVertexCount(i);
     }
-    this.positions = new Float32Array(verts * 2);
+    const mesh = this.mesh;
+    mesh.allocate(verts, tris * 3);
     this.push = new Float32Array(verts);
-    const uvs = new Float32Array(verts * 2);
-    const indices = new Uint32Array(tris * 3);
-    const aw = this.whole.source.width, ah = this.whole.source.height;
+    const uvs = mesh.uvs, indices = mesh.indices;
+    mesh.colors.fill(white(1));
+    const region = this.atlas.uv('platelets');
     let v = 0, t = 0;
     for (const i of this.records) {
       const id = s.softBodyId(i), n = s.softBodyVertexCount(i);
-      const frame = this.atlas[Math.floor(hash01(id) * this.atlas.length)]!.frame;
-      const cu = (frame.x + frame.width / 2) / aw, cv = (frame.y + frame.height / 2) / ah;
-      const ru = frame.width / 2 / aw, rv = frame.height / 2 / ah;
+      const cell = Math.floor(hash01(id) * 4);
+      const ru = region.w / 4, rv = region.h / 4; // each variant fills a quarter of the region
+      const cu = region.u + ru * (1 + 2 * (cell % 2)), cv = region.v + rv * (1 + 2 * Math.floor(cell / 2));
       const phase2 = hash01(id * 7 + 1) * Math.PI * 2, phase3 = hash01(id * 13 + 5) * Math.PI * 2;
       const centre = v;
       uvs[v * 2] = cu;
@@ -118,19 +110,8 @@ export class PlateletLayer {
         indices[t++] = centre + 1 + ((k + 1) % m);
       }
     }
-
-    this.mesh?.destroy();
-    const geometry = new MeshGeometry({ positions: this.positions, uvs, indices });
-    this.mesh = new Mesh({ geometry, texture: this.whole });
-    // Transmission, not paint: overlapping cells darken, the background shows through.
-    this.mesh.blendMode = 'multiply';
-    this.view.addChildAt(this.mesh, 0);
-
-    this.kernels.removeChildren().forEach((c) => c.destroy());
-    for (let k = 0; k < this.records.length; k++) {
-      const glow = new Sprite(this.glow);
-      glow.anchor.set(0.5);
-      this.kernels.addChild(glow);
-    }
+    mesh.uploadUVs();
+    mesh.uploadColors();
+    mesh.uploadIndices();
   }
 }

@@ -1,22 +1,47 @@
 // Composes the microscope view from its layers and draws one frame from the latest state.
-// Order, bottom to top: slide (screen space), out-of-focus depth layer (parallax), the focal plane
-// in world space (platelets, agar, amoebas, dish walls), then the lamp's vignette multiplied over.
-import { Application, Container, isWebGLSupported } from 'pixi.js';
+// Order, bottom to top: the slide and lamp (one screen-space pass), the out-of-focus depth layer
+// (parallax), the focal plane in world space (platelets, rigid cells, amoeba bodies, then one
+// particle batch for cytoplasm, granules, nuclei, agar and absorption cues), then the on-world
+// markers in screen space. The focal plane is multiplied on (transmission), so its order does not
+// change the picture. Six draw calls a frame, plus the markers when they show.
+import { Application, Container, isWebGLSupported, Particle, type Renderer } from 'pixi.js';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
 import { AmoebaLayer } from './amoeba_layer';
+import { buildAtlas, type Atlas } from './atlas';
 import type { Camera } from './camera';
+import { CueLayer } from './cues';
 import { DepthLayer, type Bounds } from './depth_layer';
-import { DishWalls } from './dish_walls';
+import { DEFAULT_HINTS, type Hints } from './marker_rules';
+import { MarkerLayer } from './markers';
+import { ParticleBatch } from './particle_batch';
 import { PlateletLayer } from './platelet_layer';
-import { SlideBackground } from './slide_background';
+import { RigidCellLayer, type ViewRect } from './rigid_cell_layer';
+import { SLIDE_RGB, SlideBackground } from './slide_background';
+import { TransmissionMesh } from './transmission_mesh';
 
-/** The slide's base tone where nothing lies on it: warm, light grey-beige. */
-const SLIDE_COLOUR = 0xe4dfd2;
+/** The slide's base tone where nothing lies on it: warm, light grey-beige (also the clear colour). */
+const SLIDE_COLOUR = (Math.round(SLIDE_RGB[0] * 255) << 16) | (Math.round(SLIDE_RGB[1] * 255) << 8) | Math.round(SLIDE_RGB[2] * 255);
 
 export class WebGLUnavailableError extends Error {
   override name = 'WebGLUnavailableError';
 }
+
+/** Visual effects the settings can switch (all on by default, reduced motion off). */
+export interface Effects {
+  /** Soft, blended cytoplasm; off: crisp particle dots. */
+  blur: boolean;
+  /** The out-of-focus background layer (thesis 3.2.3). */
+  depthLayer: boolean;
+  /** Film grain over the picture. */
+  grain: boolean;
+  /** Slows or stops decorative motion: cilia stop beating, vacuoles, cyclosis, nucleus and
+   * depth drift freeze, the grain holds still, cues fade without spreading, score numbers do
+   * not rise. Physics is unaffected. */
+  reducedMotion: boolean;
+}
+
+export const DEFAULT_EFFECTS: Effects = { blur: true, depthLayer: true, grain: true, reducedMotion: false };
 
 export interface RendererOptions {
   host: HTMLElement;
@@ -25,6 +50,10 @@ export interface RendererOptions {
   backgroundCount: number;
   /** Dish bounds for placing the depth layer before the first state arrives. */
   bounds: Bounds;
+  /** Initial effects (default DEFAULT_EFFECTS); change them later with setEffects. */
+  effects?: Partial<Effects>;
+  /** Initial on-world hints (default: all off); change them later with setHints. */
+  hints?: Partial<Hints>;
 }
 
 export class SceneRenderer {
@@ -33,22 +62,38 @@ export class SceneRenderer {
   /** CPU milliseconds of the last frame: updating layers from the state, then Pixi's render. */
   updateMs = 0;
   renderMs = 0;
+  private readonly atlas: Atlas;
   private readonly world = new Container();
   private readonly slide: SlideBackground;
   private readonly depth: DepthLayer;
-  private readonly walls = new DishWalls();
   private readonly platelets: PlateletLayer;
-  private readonly agar = new AgarLayer();
-  private readonly amoebas = new AmoebaLayer();
+  private readonly rigid: RigidCellLayer;
+  private readonly amoebas: AmoebaLayer;
+  private readonly agar: AgarLayer;
+  private readonly cues: CueLayer;
+  private readonly batch: ParticleBatch;
+  private readonly markers: MarkerLayer;
   private readonly bounds: Bounds = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
+  private readonly viewRect: ViewRect = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
+  private fx: Effects;
 
   private constructor(readonly app: Application, options: RendererOptions) {
+    this.fx = { ...DEFAULT_EFFECTS, ...options.effects };
+    this.atlas = buildAtlas(options.seed);
     this.slide = new SlideBackground(options.seed);
-    this.depth = new DepthLayer(options.backgroundCount, options.bounds, options.seed);
-    this.platelets = new PlateletLayer(options.seed);
-    this.world.addChild(this.platelets.view, this.agar.view, this.amoebas.view, this.walls.view);
-    app.stage.addChild(this.slide.view, this.depth.view, this.world, this.slide.lamp);
+    this.depth = new DepthLayer(options.backgroundCount, options.bounds, options.seed, this.atlas.blurred);
+    this.platelets = new PlateletLayer(this.atlas);
+    this.rigid = new RigidCellLayer(this.atlas);
+    this.amoebas = new AmoebaLayer(this.atlas);
+    this.agar = new AgarLayer(this.atlas);
+    this.cues = new CueLayer(this.atlas);
+    this.batch = new ParticleBatch(this.atlas.texture);
+    this.markers = new MarkerLayer(this.atlas);
+    this.markers.setHints({ ...DEFAULT_HINTS, ...options.hints });
+    this.world.addChild(this.platelets.view, this.rigid.view, this.amoebas.view, this.batch.view);
+    app.stage.addChild(this.slide.view, this.depth.view, this.world, this.markers.view);
     this.countDrawCalls();
+    this.prewarm();
   }
 
   static async create(options: RendererOptions): Promise<SceneRenderer> {
@@ -84,7 +129,33 @@ export class SceneRenderer {
     return this.app.screen.height;
   }
 
-  /** Updates every layer from the state and camera, then renders. */
+  /** Switches effects; fields left out keep their value. Takes effect on the next draw. */
+  setEffects(effects: Partial<Effects>): void {
+    this.fx = { ...this.fx, ...effects };
+  }
+
+  get effects(): Effects {
+    return { ...this.fx };
+  }
+
+  /** Switches the game's on-world hints (thesis 3.3.2); fields left out keep their value.
+   * `consumeKeyLabel` is the text shown with the consumption marker (e.g. "hold Q"). */
+  setHints(hints: Partial<Hints>): void {
+    this.markers.setHints(hints);
+  }
+
+  get hints(): Hints {
+    return this.markers.current;
+  }
+
+  /** Shows "+points" rising and fading from the world point (x, y) (e.g. where something was
+   * consumed: event 4's x, y). Works whether or not the other hints are on. */
+  showScoreGain(x: number, y: number, points: number): void {
+    this.markers.showScoreGain(x, y, points);
+  }
+
+  /** Updates every layer from the state and camera, then renders. `time` is the simulated time
+   * (animations freeze with the simulation), `dt` the wall seconds since the last frame. */
   draw(s: StateBuffer, camera: Camera, time: number, dt: number): void {
     const t0 = performance.now();
     const b = this.bounds;
@@ -92,15 +163,27 @@ export class SceneRenderer {
     b.minY = s.boundsMinY;
     b.maxX = s.boundsMaxX;
     b.maxY = s.boundsMaxY;
-    const z = camera.zoom;
+    const z = camera.zoom, fx = this.fx;
     this.world.scale.set(z, -z); // world y points up
     this.world.position.set(camera.width / 2 - camera.x * z, camera.height / 2 + camera.y * z);
-    this.slide.update(camera);
-    this.depth.update(camera, dt);
-    this.walls.update(b);
+    const v = this.viewRect, hw = camera.width / 2 / z, hh = camera.height / 2 / z;
+    v.minX = camera.x - hw;
+    v.maxX = camera.x + hw;
+    v.minY = camera.y - hh;
+    v.maxY = camera.y + hh;
+    this.slide.update(camera, b, fx.grain, !fx.reducedMotion);
+    this.depth.view.visible = fx.depthLayer;
+    if (fx.depthLayer) this.depth.update(camera, dt, !fx.reducedMotion);
     this.platelets.update(s);
-    this.agar.update(s);
-    this.amoebas.update(s, z, time, dt);
+    this.rigid.update(s, time, z, v, fx);
+    const batch = this.batch;
+    batch.begin();
+    this.amoebas.update(s, batch, time, dt, fx);
+    this.agar.update(s, batch);
+    this.cues.collect(s, time);
+    this.cues.write(batch, time, fx.reducedMotion);
+    batch.end();
+    this.markers.update(s, camera, dt, fx.reducedMotion);
     const t1 = performance.now();
     this.drawCalls = 0;
     this.app.render();
@@ -108,9 +191,28 @@ export class SceneRenderer {
     this.renderMs = performance.now() - t1;
   }
 
+  /** Renders once before the first frame with a particle of every kind, so shaders compile and
+   * the atlas and tiles upload now rather than inside the first frames the loop times. */
+  private prewarm(): void {
+    const batch = this.batch;
+    batch.begin();
+    const p: Particle = batch.next(this.atlas.frames.splat);
+    p.x = p.y = -1e4;
+    batch.end();
+    const probe = new TransmissionMesh(this.atlas.texture);
+    probe.allocate(3, 3);
+    probe.positions.set([-1e4, -1e4, -1e4 + 1, -1e4, -1e4, -1e4 + 1]);
+    probe.indices.set([0, 1, 2]);
+    this.world.addChild(probe.mesh);
+    this.app.render();
+    probe.mesh.destroy();
+    batch.begin();
+    batch.end();
+  }
+
   /** Wraps the context's draw entry points to count calls; costs a counter increment each. */
   private countDrawCalls(): void {
-    const gl = (this.app.renderer as unknown as { gl?: WebGL2RenderingContext }).gl;
+    const gl = (this.app.renderer as Renderer & { gl?: WebGL2RenderingContext }).gl;
     if (!gl) return;
     for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced'] as const) {
       const original = gl[name].bind(gl) as (...args: unknown[]) => void;

@@ -1,12 +1,14 @@
 // Every image the renderer uses, drawn procedurally on 2D canvases from a seed (nothing is
 // fetched). Colours meant for `multiply` blending are transmissions: 1 = lets all light through,
 // so a texel darkens what lies under it the way a stained or refractive object absorbs light.
-import { CanvasSource, Rectangle, Texture } from 'pixi.js';
+// The images of objects share one atlas (atlas.ts) so whole layers batch into one draw call; the
+// slide's repeating tiles stay separate textures (they need repeat addressing).
+import { CanvasSource, Texture } from 'pixi.js';
 import { createRng, gauss, range, type Rng } from './rng';
 
 type Rgb = readonly [number, number, number];
 
-function canvas2d(w: number, h: number): [HTMLCanvasElement, CanvasRenderingContext2D] {
+export function canvas2d(w: number, h: number): [HTMLCanvasElement, CanvasRenderingContext2D] {
   const c = document.createElement('canvas');
   c.width = w;
   c.height = h;
@@ -22,7 +24,7 @@ interface TextureUse {
   minified?: boolean;
 }
 
-function toTexture(c: HTMLCanvasElement, use: TextureUse = {}): Texture {
+export function toTexture(c: HTMLCanvasElement, use: TextureUse = {}): Texture {
   const source = new CanvasSource({
     resource: c,
     autoGenerateMipmaps: !!use.minified,
@@ -30,14 +32,6 @@ function toTexture(c: HTMLCanvasElement, use: TextureUse = {}): Texture {
     addressMode: use.repeat ? 'repeat' : 'clamp-to-edge',
   });
   return new Texture({ source });
-}
-
-function atlasFrames(source: Texture, cols: number, rows: number, cell: number): Texture[] {
-  const out: Texture[] = [];
-  for (let j = 0; j < rows; j++)
-    for (let i = 0; i < cols; i++)
-      out.push(new Texture({ source: source.source, frame: new Rectangle(i * cell, j * cell, cell, cell) }));
-  return out;
 }
 
 const smooth = (e0: number, e1: number, x: number): number => {
@@ -169,32 +163,15 @@ export function grainTile(seed: number, size = 256): Texture {
   return toTexture(c, { repeat: true });
 }
 
-/** Screen-space vignette (multiply): the lamp's bright, slightly off-centre spot fading to the edges. */
-export function vignette(size = 512): Texture {
-  const [c, ctx] = canvas2d(size, size);
-  const h = size / 2;
-  ctx.fillStyle = '#fff';
-  ctx.fillRect(0, 0, size, size);
-  const g = ctx.createRadialGradient(h * 0.94, h * 0.9, 0, h, h, h * 1.45);
-  g.addColorStop(0, 'rgb(255,255,253)');
-  g.addColorStop(0.35, 'rgb(251,249,244)');
-  g.addColorStop(0.62, 'rgb(232,226,214)');
-  g.addColorStop(0.85, 'rgb(196,188,174)');
-  g.addColorStop(1, 'rgb(150,142,128)');
-  ctx.fillStyle = g;
-  ctx.fillRect(0, 0, size, size);
-  return toTexture(c);
-}
-
-/** Four variants of a red blood cell (the thesis's "platelet"), one per atlas cell, each an
- * inscribed disc: translucent amber-grey body, darker refractive rim, lighter biconcave centre. */
-export function plateletAtlas(seed: number, cell = 256): Texture[] {
+/** Four variants of a red blood cell (the thesis's "platelet"), 2 x 2 cells of `cell` px at
+ * (ox, oy), each an inscribed disc: translucent amber-grey body, darker refractive rim, lighter
+ * biconcave centre (stronger than the others: it follows the mobile kernel, the fan's centre). */
+export function drawPlatelets(ctx: CanvasRenderingContext2D, ox0: number, oy0: number, seed: number, cell = 256): void {
   const rng = createRng(seed ^ 0x9a7e);
-  const [c, ctx] = canvas2d(cell * 2, cell * 2);
   const img = ctx.createImageData(cell * 2, cell * 2);
   const grain = tileNoise(cell, [16, 32], rng);
   const body: Rgb = [0.915, 0.88, 0.83];
-  const pale: Rgb = [0.965, 0.95, 0.92];
+  const pale: Rgb = [0.985, 0.975, 0.955];
   const rim: Rgb = [0.69, 0.645, 0.59];
   for (let v = 0; v < 4; v++) {
     const ox = (v % 2) * cell, oy = Math.floor(v / 2) * cell;
@@ -225,26 +202,15 @@ export function plateletAtlas(seed: number, cell = 256): Texture[] {
       }
     }
   }
-  ctx.putImageData(img, 0, 0);
-  return atlasFrames(toTexture(c, { minified: true }), 2, 2, cell);
+  ctx.putImageData(img, ox0, oy0);
 }
 
-/** The platelet kernel's sprite: a faint light spot that keeps the centre pallor on the kernel. */
-export function kernelGlow(size = 64): Texture {
-  const [c, ctx] = canvas2d(size, size);
-  const h = size / 2;
-  const g = ctx.createRadialGradient(h, h, 0, h, h, h);
-  g.addColorStop(0, 'rgba(255,253,247,0.3)');
-  g.addColorStop(0.5, 'rgba(255,253,247,0.14)');
-  g.addColorStop(1, 'rgba(255,253,247,0)');
-  ctx.fillStyle = g;
-  ctx.fillRect(0, 0, size, size);
-  return toTexture(c);
-}
+/** Share of a coccus cell's half width covered by the single dot's radius. */
+export const COCCUS_DOT_FRACTION = 0.8;
 
-/** Agar as cocci: a single dark refractile dot and a pair (diplococcus), for multiply blending. */
-export function coccusAtlas(cell = 64): { single: Texture; pair: Texture; dotFraction: number } {
-  const [c, ctx] = canvas2d(cell * 2, cell);
+/** Agar as cocci: a single dark refractile dot at (ox, oy) and a pair (diplococcus) at (px, py),
+ * `cell` px each, for multiply blending. */
+export function drawCocci(ctx: CanvasRenderingContext2D, ox: number, oy: number, px: number, py: number, cell = 64): void {
   const dot = (x: number, y: number, r: number): void => {
     const g = ctx.createRadialGradient(x - r * 0.2, y - r * 0.2, 0, x, y, r);
     g.addColorStop(0, 'rgb(150,144,136)');
@@ -257,49 +223,66 @@ export function coccusAtlas(cell = 64): { single: Texture; pair: Texture; dotFra
     ctx.fill();
   };
   const h = cell / 2;
-  const r = h * 0.8;
-  dot(h, h, r);
-  dot(cell + h - r * 0.47, h, r * 0.5);
-  dot(cell + h + r * 0.47, h, r * 0.5);
-  const [single, pair] = atlasFrames(toTexture(c, { minified: true }), 2, 1, cell);
-  return { single: single!, pair: pair!, dotFraction: 0.8 };
+  const r = h * COCCUS_DOT_FRACTION;
+  dot(ox + h, oy + h, r);
+  dot(px + h - r * 0.47, py + h, r * 0.5);
+  dot(px + h + r * 0.47, py + h, r * 0.5);
 }
 
-/** A soft round spot, white so a tint gives it any colour: cytoplasm particles and nucleus lobes. */
-export function softDot(size = 64, hardness = 0.35): Texture {
-  const [c, ctx] = canvas2d(size, size);
+/** A soft round spot, white so a tint gives it any colour: nucleus lobes. */
+export function drawSoftDot(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 64, hardness = 0.35): void {
   const h = size / 2;
-  const g = ctx.createRadialGradient(h, h, 0, h, h, h);
+  const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h);
   g.addColorStop(0, 'rgba(255,255,255,1)');
   g.addColorStop(hardness, 'rgba(255,255,255,0.85)');
   g.addColorStop(1, 'rgba(255,255,255,0)');
   ctx.fillStyle = g;
-  ctx.fillRect(0, 0, size, size);
-  return toTexture(c);
+  ctx.fillRect(ox, oy, size, size);
+}
+
+/** A Gaussian splat (alpha exp(-r²/2σ²), σ = a quarter of the half size, cut smoothly at the
+ * edge), white: cytoplasm particles. Multiplied on, overlapping splats add their absorbance, so
+ * the particles read as one continuous, blurred cytoplasm with no filter pass. */
+export function drawSplat(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 64): void {
+  const img = ctx.createImageData(size, size);
+  const h = size / 2;
+  for (let y = 0; y < size; y++)
+    for (let x = 0; x < size; x++) {
+      const r = Math.hypot(x + 0.5 - h, y + 0.5 - h) / h;
+      const a = Math.exp(-(r * r) / (2 * 0.36 * 0.36)) * (1 - smooth(0.8, 1, r));
+      const p = (y * size + x) * 4;
+      img.data[p] = img.data[p + 1] = img.data[p + 2] = 255;
+      img.data[p + 3] = Math.round(a * 255);
+    }
+  ctx.putImageData(img, ox, oy);
 }
 
 /** A crisp small granule with a lighter core (refractile), white for tinting. */
-export function granule(size = 32): Texture {
-  const [c, ctx] = canvas2d(size, size);
+export function drawGranule(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 32): void {
   const h = size / 2;
-  const g = ctx.createRadialGradient(h, h, 0, h, h, h * 0.9);
+  const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h * 0.9);
   g.addColorStop(0, 'rgba(255,255,255,0.55)');
   g.addColorStop(0.55, 'rgba(255,255,255,1)');
   g.addColorStop(0.8, 'rgba(255,255,255,0.9)');
   g.addColorStop(1, 'rgba(255,255,255,0)');
   ctx.fillStyle = g;
-  ctx.fillRect(0, 0, size, size);
-  return toTexture(c, { minified: true });
+  ctx.fillRect(ox, oy, size, size);
 }
 
-/** Out-of-focus objects for the depth layer: defocused red cells, debris and small clusters.
- * Drawn with normal blending, low contrast, already soft (they are never in focus). */
-export function blurredObjects(seed: number, size = 128): Texture[] {
+export const BLURRED_OBJECTS = 6;
+
+/** Out-of-focus objects for the depth layer, `size` px each, `step` px apart from (ox, oy):
+ * defocused red cells, debris and small clusters. Drawn with normal blending, low contrast,
+ * already soft (they are never in focus). */
+export function drawBlurredObjects(ctx: CanvasRenderingContext2D, ox: number, oy: number, step: number, seed: number, size = 128): void {
   const rng = createRng(seed ^ 0x3b0f);
-  const out: Texture[] = [];
   const h = size / 2;
-  for (let v = 0; v < 6; v++) {
-    const [c, ctx] = canvas2d(size, size);
+  for (let v = 0; v < BLURRED_OBJECTS; v++) {
+    ctx.save();
+    ctx.translate(ox + v * step, oy);
+    ctx.beginPath();
+    ctx.rect(0, 0, size, size);
+    ctx.clip();
     const blob = (x: number, y: number, r: number, rgb: string, a: number): void => {
       const g = ctx.createRadialGradient(x, y, 0, x, y, r);
       g.addColorStop(0, `rgba(${rgb},${a})`);
@@ -333,9 +316,8 @@ export function blurredObjects(seed: number, size = 128): Texture[] {
         blob(x, y, h * 0.1, '255,252,244', 0.12);
       }
     }
-    out.push(toTexture(c));
+    ctx.restore();
   }
-  return out;
 }
 
 /** Shading across the dish wall, from the wall face (u = 0) into the dish (u = 1), for multiply:

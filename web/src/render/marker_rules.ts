@@ -1,0 +1,60 @@
+// The rules of the on-world markers (markers.ts draws them): screen-space placement, the score
+// popup's rise and fade, and the point-in-outline test for ownership. Pure, tested in
+// markers.test.ts.
+
+export interface Hints {
+  /** Green arrows over rigid cells absorbable now. */
+  absorbableArrows: boolean;
+  /** Chevrons over objects the player has absorbed, with the key label. */
+  consumeMarker: boolean;
+  /** The key label shown with the consumption marker, e.g. "hold Q". */
+  consumeKeyLabel: string;
+}
+
+export const DEFAULT_HINTS: Hints = { absorbableArrows: false, consumeMarker: false, consumeKeyLabel: 'hold Q' };
+
+/** Screen sizes, CSS pixels. */
+export const ARROW_PX = { w: 26, h: 30, gap: 8, bob: 4 } as const;
+export const CHEVRON_PX = { w: 24, h: 21, gap: 5 } as const;
+export const SCORE_SECONDS = 1.4;
+export const SCORE_RISE_PX = 42;
+
+/** Where the arrow over a cell goes: its tip `gap` px above the cell's top on screen, bobbing. */
+export function arrowPlacement(centreX: number, topY: number, time: number, reducedMotion: boolean): { x: number; y: number } {
+  const bob = reducedMotion ? 0 : ARROW_PX.bob * (0.5 + 0.5 * Math.sin(time * Math.PI * 1.6));
+  return { x: centreX, y: topY - ARROW_PX.gap - bob };
+}
+
+/** A score popup at `progress` (0 … 1 of SCORE_SECONDS): how far it has risen (px) and its opacity. */
+export function scorePopup(progress: number, reducedMotion: boolean): { rise: number; alpha: number } {
+  const p = Math.min(1, Math.max(0, progress));
+  const rise = reducedMotion ? 0 : SCORE_RISE_PX * (1 - (1 - p) ** 2);
+  const alpha = Math.min(1, p * 10) * (1 - smooth(0.55, 1, p));
+  return { rise, alpha };
+}
+
+/** Where the key label goes: centred over the highest chevron (smallest y), above its top. */
+export function labelPlacement(chevrons: readonly { x: number; y: number }[]): { x: number; y: number } | null {
+  let best: { x: number; y: number } | null = null;
+  for (const c of chevrons) if (!best || c.y < best.y) best = c;
+  return best ? { x: best.x, y: best.y - CHEVRON_PX.h - 4 } : null;
+}
+
+/** Ray casting: is (x, y) inside the polygon of `n` points read by `px`/`py`? */
+export function insidePolygon(x: number, y: number, n: number, px: (i: number) => number, py: (i: number) => number): boolean {
+  let inside = false;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    const yi = py(i), yj = py(j);
+    if (yi > y !== yj > y) {
+      const xi = px(i), xj = px(j);
+      if (x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+
+const smooth = (e0: number, e1: number, x: number): number => {
+  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
+  return t * t * (3 - 2 * t);
+};
