@@ -85,10 +85,22 @@ result.bigDish = {
   wasm: wasm(scene('dish-3000'), levelFile(medium), String(seconds.table)),
 };
 
-// 5. The real page in headless Chromium.
+// 5. Native against wasm on one recorded log (reported, not required to match).
+say('divergence: a 10 s session recorded in wasm, replayed natively');
+const logPath = join(tmp, 'session.json');
+execFileSync(process.execPath, [join(root, 'scripts/bench/record_session.mjs'), 'demo', '10', logPath]);
+const { replay } = await import('./replay.mjs');
+const viaWasm = await replay(JSON.parse(readFileSync(logPath, 'utf8')));
+const viaNative = native('replay', logPath, join(root, 'public/scenes'));
+result.divergence = {
+  seconds: 10, wasmHash: viaWasm.hash, nativeHash: viaNative.hash, sameHash: viaWasm.hash === viaNative.hash,
+  playerDistance: Math.hypot(viaWasm.playerX - viaNative.playerX, viaWasm.playerY - viaNative.playerY),
+};
+
+// 6. The real page in headless Chromium.
 result.page = await pageBench();
 
-// 6. Sizes.
+// 7. Sizes.
 const wasmBytes = readFileSync(join(root, 'web/src/core/generated/phago_core.wasm'));
 const jsBundle = execFileSync('bash', ['-c', `ls ${join(root, 'dist/assets')}/*.js`], { encoding: 'utf8' }).trim().split('\n');
 result.sizes = {
@@ -219,6 +231,13 @@ ${rows(['scene', 'quality', 'bodies', 'ms per physics step', 'JS ms per frame (d
 
 Rendering here is software WebGL (SwiftShader), so GPU time says nothing about a real machine; the
 JS column is CPU time spent decoding the state buffer and issuing draw calls.
+
+## Native against wasm on the same input log
+
+A ${r.divergence.seconds} s session recorded on the wasm build and replayed natively ends on ${r.divergence.sameHash ? 'the same' : 'a different'} state hash;
+the player's centroids end ${f(r.divergence.playerDistance, 3)} world units apart. Each build is deterministic on its own
+(\`docs/replay.md\`); across builds, glibc's and Emscripten's musl \`sinf\`/\`cosf\` differ in the last bit,
+LiquidFun calls them every step for every rotating body, and the crawl amplifies the difference.
 
 ## Sizes
 

@@ -37,7 +37,8 @@ export async function replay(log) {
     check(m._phago_world_step(world, 1), `step ${step}`);
   }
   const b = m._phago_world_state(world) >>> 2;
-  const result = { step: m.HEAPU32[b + 4], hash: m.HEAPU32[b + 51] };
+  const amoebas = b + 16 + 4, rec = b + m.HEAPU32[amoebas] + m.HEAPU32[amoebas + 2] * Math.max(0, m.HEAPU32[b + 7] | 0);
+  const result = { step: m.HEAPU32[b + 4], hash: m.HEAPU32[b + 51], playerX: m.HEAPF32[rec + 5], playerY: m.HEAPF32[rec + 6] };
   m._phago_world_destroy(world);
   return result;
 }

@@ -4,6 +4,7 @@
 //                                                             script compares them with the reference's)
 //   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
 //   phago_bench soak <scene.json> <level.json> <minutes>      seeded AI play, invariants every step
+//   phago_bench replay <log.json> <scenes dir>                 an input log (docs/replay.md) natively
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "invariants.h"
 #include "phago.h"
@@ -240,6 +243,38 @@ int soak(int argc, char** argv) {
   return violations ? 1 : 0;
 }
 
+// The same log natively: how far g++'s build drifts from the wasm build's (docs/replay.md).
+int replay(int argc, char** argv) {
+  if (argc < 4) return 2;
+  const auto log = nlohmann::json::parse(readFile(argv[2]), nullptr, false);
+  if (log.is_discarded() || log.value("format", "") != "phago-input-log") return 2;
+  const std::string scenePath = std::string(argv[3]) + "/" + log["scene"].get<std::string>() + ".json";
+  auto w = makeWorld(scenePath.c_str(), QualitySpec{}, log["seed"].get<uint32_t>());
+  const auto& entries = log["entries"];
+  const uint32_t final = log["final"]["step"].get<uint32_t>();
+  size_t next = 0;
+  std::string error;
+  for (uint32_t step = 0;; ++step) {
+    for (; next < entries.size() && entries[next][1].get<uint32_t>() == step; ++next) {
+      const auto& e = entries[next];
+      const std::string kind = e[0].get<std::string>();
+      if (kind == "i") w->setInput(b2Vec2(e[2].get<float>(), e[3].get<float>()), e[4].get<uint32_t>());
+      else if (kind == "v") w->setView(b2Vec2(e[2].get<float>(), e[3].get<float>()), b2Vec2(e[4].get<float>(), e[5].get<float>()));
+      else if (kind == "q") {
+        const std::string level = e[2].dump();
+        w->setQuality(parseQuality(level.data(), uint32_t(level.size())).quality, error);
+      }
+    }
+    if (step == final) break;
+    w->step(1);
+  }
+  w->step(0);
+  const b2Vec2 p = w->player() ? w->player()->centroid() : b2Vec2(0, 0);
+  std::printf("{\"step\":%u,\"hash\":%u,\"playerX\":%.6f,\"playerY\":%.6f}\n", w->frame(),
+              w->state()[header::kHash], p.x, p.y);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -249,6 +284,7 @@ int main(int argc, char** argv) {
   else if (!std::strcmp(cmd, "accuracy")) rc = accuracy(argc, argv);
   else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
   else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
+  else if (!std::strcmp(cmd, "replay")) rc = replay(argc, argv);
   if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
   return rc;
 }

@@ -42,7 +42,7 @@ it('a recorded session replays to the same hash', async () => {
   expect(final.step).toBeGreaterThan(150);
   const log = { format: 'phago-input-log', version: 1, scene: 'demo', seed: 5, entries, final };
   const replayed = await replay(log);
-  expect(replayed).toEqual(final);
+  expect({ step: replayed.step, hash: replayed.hash }).toEqual(final);
   // And it is not trivially equal: another seed ends elsewhere.
   expect((await replay({ ...log, seed: 6 })).hash).not.toBe(final.hash);
 }, 120_000);
