@@ -1,6 +1,7 @@
 // Page entry: read the URL, check the browser can run Phago, load the wasm core (with progress),
 // the quality levels and the scene, then hand over to the session (app/session.ts). Every failure
 // ends in a visible message in #error; the page itself stays alive.
+import type { InputLogDoc } from './app/input_log';
 import { parseQualityDoc, type QualityDoc } from './app/quality';
 import { Session, type SessionStats } from './app/session';
 import { browserStore, defaultSettings, loadSettings } from './app/settings';
@@ -15,6 +16,8 @@ interface PhagoPage {
   /** Per-frame CPU timings, draw calls and the active quality level; diagnostic, not part of the
    * stable snapshot. */
   stats(): SessionStats | null;
+  /** The current world's input log (docs/replay.md): replaying it reproduces the state hash. */
+  inputLog(): InputLogDoc | null;
 }
 
 let session: Session | null = null;
@@ -51,6 +54,7 @@ function fail(e: unknown): void {
           hashAtStart: null, quality: null, qualityAuto: false,
         }),
   stats: () => session?.stats() ?? null,
+  inputLog: () => session?.inputLog() ?? null,
 };
 
 async function fetchText(url: string, what: string): Promise<string> {

@@ -14,7 +14,8 @@ import { FrameLoop, type FrameHooks, type FrameTimings } from './frame_loop';
 import { GameRound } from './game_rules';
 import { AUTO, AutoQuality, findLevel, levelJson, resolveQualityChoice, type QualityDoc, type QualityLevel } from './quality';
 import { loadBest, recordBest, saveSettings, type KeyValueStore, type Settings } from './settings';
-import { stateHash, takeSnapshot, type AppState, type Snapshot } from './snapshot';
+import { InputLog, type InputLogDoc } from './input_log';
+import { stateHash, stateHashValue, takeSnapshot, type AppState, type Snapshot } from './snapshot';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 
@@ -132,6 +133,7 @@ export class Session implements UiActions {
   /** A fresh world from the scene text and `seed`, at the active quality level, stepped to frame 0. */
   private buildWorld(seed: number): PhagoWorld {
     const w = this.d.core.createWorld(this.sceneText, seed);
+    w.recorder = new InputLog(this.sceneName ?? '', seed);
     try {
       w.setQuality(levelJson(this.level));
       w.step(0);
@@ -222,6 +224,10 @@ export class Session implements UiActions {
   pause(reason: PauseReason = 'user'): void {
     if (this.state !== 'playing') return;
     this.state = 'paused';
+    // Rewrite the buffer without stepping: the events of the last call have been read, and a
+    // paused world's state (and hash) then holds the physics only, however the steps were grouped.
+    this.world?.step(0);
+    this.loop?.refresh();
     this.input?.releaseAll();
     this.ui.pause.configure(this.mode, reason);
     this.ui.dialogs.replace(this.ui.pause);
@@ -371,6 +377,8 @@ export class Session implements UiActions {
     this.world?.setQuality(levelJson(level));
     this.level = level;
     this.loop?.refresh();
+    // A world still at frame 0 (behind the start screen) starts from the re-parameterised state.
+    if (this.world && this.world.state().frame === 0) this.hashAtStart = stateHash(this.world.state());
     this.ui.settings.update(this.settings, this.d.qualityDoc, this.qualityChoice, level.name);
   }
 
@@ -492,6 +500,13 @@ export class Session implements UiActions {
       quality: this.level.name,
       qualityAuto: this.auto !== null,
     });
+  }
+
+  /** The input log of the current world since it was created (docs/replay.md). */
+  inputLog(): InputLogDoc | null {
+    const w = this.world;
+    if (!w || !(w.recorder instanceof InputLog)) return null;
+    return w.recorder.toJSON({ step: w.steps, hash: stateHashValue(w.state()) });
   }
 
   stats(): SessionStats | null {

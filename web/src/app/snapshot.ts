@@ -152,9 +152,18 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
   };
 }
 
-/** FNV-1a over every word of the state buffer, as 8 hex digits. */
+/** Header word where the core writes its own hash of the buffer (docs/state-buffer.md). */
+const HASH_WORD = 51;
+
+/** FNV-1a over every word of the state buffer (the core's hash word taken as 0); equals the
+ * core's header word 51 when the core writes it. */
+export function stateHashValue(s: StateBuffer): number {
+  return fnv1aWords(s.u32, s.baseWord, s.totalWords, s.headerWords > HASH_WORD ? s.baseWord + HASH_WORD : -1);
+}
+
+/** The state hash as 8 hex digits. */
 export function stateHash(s: StateBuffer): string {
-  return hashHex(fnv1aWords(s.u32, s.baseWord, s.totalWords));
+  return hashHex(stateHashValue(s));
 }
 
 /** The free (not absorbed) agar pellet nearest to (x, y). */

@@ -96,9 +96,20 @@ export class PhagoCore {
   }
 }
 
+/** Receives every input-like call made on a world, after it succeeded (docs/replay.md): the
+ * kind ("i" input, "v" view, "q" quality), the world's step count when it was made, and the
+ * arguments as passed (numbers rounded to float32 as the core receives them). */
+export interface CallRecorder {
+  record(kind: 'i' | 'v' | 'q', step: number, args: unknown[]): void;
+}
+
 export class PhagoWorld {
   private readonly decoder: StateBuffer;
   private destroyed = false;
+  /** Fixed steps taken since the world was created (equals state header word 4). */
+  steps = 0;
+  /** Set to record the calls that determine the world's future (an input log). */
+  recorder: CallRecorder | null = null;
 
   constructor(private readonly module: PhagoModule, readonly handle: number) {
     this.decoder = new StateBuffer({
@@ -110,11 +121,13 @@ export class PhagoWorld {
 
   setInput(goalX: number, goalY: number, buttons: number): void {
     check(this.module, this.module._phago_world_set_input(this.live(), goalX, goalY, buttons >>> 0), 'phago_world_set_input');
+    this.recorder?.record('i', this.steps, [Math.fround(goalX), Math.fround(goalY), buttons >>> 0]);
   }
 
   /** Advances `steps` fixed steps (0..MAX_STEPS_PER_CALL); 0 only rewrites the state buffer. */
   step(steps: number): void {
     check(this.module, this.module._phago_world_step(this.live(), steps | 0), 'phago_world_step');
+    this.steps += steps | 0;
   }
 
   /** Re-parameterises the running world with one level of public/quality.json (API v2): the
@@ -134,6 +147,7 @@ export class PhagoWorld {
       m._free(pointer);
     }
     check(m, status, 'phago_world_set_quality');
+    this.recorder?.record('q', this.steps, [JSON.parse(levelJson)]);
   }
 
   /** The camera's view rectangle in world units (centre and half extents), for the core's level
@@ -142,6 +156,7 @@ export class PhagoWorld {
     const m = this.module;
     if (!m._phago_world_set_view) return;
     check(m, m._phago_world_set_view(this.live(), x, y, halfWidth, halfHeight), 'phago_world_set_view');
+    this.recorder?.record('v', this.steps, [Math.fround(x), Math.fround(y), Math.fround(halfWidth), Math.fround(halfHeight)]);
   }
 
   /** The decoded state of the last step; valid until the next step or destroy. */
