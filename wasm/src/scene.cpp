@@ -40,6 +40,17 @@ public:
     return true;
   }
 
+  // A nested object with known keys, or null if absent or invalid (then the failure is recorded).
+  const json* child(const json& j, const char* key, const std::string& path, std::initializer_list<const char*> keys) {
+    if (failed() || !j.contains(key)) return nullptr;
+    return object(j[key], join(path, key), keys) ? &j[key] : nullptr;
+  }
+
+  // Objects of a group are given by count (seeded placement) or by explicit centres, not both.
+  void countOrAt(int count, size_t at, const std::string& path) {
+    if (!failed() && count > 0 && at > 0) fail(path, "give either count or at, not both");
+  }
+
   void number(const json& j, const char* key, const std::string& path, float& v, float lo, float hi) {
     if (failed() || !j.contains(key)) return;
     const json& x = j[key];
@@ -146,33 +157,23 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   r.boolean(j, "player", p, a.player);
   r.number(j, "speed", p, a.speed, 0, 50);
   r.boolean(j, "wander", p, a.wander);
-  if (j.contains("chain")) {
-    const json& c = j["chain"];
+  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density"})) {
     const std::string cp = p + ".chain";
-    if (r.object(c, cp, {"linkRadius", "linkSpacing", "maxStretch", "density"})) {
-      r.number(c, "linkRadius", cp, a.chain.linkRadius, 0.1f, 5);
-      r.number(c, "linkSpacing", cp, a.chain.linkSpacing, 0.05f, 10);
-      r.number(c, "maxStretch", cp, a.chain.maxStretch, 1, 3);
-      r.number(c, "density", cp, a.chain.density, 0.01f, 100);
-    }
+    r.number(*c, "linkRadius", cp, a.chain.linkRadius, 0.1f, 5);
+    r.number(*c, "linkSpacing", cp, a.chain.linkSpacing, 0.05f, 10);
+    r.number(*c, "maxStretch", cp, a.chain.maxStretch, 1, 3);
+    r.number(*c, "density", cp, a.chain.density, 0.01f, 100);
   }
-  if (j.contains("cytoplasm")) {
-    const json& c = j["cytoplasm"];
+  if (const json* c = r.child(j, "cytoplasm", p, {"particleRadius", "fill", "damping", "viscosity"})) {
     const std::string cp = p + ".cytoplasm";
-    if (r.object(c, cp, {"particleRadius", "fill", "damping", "viscosity"})) {
-      r.number(c, "particleRadius", cp, a.cytoplasm.particleRadius, 0.05f, 3);
-      r.number(c, "fill", cp, a.cytoplasm.fill, 0.05f, 1.2f);
-      r.number(c, "damping", cp, a.cytoplasm.damping, 0, 10);
-      r.number(c, "viscosity", cp, a.cytoplasm.viscosity, 0, 10);
-    }
+    r.number(*c, "particleRadius", cp, a.cytoplasm.particleRadius, 0.05f, 3);
+    r.number(*c, "fill", cp, a.cytoplasm.fill, 0.05f, 1.2f);
+    r.number(*c, "damping", cp, a.cytoplasm.damping, 0, 10);
+    r.number(*c, "viscosity", cp, a.cytoplasm.viscosity, 0, 10);
   }
-  if (j.contains("partition")) {
-    const json& c = j["partition"];
-    const std::string cp = p + ".partition";
-    if (r.object(c, cp, {"front", "rear"})) {
-      r.number(c, "front", cp, a.partition.front, 0.02f, 0.5f);
-      r.number(c, "rear", cp, a.partition.rear, 0.0f, 0.5f);
-    }
+  if (const json* c = r.child(j, "partition", p, {"front", "rear"})) {
+    r.number(*c, "front", p + ".partition", a.partition.front, 0.02f, 0.5f);
+    r.number(*c, "rear", p + ".partition", a.partition.rear, 0.0f, 0.5f);
   }
   if (r.failed()) return;
   if (a.chain.linkSpacing >= 2 * a.chain.linkRadius)
@@ -191,6 +192,13 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   if (particles > 60000) return r.fail(p + ".cytoplasm.particleRadius", "would create more than 60000 particles", true);
 }
 
+void readSpring(Reader& r, const json& j, const std::string& p, SpringSpec& s) {
+  if (const json* sp = r.child(j, "spring", p, {"frequencyHz", "dampingRatio"})) {
+    r.number(*sp, "frequencyHz", p + ".spring", s.frequencyHz, 0, 60);
+    r.number(*sp, "dampingRatio", p + ".spring", s.dampingRatio, 0, 10);
+  }
+}
+
 void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "radius", "clearance", "keepClear", "satellites", "satelliteRadius",
                        "kernelRadius", "interlayer", "density", "kernelDensity", "spring", "anchor"}))
@@ -206,24 +214,13 @@ void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroup
   r.number(j, "interlayer", p, g.interlayer, 0.1f, 0.95f);
   r.number(j, "density", p, g.density, 0.01f, 100);
   r.number(j, "kernelDensity", p, g.kernelDensity, 0.01f, 1000);
-  if (j.contains("spring")) {
-    const json& s = j["spring"];
-    const std::string sp = p + ".spring";
-    if (r.object(s, sp, {"frequencyHz", "dampingRatio"})) {
-      r.number(s, "frequencyHz", sp, g.spring.frequencyHz, 0, 60);
-      r.number(s, "dampingRatio", sp, g.spring.dampingRatio, 0, 10);
-    }
+  readSpring(r, j, p, g.spring);
+  if (const json* a = r.child(j, "anchor", p, {"maxDistance", "pull"})) {
+    r.number(*a, "maxDistance", p + ".anchor", g.anchor.maxDistance, 0.1f, 100);
+    r.number(*a, "pull", p + ".anchor", g.anchor.pull, 0, 1000);
   }
-  if (j.contains("anchor")) {
-    const json& s = j["anchor"];
-    const std::string sp = p + ".anchor";
-    if (r.object(s, sp, {"maxDistance", "pull"})) {
-      r.number(s, "maxDistance", sp, g.anchor.maxDistance, 0.1f, 100);
-      r.number(s, "pull", sp, g.anchor.pull, 0, 1000);
-    }
-  }
+  r.countOrAt(g.count, g.at.size(), p);
   if (r.failed()) return;
-  if (g.count > 0 && !g.at.empty()) return r.fail(p, "give either count or at, not both");
   if (g.kernelRadius + g.satelliteRadius >= g.radius.min)
     return r.fail(p + ".kernelRadius", "kernel and satellite must fit inside the smallest radius");
 }
@@ -234,7 +231,7 @@ void readAgar(Reader& r, const json& j, const std::string& p, AgarGroupSpec& g) 
   r.points(j, "at", p, g.at, SceneLimits::maxAgar);
   r.range(j, "radius", p, g.radius, 0.1f, 5);
   r.number(j, "density", p, g.density, 0.01f, 100);
-  if (!r.failed() && g.count > 0 && !g.at.empty()) r.fail(p, "give either count or at, not both");
+  r.countOrAt(g.count, g.at.size(), p);
 }
 
 void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGroupSpec& g) {
@@ -253,16 +250,9 @@ void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGro
   r.number(j, "kernelDensity", p, g.kernelDensity, 0.01f, 1000);
   r.number(j, "speed", p, g.speed, 0, 50);
   r.number(j, "clearance", p, g.clearance, 0, 50);
-  if (j.contains("spring")) {
-    const json& s = j["spring"];
-    const std::string sp = p + ".spring";
-    if (r.object(s, sp, {"frequencyHz", "dampingRatio"})) {
-      r.number(s, "frequencyHz", sp, g.spring.frequencyHz, 0, 60);
-      r.number(s, "dampingRatio", sp, g.spring.dampingRatio, 0, 10);
-    }
-  }
+  readSpring(r, j, p, g.spring);
+  r.countOrAt(g.count, g.at.size(), p);
   if (r.failed()) return;
-  if (g.count > 0 && !g.at.empty()) return r.fail(p, "give either count or at, not both");
   if (g.satelliteSpacing >= 2 * g.satelliteRadius)
     return r.fail(p + ".satelliteSpacing", "must be below twice satelliteRadius so the outer ring has no gaps");
   if (0.5f * g.length.min * g.aspect < 2.5f * g.satelliteRadius)
