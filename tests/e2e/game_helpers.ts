@@ -173,3 +173,22 @@ export async function openAt(page: Page, url: string, state: GameSnapshot['state
   await page.waitForFunction(() => (window as unknown as PhagoWindow).phago?.stats?.() != null || !!(window as unknown as PhagoWindow).phago?.snapshot().error, null, { timeout: 45_000, polling: 100 });
   return until(page, (s, st) => s.state === st && s.hashAtStart !== null, state, 45_000, `page in state ${state}`);
 }
+
+/** Pixels of a PNG screenshot that are clearly green (the hint arrows' colour; nothing in the
+ * bright-field picture is saturated green). Decoded in the page: no image library in Node. */
+export async function greenPixels(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.naturalWidth;
+    c.height = img.naturalHeight;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 1]! > d[i]! + 50 && d[i + 1]! > d[i + 2]! + 50) n++;
+    return n;
+  }, png.toString('base64'));
+}

@@ -51,7 +51,7 @@ function fail(e: unknown): void {
       : takeSnapshot({
           state: null, camera: idleCamera, error, notice: null, mode: params?.mode ?? 'simulation', appState: 'menu',
           score: 0, timeLeft: null, timeLimit: null, best: null, seed: params?.seed ?? 1, scene: null,
-          hashAtStart: null, quality: null, qualityAuto: false,
+          hashAtStart: null, quality: null, qualityAuto: false, hints: false,
         }),
   stats: () => session?.stats() ?? null,
   inputLog: () => session?.inputLog() ?? null,

@@ -25,14 +25,6 @@ const INITIAL_VIEW_SPAN = 55;
 const FLAG_CONSUMING = 4;
 const FLAG_SWALLOWING = 8;
 
-/** Optional renderer features another part of the front end adds (web/src/render); called only
- * when present, so the game runs before they land. */
-interface RendererExtras {
-  setHints(hints: { absorbableArrows: boolean; consumeMarker: boolean; consumeKeyLabel: string }): void;
-  showScoreGain(x: number, y: number, points: number): void;
-  setEffects(effects: { blur: boolean; depthLayer: boolean; reducedMotion: boolean }): void;
-}
-
 export interface SessionDeps {
   core: PhagoCore;
   qualityDoc: QualityDoc;
@@ -68,6 +60,7 @@ export class Session implements UiActions {
   private level: QualityLevel;
   private auto: AutoQuality | null = null;
   private touchUsed = false;
+  private hintsOn = false;
   private moved = false;
   private busy = false;
   private initialZoom = 16;
@@ -347,8 +340,7 @@ export class Session implements UiActions {
     const s = this.settings;
     document.documentElement.classList.toggle('reduced-motion', s.reducedMotion);
     this.ui.fps.visible = s.showFps;
-    const r = this.renderer as Partial<RendererExtras> | null;
-    if (r && typeof r.setEffects === 'function') r.setEffects({ blur: s.effects, depthLayer: s.effects, reducedMotion: s.reducedMotion });
+    this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion });
     this.ui.settings.update(s, this.d.qualityDoc, this.qualityChoice, this.level.name);
   }
 
@@ -387,7 +379,8 @@ export class Session implements UiActions {
   private hooks(): FrameHooks {
     return {
       running: () => this.state === 'playing',
-      ambient: () => this.state === 'menu',
+      // Score pop-ups finish and the background drifts on behind menus; a paused view holds still.
+      ambient: () => this.state !== 'paused',
       stepLimit: (s) => (this.round ? this.round.stepsLeft(s.time, s.timeStep) : Infinity),
       afterStep: (s, steps, stepMs, wallMs) => this.afterStep(s, steps, stepMs, wallMs),
       afterFrame: (s, now) => this.afterFrame(s, now),
@@ -430,22 +423,19 @@ export class Session implements UiActions {
     const p = F.playerIndex(s);
     if (p < 0 || !this.round) return;
     const id = s.amoebaId(p);
-    const r = this.renderer as Partial<RendererExtras> | null;
     for (let i = 0; i < s.eventCount; i++) {
       if (s.eventType(i) !== F.EVENT_CONSUMED || F.eventCell(s, i) !== id) continue;
       const points = this.round.consume(F.eventKind(s, i), F.eventSize(s, i));
       if (points <= 0) continue;
       this.ui.hud.flashGain(points);
-      if (r && typeof r.showScoreGain === 'function') r.showScoreGain(s.eventX(i), s.eventY(i), points);
+      this.renderer?.showScoreGain(s.eventX(i), s.eventY(i), points);
     }
   }
 
   private applyHints(): void {
-    const r = this.renderer as Partial<RendererExtras> | null;
-    if (!r || typeof r.setHints !== 'function') return;
     // Thesis B.1: the simulation mode has "no hints".
-    const on = this.mode === 'game' && this.state !== 'menu';
-    r.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'EAT' : 'Q' });
+    const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu');
+    this.renderer?.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q' });
   }
 
   /** One short line of advice for a newcomer, from what is happening now. */
@@ -466,10 +456,8 @@ export class Session implements UiActions {
     return 'Push into the dark dots (agar) to swallow them';
   }
 
-  /** Whether a rigid cell the player could absorb now is on screen (and the renderer marks it). */
+  /** Whether a rigid cell the player could absorb now is on screen (with its green arrow). */
   private absorbableInView(s: StateBuffer): boolean {
-    const r = this.renderer as Partial<RendererExtras> | null;
-    if (!r || typeof r.setHints !== 'function') return false;
     const c = this.camera, hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
     for (let i = 0; i < s.softBodyCount; i++) {
       if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
@@ -499,6 +487,7 @@ export class Session implements UiActions {
       hashAtStart: this.hashAtStart,
       quality: this.level.name,
       qualityAuto: this.auto !== null,
+      hints: this.hintsOn,
     });
   }
 

@@ -60,7 +60,7 @@ describe('the page and the core agree', () => {
       const snap = () =>
         takeSnapshot({
           state: w.state(), camera, error: null, notice: null, mode: 'simulation', appState: 'playing', score: 0,
-          timeLeft: null, timeLimit: null, best: null, seed: 1, scene: 'test-feed', hashAtStart: null, quality: 'high', qualityAuto: false,
+          timeLeft: null, timeLimit: null, best: null, seed: 1, scene: 'test-feed', hashAtStart: null, quality: 'high', qualityAuto: false, hints: false,
         });
       const s0 = snap();
       expect(s0.counts.rigidCells).toBe(2);

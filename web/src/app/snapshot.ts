@@ -59,6 +59,8 @@ export interface Snapshot {
   nearestAgar: NearestAgar | null;
   nearestRigidCell: NearestRigidCell | null;
   absorbableRigidCells: number;
+  /** The game's on-world hints (green arrows, consumption marker) are on: game mode only. */
+  hints: boolean;
   notice: string | null;
 }
 
@@ -79,6 +81,7 @@ export interface SnapshotContext {
   hashAtStart: string | null;
   quality: string | null;
   qualityAuto: boolean;
+  hints: boolean;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -98,6 +101,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     hashAtStart: c.hashAtStart,
     quality: c.quality,
     qualityAuto: c.qualityAuto,
+    hints: c.hints,
     notice: c.notice,
   };
   if (!s) {
