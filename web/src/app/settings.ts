@@ -5,7 +5,7 @@
 export interface Settings {
   /** A quality level name, "auto", or null for quality.json's default. */
   quality: string | null;
-  /** Blur and the out-of-focus background layer (the costliest parts of the picture). */
+  /** Blur, the out-of-focus background layer and film grain (the costliest parts of the picture). */
   effects: boolean;
   /** Less motion: no film-grain flicker, no drifting background, no animated UI. */
   reducedMotion: boolean;
