@@ -32,6 +32,7 @@ export interface GameSnapshot {
   nearestAgar: { x: number; y: number; radius: number; distance: number } | null;
   nearestRigidCell: { x: number; y: number; length: number; distance: number; absorbable: boolean } | null;
   absorbableRigidCells: number;
+  hints: boolean;
   notice: string | null;
   error: string | null;
 }

@@ -17,8 +17,9 @@ export interface InputLogDoc {
   truncated?: boolean;
 }
 
-/** Enough for hours of play; beyond it recording stops rather than eat memory. */
-export const MAX_ENTRIES = 500_000;
+/** About half an hour of continuous crawling (an input and a view entry per frame); beyond it
+ * recording stops rather than eat memory, and the log says it was truncated. */
+export const MAX_ENTRIES = 200_000;
 
 export class InputLog implements CallRecorder {
   readonly entries: LogEntry[] = [];
