@@ -36,6 +36,9 @@ export async function replay(log) {
     if (step === log.final.step) break;
     check(m._phago_world_step(world, 1), `step ${step}`);
   }
+  // A zero-step call rewrites the state without the last call's events, so how the recorder
+  // grouped steps into calls does not show in the hash (the recorder ends the same way).
+  check(m._phago_world_step(world, 0), 'final step(0)');
   const b = m._phago_world_state(world) >>> 2;
   const amoebas = b + 16 + 4, rec = b + m.HEAPU32[amoebas] + m.HEAPU32[amoebas + 2] * Math.max(0, m.HEAPU32[b + 7] | 0);
   const result = { step: m.HEAPU32[b + 4], hash: m.HEAPU32[b + 51], playerX: m.HEAPF32[rec + 5], playerY: m.HEAPF32[rec + 6] };

@@ -19,7 +19,9 @@ for (;;) {
   const b = m._phago_world_state(world) >>> 2, u = m.HEAPU32, h = m.HEAPF32;
   const step = u[b + 4], time = h[b + 5];
   if (time >= Number(secondsText)) {
-    writeFileSync(out, JSON.stringify({ format: 'phago-input-log', version: 1, scene: sceneName, seed: 1, entries, final: { step, hash: u[b + 51] } }));
+    m._phago_world_step(world, 0); // ends as replays end: the hash without the last call's events
+    const hash = m.HEAPU32[(m._phago_world_state(world) >>> 2) + 51];
+    writeFileSync(out, JSON.stringify({ format: 'phago-input-log', version: 1, scene: sceneName, seed: 1, entries, final: { step, hash } }));
     break;
   }
   const [gx, gy] = routeGoal(h[b + 10], h[b + 11], h[b + 12], h[b + 13], time).map(f);

@@ -37,6 +37,7 @@ it('a recorded session replays to the same hash', async () => {
     entries.push(['v', stepNow(), vx, vy, 42.5, 26.5]);
     m._phago_world_step(w, Math.floor(rand() * 4)); // 0..3 steps a frame, as a real frame loop
   }
+  m._phago_world_step(w, 0); // as a recorder ends: the hash without the last call's events
   const final = { step: stepNow(), hash: m.HEAPU32[header() + 51]! };
   m._phago_world_destroy(w);
   expect(final.step).toBeGreaterThan(150);
