@@ -12,6 +12,8 @@ export default defineConfig({
     target: 'es2022',
     // Pixi is large; one chunk warning at the default 500 kB is noise here.
     chunkSizeWarningLimit: 1500,
+    // The page, and the embedding example (docs/embedding.md) as part of the site.
+    rollupOptions: { input: { main: 'index.html', 'two-games': 'examples/two-games.html' } },
   },
   server: { host: '127.0.0.1' },
   test: {

@@ -3,7 +3,8 @@
 #   1. apt packages (installed when run as root, otherwise prints the exact command and stops)
 #   2. npm ci (when node_modules is missing or package-lock.json changed since the last install)
 #   3. LiquidFun sources (scripts/fetch-liquidfun.sh: crates.io crate, sha256 verified)
-#   4. the wasm core (scripts/build-wasm.sh) and the site (vite build into dist/)
+#   4. the wasm core (scripts/build-wasm.sh), the site (vite build into dist/) and the embedding
+#      library with its type declarations (vite.lib.config.ts and tsc into dist/lib/)
 # With --test also the native core and its GoogleTest tests (scripts/build-native.sh).
 # Used by `npm start` and `npm test`; safe to run any number of times.
 set -euo pipefail
@@ -87,8 +88,8 @@ grep -E '^(wasm:|ninja: no work)' "$wasm_log" | sed 's/^/[setup]   /' || true
 # generated core, the lock file) or dist/ is missing.
 site_inputs() {
   {
-    find index.html vite.config.* tsconfig*.json package-lock.json -maxdepth 0 -type f 2>/dev/null
-    find web public -type f \
+    find index.html vite.config.* vite.lib.config.* tsconfig*.json package-lock.json -maxdepth 0 -type f 2>/dev/null
+    find web public examples -type f \
       ! -name '*.test.ts' ! -path 'web/**/__tests__/*' 2>/dev/null
   } | LC_ALL=C sort | xargs -r sha256sum | sha256sum | cut -d' ' -f1
 }
@@ -105,6 +106,23 @@ else
   fi
   [ -s "$vite_log" ] && sed 's/^/[setup]   /' "$vite_log"
   [ -f dist/index.html ] || die "vite build produced no dist/index.html"
+  say "building the embedding library (vite build --config vite.lib.config.ts -> dist/lib/)"
+  if ! node node_modules/vite/bin/vite.js build --config vite.lib.config.ts --mode lib --logLevel warn >"$vite_log" 2>&1; then
+    tail -n 80 "$vite_log" >&2
+    die "library build failed (vite build --config vite.lib.config.ts)"
+  fi
+  [ -s "$vite_log" ] && sed 's/^/[setup]   /' "$vite_log"
+  if ! node node_modules/typescript/bin/tsc -p tsconfig.lib.json >"$vite_log" 2>&1; then
+    cat "$vite_log" >&2
+    die "library type declarations failed (tsc -p tsconfig.lib.json)"
+  fi
+  echo "export * from './types/embed/index';" > dist/lib/phago.d.ts
+  [ -f dist/lib/phago.js ] || die "the library build produced no dist/lib/phago.js"
+  # A strict CSP (docs/embedding.md) forbids eval: the bundles must not need it.
+  if grep -lE '\beval\(|new Function\(' dist/lib/*.js dist/lib/assets/*.js dist/assets/*.js >"$vite_log" 2>/dev/null; then
+    cat "$vite_log" >&2
+    die "a bundle uses eval or new Function (would break under a strict Content-Security-Policy)"
+  fi
   mkdir -p build
   echo "$site_hash" > "$site_stamp"
 fi

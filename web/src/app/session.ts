@@ -36,6 +36,13 @@ export interface SessionDeps {
   fetchScene(name: string): Promise<string>;
   /** Shows a fatal error (the page stops). */
   fail(error: unknown): void;
+  /** Where one-shot and held keys are read: the window on the standalone page, the instance's
+   * focusable box when embedded (web/src/embed). */
+  keyTarget?: EventTarget;
+  /** Receives the session's events (web/src/embed/events.ts documents the payloads). */
+  emit?(type: 'score' | 'consume' | 'gameover', detail: object): void;
+  /** Whether "New dish" writes the new seed into the page's URL (the standalone page only). */
+  updateUrl?: boolean;
 }
 
 export type SessionStats = FrameTimings & { drawCalls: number; quality: string; qualityAuto: boolean };
@@ -64,6 +71,8 @@ export class Session implements UiActions {
   private moved = false;
   private busy = false;
   private initialZoom = 16;
+  private destroyed = false;
+  private readonly unlisten: (() => void)[] = [];
   private readonly ui: Ui;
   private readonly d: SessionDeps;
 
@@ -105,7 +114,7 @@ export class Session implements UiActions {
     this.camera.setViewport(r.width, r.height);
     this.initialZoom = this.camera.clampZoom(Math.min(r.width, r.height) / INITIAL_VIEW_SPAN);
     this.centreCamera(s);
-    const input = (this.input = new InputController(r.canvas));
+    const input = (this.input = new InputController(r.canvas, this.d.keyTarget ?? window));
     input.onCommand = (c) => this.command(c);
     input.onTouchSeen = () => this.sawTouch();
     this.loop = new FrameLoop(this.world, input, this.camera, r, this.hooks(), (e) => this.d.fail(e));
@@ -254,9 +263,11 @@ export class Session implements UiActions {
       const seed = randomSeed();
       try {
         this.replaceWorld(seed);
-        const url = new URL(location.href);
-        url.searchParams.set('seed', String(seed));
-        history.replaceState(history.state, '', url);
+        if (this.d.updateUrl) {
+          const url = new URL(location.href);
+          url.searchParams.set('seed', String(seed));
+          history.replaceState(history.state, '', url);
+        }
         this.startPlaying();
         return;
       } catch (e) {
@@ -285,6 +296,7 @@ export class Session implements UiActions {
     this.ui.hud.setTip('');
     this.ui.over.show(round.summary(), this.best, round.score > before, this.seed, this.touchUsed ? 'EAT' : 'Q');
     this.ui.dialogs.replace(this.ui.over);
+    this.d.emit?.('gameover', { ...round.summary(), best: this.best, newBest: round.score > before, seed: this.seed, scene: this.sceneName });
   }
 
   private command(c: KeyCommand): void {
@@ -307,12 +319,15 @@ export class Session implements UiActions {
   private listenForAutoPause(): void {
     // The game pauses itself when the player cannot see it; the sandbox simply runs on (a hidden
     // tab gets no animation frames, so it stops anyway and drops the backlog).
-    document.addEventListener('visibilitychange', () => {
+    const hidden = () => {
       if (document.visibilityState === 'hidden' && this.mode === 'game') this.pause('hidden');
-    });
-    window.addEventListener('blur', () => {
+    };
+    const blur = () => {
       if (this.mode === 'game') this.pause('blur');
-    });
+    };
+    document.addEventListener('visibilitychange', hidden);
+    window.addEventListener('blur', blur);
+    this.unlisten.push(() => document.removeEventListener('visibilitychange', hidden), () => window.removeEventListener('blur', blur));
   }
 
   private sawTouch(): void {
@@ -338,7 +353,7 @@ export class Session implements UiActions {
 
   private applySettings(): void {
     const s = this.settings;
-    document.documentElement.classList.toggle('reduced-motion', s.reducedMotion);
+    this.ui.box.classList.toggle('reduced-motion', s.reducedMotion);
     this.ui.fps.visible = s.showFps;
     this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion });
     this.ui.settings.update(s, this.d.qualityDoc, this.qualityChoice, this.level.name);
@@ -428,6 +443,8 @@ export class Session implements UiActions {
       const points = this.round.consume(F.eventKind(s, i), F.eventSize(s, i));
       if (points <= 0) continue;
       this.ui.hud.flashGain(points);
+      this.d.emit?.('consume', { kind: F.eventKind(s, i), size: F.eventSize(s, i), points, score: this.round.score, x: s.eventX(i), y: s.eventY(i) });
+      this.d.emit?.('score', { score: this.round.score, points });
       this.renderer?.showScoreGain(s.eventX(i), s.eventY(i), points);
     }
   }
@@ -507,6 +524,60 @@ export class Session implements UiActions {
   stop(): void {
     this.loop?.stop();
   }
+
+  /** Frees everything the session made: the frame loop, input and page listeners, the world in
+   * the wasm heap, the renderer (Pixi, its textures, the WebGL context) and the canvas. */
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.loop?.stop();
+    this.loop = null;
+    this.input?.dispose();
+    this.input = null;
+    for (const off of this.unlisten.splice(0)) off();
+    try {
+      this.world?.destroy();
+    } catch {
+      // a core that failed mid-step may refuse; its memory goes with the module
+    }
+    this.world = null;
+    const r = this.renderer;
+    this.renderer = null;
+    if (r) destroyRenderer(r);
+    this.round = null;
+  }
+
+  get isDestroyed(): boolean {
+    return this.destroyed;
+  }
+
+  get currentSettings(): Settings {
+    return { ...this.settings };
+  }
+
+  /** Re-sizes the canvas to its host (an embedded box resizes without a window resize). */
+  resizeView(): void {
+    (this.renderer?.app as unknown as { resize?: () => void } | undefined)?.resize?.();
+  }
+}
+
+/** Pixi's destroy (scene, textures, the canvas) and then the WebGL context itself, which a
+ * browser otherwise keeps until the canvas is garbage-collected (and caps at ~16 per page). */
+function destroyRenderer(r: SceneRenderer): void {
+  const canvas = r.canvas;
+  const gl = (r.app.renderer as unknown as { gl?: WebGLRenderingContext }).gl ?? null;
+  try {
+    r.app.destroy({ removeView: true }, { children: true, texture: true, textureSource: true });
+  } catch (e) {
+    console.warn('phago: renderer destroy', e);
+  }
+  try {
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  } catch {
+    // already lost
+  }
+  canvas.remove();
+  canvas.width = canvas.height = 0;
 }
 
 /** The one field the front end reads from the scene itself (the core validates the rest). */

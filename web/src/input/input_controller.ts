@@ -33,7 +33,9 @@ export class InputController implements HeldControls {
   private pendingZoom = 1;
   private readonly detach: () => void;
 
-  constructor(private readonly target: HTMLElement) {
+  /** `keyTarget`: where keys are read (the window on the standalone page, the instance's
+   * focusable box when embedded, so two instances do not both hear one key). */
+  constructor(private readonly target: HTMLElement, keyTarget: EventTarget = window) {
     const listeners: [EventTarget, string, EventListener, AddEventListenerOptions?][] = [
       [target, 'pointerdown', (e) => this.onPointerDown(e as PointerEvent)],
       [target, 'pointermove', (e) => this.onPointerMove(e as PointerEvent)],
@@ -41,8 +43,8 @@ export class InputController implements HeldControls {
       [target, 'pointercancel', (e) => this.onPointerUp(e as PointerEvent)],
       [target, 'wheel', (e) => this.onWheel(e as WheelEvent), { passive: false }],
       [target, 'contextmenu', (e) => e.preventDefault()],
-      [window, 'keydown', (e) => this.onKey(e as KeyboardEvent, true)],
-      [window, 'keyup', (e) => this.onKey(e as KeyboardEvent, false)],
+      [keyTarget, 'keydown', (e) => this.onKey(e as KeyboardEvent, true)],
+      [keyTarget, 'keyup', (e) => this.onKey(e as KeyboardEvent, false)],
       [window, 'blur', () => this.releaseAll()],
     ];
     for (const [t, type, fn, opts] of listeners) t.addEventListener(type, fn, opts);

@@ -14,7 +14,7 @@ import { PauseMenu } from './pause_menu';
 import { SettingsPanel } from './settings_panel';
 import { StartScreen } from './start_screen';
 import { TouchControls } from './touch_controls';
-import './ui.css';
+import { adoptStyles } from './styles';
 
 export interface UiActions {
   choose(mode: Mode): void;
@@ -43,20 +43,38 @@ export class Ui {
   private readonly noticeText: HTMLElement;
   private readonly errorBox: HTMLElement;
   private readonly fatal: HTMLElement;
-  private readonly simHelp: HTMLElement | null;
+  private readonly simHelp: HTMLElement;
   private noticeTimer = 0;
 
-  constructor(actions: UiActions) {
-    const byId = (id: string) => {
-      const el = document.getElementById(id);
-      if (!el) throw new Error(`index.html lacks #${id}`);
-      return el;
-    };
-    this.root = byId('ui');
-    this.errorBox = byId('error');
-    this.fatal = byId('fatal');
-    this.simHelp = document.getElementById('help-line');
-    this.loading = new LoadingView(byId('loading'));
+  /** The box everything of one instance lives in (canvas host, UI, loading, errors). */
+  readonly box: HTMLElement;
+  /** Where the renderer puts its canvas. */
+  readonly view: HTMLElement;
+
+  /** Builds the instance's DOM inside `container` (nothing outside it is touched). The ids are
+   * kept for the standalone page and its tests; the styles select classes only. */
+  constructor(actions: UiActions, container: HTMLElement) {
+    adoptStyles();
+    this.view = h('div', { class: 'phago-view' });
+    this.root = h('div', { class: 'phago-ui', id: 'ui' });
+    this.errorBox = h('div', { class: 'phago-error', id: 'error', role: 'alert', hidden: true });
+    this.fatal = h(
+      'div',
+      { class: 'phago-fatal', id: 'fatal', hidden: true },
+      h('div', { class: 'fatal-card' }, h('h2', {}, 'Phago cannot start'), this.errorBox,
+        h('p', {}, 'Reload the page after fixing the problem. Nothing is sent anywhere: Phago runs entirely in this browser.')),
+    );
+    this.simHelp = h('div', { class: 'phago-help-line', id: 'help-line', hidden: true },
+      'hold left mouse: crawl · Q: consume · A / D or wheel: zoom · Esc: pause · F: FPS · H: help');
+    const loadingEl = h(
+      'div',
+      { class: 'phago-loading', id: 'loading', role: 'progressbar', 'aria-label': 'Loading Phago', 'aria-valuemin': 0, 'aria-valuemax': 100, 'aria-valuenow': 0 },
+      h('div', { class: 'loading-card' }, h('div', { class: 'loading-title' }, 'Phago'), h('div', { class: 'loading-bar' }, h('span', {})),
+        h('div', { class: 'loading-row' }, h('span', { class: 'loading-label' }, 'Loading the microscope…'), h('span', { class: 'loading-percent' }, '0%'))),
+    );
+    this.box = h('div', { class: 'phago-box', tabindex: 0 }, this.view, this.root, this.simHelp, loadingEl, this.fatal);
+    container.appendChild(this.box);
+    this.loading = new LoadingView(loadingEl);
 
     this.hud = new Hud(() => actions.pause());
     this.fps = new FpsOverlay();
@@ -95,9 +113,16 @@ export class Ui {
     });
   }
 
+  /** Removes the instance's DOM. */
+  remove(): void {
+    clearTimeout(this.noticeTimer);
+    this.dialogs.replace(null);
+    this.box.remove();
+  }
+
   /** The bottom line of keys in simulation mode (the game has its HUD tips instead). */
   set simulationHelp(v: boolean) {
-    if (this.simHelp) this.simHelp.hidden = !v;
+    this.simHelp.hidden = !v;
   }
 
   /** A problem that does not stop the page (e.g. an unknown ?quality=). */

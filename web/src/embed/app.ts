@@ -1,0 +1,245 @@
+// One Phago instance in one element: its own wasm module (and memory), WebGL context, UI, input
+// listeners and session. Nothing module-level is shared between instances except the constructed
+// stylesheet (ui/styles.ts). mount() (mount.ts) wraps this in the public handle; the standalone
+// page (main.ts) uses it directly so it can report an error in its snapshot even when start-up fails.
+import type { InputLogDoc } from '../app/input_log';
+import { findLevel, parseQualityDoc, AUTO, type QualityDoc } from '../app/quality';
+import { Session, type SessionStats } from '../app/session';
+import { browserStore, defaultSettings, loadSettings } from '../app/settings';
+import { takeSnapshot, type Snapshot } from '../app/snapshot';
+import type { LaunchParams } from '../app/url_params';
+import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
+import { Camera } from '../render/camera';
+import { Ui } from '../ui/ui';
+import { Emitter } from './events';
+import { EmbedOptionError } from './options';
+
+export interface AppConfig {
+  params: LaunchParams;
+  /** Base URL of scenes/ and quality.json (absolute, ending in "/"). */
+  assetsUrl: string;
+  /** Keys from the window (standalone page) instead of the focused instance. */
+  windowKeys?: boolean;
+  updateUrl?: boolean;
+  /** A bad ?quality= falls back with a notice (the page) instead of failing (embeds). */
+  lenientQuality?: boolean;
+  /** An error found before start (a bad URL parameter): shown instead of starting. */
+  initialError?: unknown;
+}
+
+/** The default base of scenes/ and quality.json: next to the library module, or the site's base. */
+export function defaultAssetsUrl(): string {
+  // (The folder is cut from the URL by hand: Vite would take new URL('./', import.meta.url) for an asset.)
+  if (import.meta.env.MODE === 'lib') return import.meta.url.replace(/[^/?#]*([?#].*)?$/, '');
+  return new URL(import.meta.env.BASE_URL, document.baseURI).href;
+}
+
+export class PhagoApp {
+  readonly events = new Emitter();
+  readonly ui: Ui;
+  readonly ready: Promise<void>;
+  error: string | null = null;
+  private session: Session | null = null;
+  private core: PhagoCore | null = null;
+  private destroyed = false;
+  private readonly idleCamera = new Camera(16);
+  private readonly resize: ResizeObserver | null;
+  private readonly offFocus: () => void;
+
+  constructor(readonly container: HTMLElement, readonly config: AppConfig) {
+    this.ui = new Ui(
+      {
+        choose: (m) => this.session?.choose(m),
+        resume: () => this.session?.resume(),
+        restart: () => this.session?.restart(),
+        newDish: () => this.session?.newDish(),
+        menu: () => this.session?.menu(),
+        pause: () => this.session?.pause('user'),
+        changeSettings: (p) => this.session?.changeSettings(p),
+        consumeButton: (h) => this.session?.consumeButton(h),
+      },
+      container,
+    );
+    const box = this.ui.box;
+    // A press on the view focuses the instance, so its keys (Q, Esc, …) reach it and no other.
+    const focus = () => box.focus({ preventScroll: true });
+    box.addEventListener('pointerdown', focus, true);
+    this.offFocus = () => box.removeEventListener('pointerdown', focus, true);
+    // Pixi's resizeTo listens to the window only; an embedded box also resizes on its own.
+    this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.session?.resizeView()) : null;
+    this.resize?.observe(box);
+    this.ready = config.initialError !== undefined ? Promise.reject(config.initialError) : this.start();
+    this.ready.catch((e) => this.fail(e));
+  }
+
+  get running(): Session | null {
+    return this.session;
+  }
+
+  private fail(e: unknown): void {
+    if (this.destroyed) return;
+    const first = this.error === null;
+    this.error = e instanceof Error ? e.message : String(e);
+    this.session?.stop();
+    this.ui.showFatal(this.error);
+    if (first) {
+      console.error(e);
+      this.events.emit('error', { message: this.error });
+    }
+  }
+
+  private async fetchText(name: string, what: string): Promise<string> {
+    const url = new URL(name, this.config.assetsUrl).href;
+    const res = await fetch(url);
+    // Static servers with an SPA fallback answer a missing file with index.html and HTTP 200.
+    const html = (res.headers.get('content-type') ?? '').includes('text/html');
+    if (!res.ok || html) throw new Error(`${what} not found: ${url} answered ${res.ok ? 'with a web page, not JSON' : `HTTP ${res.status}`}`);
+    return res.text();
+  }
+
+  private async start(): Promise<void> {
+    const { params } = this.config;
+    if (!webAssemblyAvailable()) {
+      throw new Error(
+        'This browser cannot run WebAssembly, which Phago needs for its physics. Use a current version of Chrome, Edge, Firefox or Safari, ' +
+          'or turn WebAssembly back on if a security setting disabled it, then reload.',
+      );
+    }
+    const progress = (f: number, label: string) => this.ui.loading.progress(f, label);
+    progress(0.02, 'Loading the physics core…');
+    const [core, qualityDoc] = await Promise.all([
+      loadCore((f) => progress(0.02 + 0.73 * f, 'Loading the physics core…')),
+      this.fetchText('quality.json', 'quality levels (quality.json)').then(parseQualityDoc),
+    ]);
+    if (this.destroyed) return;
+    this.core = core;
+    checkQuality(params, qualityDoc, !!this.config.lenientQuality);
+    progress(0.76, 'Loading the dish…');
+    const store = browserStore();
+    const prefersReduced = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+    this.session = this.newSession(core, qualityDoc, params, store, loadSettings(store, defaultSettings(prefersReduced)));
+    this.qualityDoc = qualityDoc;
+    await this.session.boot(progress);
+    if (this.destroyed) return;
+    this.ui.loading.hide();
+    this.emitReady();
+  }
+
+  private qualityDoc: QualityDoc | null = null;
+
+  private newSession(core: PhagoCore, qualityDoc: QualityDoc, params: LaunchParams, store: ReturnType<typeof browserStore>, settings: ReturnType<typeof loadSettings>): Session {
+    return new Session({
+      core, qualityDoc, params, store, settings,
+      ui: this.ui,
+      host: this.ui.view,
+      fetchScene: (name) => this.fetchText(`scenes/${name}.json`, `scene "${name}"`),
+      fail: (e) => this.fail(e),
+      keyTarget: this.config.windowKeys ? window : this.ui.box,
+      updateUrl: !!this.config.updateUrl,
+      emit: (type, detail) => this.events.emit(type, detail as never),
+    });
+  }
+
+  private emitReady(): void {
+    const s = this.snapshot();
+    this.events.emit('ready', { mode: this.config.params.mode, scene: s.scene, seed: s.seed, quality: s.quality, timeLimit: this.config.params.timeLimit });
+  }
+
+  /** A fresh session (new world and renderer, same wasm module) with new launch parameters. */
+  async relaunch(params: LaunchParams): Promise<void> {
+    if (this.destroyed) throw new Error('this Phago instance was destroyed');
+    await this.ready;
+    const core = this.core!, doc = this.qualityDoc!;
+    checkQuality(params, doc, !!this.config.lenientQuality);
+    const old = this.session!;
+    const settings = old.currentSettings;
+    old.destroy();
+    this.session = null;
+    this.config.params = params;
+    this.ui.dialogs.replace(null);
+    try {
+      this.session = this.newSession(core, doc, params, browserStore(), settings);
+      await this.session.boot(() => {});
+    } catch (e) {
+      this.fail(e);
+      throw e;
+    }
+    this.emitReady();
+  }
+
+  snapshot(): Snapshot {
+    const params = this.config.params;
+    return this.session
+      ? this.session.snapshot(this.error)
+      : takeSnapshot({
+          state: null, camera: this.idleCamera, error: this.error, notice: null, mode: params?.mode ?? 'simulation', appState: 'menu',
+          score: 0, timeLeft: null, timeLimit: null, best: null, seed: params?.seed ?? 1, scene: null,
+          hashAtStart: null, quality: null, qualityAuto: false, hints: false,
+        });
+  }
+
+  stats(): SessionStats | null {
+    return this.session?.stats() ?? null;
+  }
+
+  inputLog(): InputLogDoc | null {
+    return this.session?.inputLog() ?? null;
+  }
+
+  get isDestroyed(): boolean {
+    return this.destroyed;
+  }
+
+  /** Frees the session (world, renderer, WebGL context, canvas, listeners), drops the wasm module
+   * and removes the instance's DOM from the container. */
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.session?.destroy();
+    this.session = null;
+    this.core = null;
+    this.qualityDoc = null;
+    this.resize?.disconnect();
+    this.offFocus();
+    this.ui.remove();
+    this.events.clear();
+  }
+}
+
+function checkQuality(params: LaunchParams, doc: QualityDoc, lenient: boolean): void {
+  const q = params.quality;
+  if (lenient || q === null || q === AUTO || findLevel(doc, q)) return;
+  throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q)}: the levels are ${[AUTO, ...doc.levels.map((l) => l.name)].join(', ')}`);
+}
+
+function webAssemblyAvailable(): boolean {
+  return typeof WebAssembly === 'object' && typeof WebAssembly.instantiate === 'function' && typeof WebAssembly.Module === 'function';
+}
+
+/** Fetches the .wasm with download progress, then instantiates a new core (its own module and
+ * memory) from the bytes. */
+async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
+  const url = wasmAssetUrl();
+  if (!url || typeof ReadableStream === 'undefined') return loadPhagoCore();
+  const res = await fetch(url);
+  if (!res.ok || !res.body) throw new Error(`the physics core (${url}) could not be loaded: HTTP ${res.status}`);
+  const total = Number(res.headers.get('content-length') ?? 0);
+  const reader = res.body.getReader();
+  const chunks: Uint8Array[] = [];
+  let received = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    chunks.push(value);
+    received += value.length;
+    if (total > 0) progress(Math.min(1, received / total));
+  }
+  const bytes = new Uint8Array(received);
+  let at = 0;
+  for (const c of chunks) {
+    bytes.set(c, at);
+    at += c.length;
+  }
+  progress(1);
+  return loadPhagoCore({ wasmBinary: bytes });
+}

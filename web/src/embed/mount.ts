@@ -1,0 +1,77 @@
+// mount(element, options) → Promise<PhagoHandle>: the embedding API (docs/embedding.md).
+import type { Snapshot } from '../app/snapshot';
+import { PhagoApp, defaultAssetsUrl } from './app';
+import type { PhagoEventName, PhagoListener } from './events';
+import { validateOptions, type PhagoOptions } from './options';
+
+export interface PhagoHandle {
+  /** Stops the physics and shows the pause menu (no-op unless playing). */
+  pause(): void;
+  /** Continues after pause() (no-op unless paused). */
+  resume(): void;
+  /** A fresh round from the same seed; with options, a fresh instance state with these options
+   * merged over the current ones (same wasm module, new world and renderer). */
+  restart(options?: PhagoOptions): Promise<void>;
+  /** The stable JSON snapshot (docs/snapshot.md). */
+  snapshot(): Snapshot;
+  /** Frees the WebGL context, the world in the wasm heap, the module, every listener and the
+   * instance's DOM. The handle is dead afterwards. */
+  destroy(): void;
+  on<K extends PhagoEventName>(type: K, fn: PhagoListener<K>): PhagoHandle;
+  off<K extends PhagoEventName>(type: K, fn: PhagoListener<K>): PhagoHandle;
+  readonly element: HTMLElement;
+  readonly destroyed: boolean;
+}
+
+export interface MountExtras {
+  /** Listeners attached before start-up, so `ready` and `error` are not missed. */
+  on?: { [K in PhagoEventName]?: PhagoListener<K> };
+}
+
+/** Starts Phago inside `element` (which it fills). Rejects, emits `error` and shows the message in
+ * the element on a bad option, a missing asset or a browser without WebAssembly / WebGL. */
+export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: MountExtras = {}): Promise<PhagoHandle> {
+  if (!(element instanceof HTMLElement)) return Promise.reject(new TypeError('mount(element, options): element must be an HTMLElement'));
+  let current: PhagoOptions = { ...(options ?? {}) };
+  let initialError: unknown;
+  let params;
+  try {
+    params = validateOptions(options);
+  } catch (e) {
+    initialError = e;
+  }
+  const app = new PhagoApp(element, {
+    params: params ?? { scene: null, seed: 1, mode: null, timeLimit: 90, quality: null },
+    assetsUrl: new URL(current.assetsUrl ?? defaultAssetsUrl(), document.baseURI).href,
+    initialError,
+  });
+  const handle: PhagoHandle = {
+    element,
+    get destroyed() {
+      return app.isDestroyed;
+    },
+    pause: () => app.running?.pause('user'),
+    resume: () => app.running?.resume(),
+    async restart(next?: PhagoOptions) {
+      if (!next) {
+        app.running?.restart();
+        return;
+      }
+      const merged = { ...current, ...next };
+      await app.relaunch(validateOptions(merged));
+      current = merged;
+    },
+    snapshot: () => app.snapshot(),
+    destroy: () => app.destroy(),
+    on(type, fn) {
+      app.events.on(type, fn);
+      return handle;
+    },
+    off(type, fn) {
+      app.events.off(type, fn);
+      return handle;
+    },
+  };
+  for (const [type, fn] of Object.entries(extras.on ?? {})) if (fn) app.events.on(type as PhagoEventName, fn as never);
+  return app.ready.then(() => handle);
+}
