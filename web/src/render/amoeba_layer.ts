@@ -32,6 +32,9 @@ const DOT_SCALE = 1.05;
 
 interface CellLook {
   pass: number;
+  /** The fill's last coarse triangulation (chain point indices), kept while it stays valid. */
+  tris: Uint32Array;
+  triCount: number;
   dirX: number;
   dirY: number;
   /** Nucleus centre, eased so it lags behind the body like a real nucleus. */
@@ -50,10 +53,11 @@ export class AmoebaLayer {
   private readonly mesh: TransmissionMesh;
   private readonly looks = new Map<number, CellLook>();
   private outline: number[] = [];
-  private normals = new Float32Array(0);
   private ring = new Float32Array(0);
   private flat = new Float64Array(0);
+  private coarse = new Float64Array(0);
   private pass = 0;
+  private blur = true;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
   private readonly bandU0: number;
   private readonly bandU1: number;
@@ -68,24 +72,37 @@ export class AmoebaLayer {
     this.bandV = r.v + r.h / 2;
   }
 
-  update(s: StateBuffer, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
+  /** `cytoplasm`: a stable batch for splats and granules; `batch`: the dynamic one (nucleus). */
+  update(s: StateBuffer, cytoplasm: ParticleBatch, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
+    if (options.blur !== this.blur) {
+      this.blur = options.blur;
+      cytoplasm.markChanged();
+    }
     const pass = ++this.pass;
     // Outline points of all cells this frame, to size the mesh.
-    let points = 0;
+    let points = 0, cells = 0;
     for (let a = 0; a < s.amoebaCount; a++) {
       const n = s.amoebaVertexCount(a);
-      if (n >= 3) points += n * SUBDIVISIONS;
+      if (n >= 3) {
+        points += n * SUBDIVISIONS;
+        cells++;
+      }
     }
     const mesh = this.mesh;
-    // Per point: an outer and an inner band vertex. Indices: the band (2 triangles per point) and
-    // the fill (at most points - 2 triangles per cell; padded with degenerate ones).
-    if (mesh.allocate(points * 2, points * 6 + points * 3)) {
+    // Per point an outer and an inner band vertex, per cell a centre. Indices: the band (2
+    // triangles per point) and the fill (a fan of one triangle per point, or fewer ear-clipped
+    // ones padded with degenerate triangles).
+    if (mesh.allocate(points * 2 + cells, points * 9)) {
       mesh.colors.fill(white(1));
-      for (let v = 0; v < points; v++) {
-        mesh.uvs[v * 4] = this.bandU0;
-        mesh.uvs[v * 4 + 1] = this.bandV;
-        mesh.uvs[v * 4 + 2] = this.bandU1;
-        mesh.uvs[v * 4 + 3] = this.bandV;
+      for (let v = 0; v < mesh.vertexCount; v++) {
+        mesh.uvs[v * 2] = this.bandU1;
+        mesh.uvs[v * 2 + 1] = this.bandV;
+      }
+      for (let a = 0, v = 0; a < s.amoebaCount; a++) {
+        const n = s.amoebaVertexCount(a);
+        if (n < 3) continue;
+        for (let i = 0; i < n * SUBDIVISIONS; i++, v += 2) mesh.uvs[v * 2] = this.bandU0;
+        v++; // the centre
       }
       mesh.uploadUVs();
       mesh.uploadColors();
@@ -94,10 +111,10 @@ export class AmoebaLayer {
     for (let a = 0; a < s.amoebaCount; a++) {
       const look = this.look(s.amoebaId(a), s, a);
       look.pass = pass;
-      const written = this.drawOutline(s, a, vertex, index);
-      vertex += written.vertices;
-      index = written.index;
-      this.drawInterior(s, a, look, batch, time, dt, options);
+      const m = this.drawOutline(s, a, look, vertex, index);
+      vertex += m > 0 ? m * 2 + 1 : 0;
+      index += m * 9;
+      this.drawInterior(s, a, look, cytoplasm, batch, time, dt, options);
     }
     mesh.indices.fill(0, index);
     if (points > 0) {
@@ -110,13 +127,13 @@ export class AmoebaLayer {
   private look(id: number, s: StateBuffer, a: number): CellLook {
     let look = this.looks.get(id);
     if (!look) {
-      look = { pass: 0, dirX: 1, dirY: 0, nx: s.amoebaCentroidX(a), ny: s.amoebaCentroidY(a) };
+      look = { pass: 0, tris: new Uint32Array(0), triCount: 0, dirX: 1, dirY: 0, nx: s.amoebaCentroidX(a), ny: s.amoebaCentroidY(a) };
       this.looks.set(id, look);
     }
     return look;
   }
 
-  private drawInterior(s: StateBuffer, a: number, look: CellLook, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
+  private drawInterior(s: StateBuffer, a: number, look: CellLook, cyto: ParticleBatch, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
     const f = s.f32, u = s.u32;
     const cx = s.amoebaCentroidX(a), cy = s.amoebaCentroidY(a);
     const radius = Math.sqrt(Math.max(1, s.amoebaArea(a)) / Math.PI);
@@ -147,11 +164,13 @@ export class AmoebaLayer {
       const id = particleIdAt(s, i, r);
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
-      const p = batch.next(splat);
+      const p = cyto.next(splat);
       p.x = x;
       p.y = y;
-      const size = options.blur ? pr * SPLAT_SCALE * (0.9 + 0.2 * hash01(id)) : pr * DOT_SCALE;
-      p.scaleX = p.scaleY = (size * 2) / splatPx;
+      if (cyto.keyed(id)) {
+        const size = options.blur ? pr * SPLAT_SCALE * (0.9 + 0.2 * hash01(id)) : pr * DOT_SCALE;
+        p.scaleX = p.scaleY = (size * 2) / splatPx;
+      }
       p.color = boosted(tint, (options.blur ? SPLAT_ALPHA : 0.75) * (1 - 0.85 * front));
     }
     for (let i = first; i < first + count; i++) {
@@ -162,21 +181,22 @@ export class AmoebaLayer {
       const front = smooth(0.2, 0.85, along);
       const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
       // A fixed per-particle offset breaks up the lattice LiquidFun fills a cell with.
-      const g = batch.next(frames.granule);
+      const g = cyto.next(frames.granule);
       g.x = x + (hash01(id * 2 + 1) - 0.5) * pr * 1.6;
       g.y = y + (hash01(id * 2 + 2) - 0.5) * pr * 1.6;
-      g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.7) * (0.8 + 0.4 * hash01(id * 5 + 3))) / granulePx;
+      if (cyto.keyed(id)) g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.7) * (0.8 + 0.4 * hash01(id * 5 + 3))) / granulePx;
       g.color = packColor(tint, (lum < 0.6 ? 0.7 : 0.45) * (1 - 0.9 * front));
     }
     this.drawNucleus(look, batch, cx, cy, dx, dy, radius, options.reducedMotion ? 0 : time, dt);
   }
 
-  /** Band and fill of one cell's outline into the mesh at `vertex`/`index`. The outline is the
-   * chain centres pushed out along the local normal by the link radius, then smoothed. */
-  private drawOutline(s: StateBuffer, a: number, vertex: number, index: number): { vertices: number; index: number } {
+  /** Band and fill of one cell's outline into the mesh at `vertex`/`index`; returns its point
+   * count. The outline is the chain centres pushed out along the local normal by the link
+   * radius, then smoothed. */
+  private drawOutline(s: StateBuffer, a: number, look: CellLook, vertex: number, index: number): number {
     const f = s.f32;
     const n = s.amoebaVertexCount(a);
-    if (n < 3) return { vertices: 0, index };
+    if (n < 3) return 0;
     const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
     const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
     const vx = (i: number) => f[vOff + ((i + n) % n) * vStride]!;
@@ -194,7 +214,6 @@ export class AmoebaLayer {
     pts.length = 0;
     catmullRom(ring, n, SUBDIVISIONS, pts);
     const m = pts.length / 2;
-    if (this.normals.length < m * 2) this.normals = new Float32Array(m * 2);
     if (this.flat.length < m * 2) this.flat = new Float64Array(m * 2);
     const pos = this.mesh.positions, ind = this.mesh.indices, flat = this.flat;
     const out = BAND_OUTSIDE * lr, inn = BAND_INSIDE * lr;
@@ -219,13 +238,62 @@ export class AmoebaLayer {
       ind[index++] = o1;
       ind[index++] = o1 + 1;
     }
-    // The fill: the band's inner edge, ear-clipped; its vertices sample the profile's inner end,
-    // which is the body colour.
-    const tris = earcut(m * 2 === flat.length ? flat : flat.subarray(0, m * 2));
-    for (let k = 0; k < tris.length && k < (m - 2) * 3; k++) ind[index++] = vertex + tris[k]! * 2 + 1;
-    const pad = (m - 2) * 3 - Math.min(tris.length, (m - 2) * 3);
-    for (let k = 0; k < pad; k++) ind[index++] = vertex;
-    return { vertices: m * 2, index };
+    // The fill: the band's inner edge; its vertices sample the profile's inner end, which is the
+    // body colour. When the outline is star-shaped about its mean point, a fan from there covers
+    // it exactly once. Otherwise the coarse polygon of every SUBDIVISIONS-th point (the chain's
+    // own points) is ear-clipped, and each span's two in-between points add a cap of two small
+    // triangles. The coarse triangulation is kept while all its triangles keep their orientation
+    // (then it still covers the polygon exactly once), so ear clipping runs only when one flips.
+    const cap = m * 3; // a fan: m triangles; coarse ear clipping n - 2 plus caps 2n
+    let mx = 0, my = 0;
+    for (let i = 0; i < m; i++) {
+      mx += flat[i * 2]!;
+      my += flat[i * 2 + 1]!;
+    }
+    mx /= m;
+    my /= m;
+    let star = true;
+    for (let i = 0; i < m && star; i++) {
+      const j = (i + 1) % m;
+      star = (flat[i * 2]! - mx) * (flat[j * 2 + 1]! - my) - (flat[i * 2 + 1]! - my) * (flat[j * 2]! - mx) > 1e-6;
+    }
+    const centre = vertex + m * 2;
+    pos[centre * 2] = mx;
+    pos[centre * 2 + 1] = my;
+    const end = index + cap;
+    if (star) {
+      for (let i = 0; i < m; i++) {
+        ind[index++] = centre;
+        ind[index++] = vertex + i * 2 + 1;
+        ind[index++] = vertex + ((i + 1) % m) * 2 + 1;
+      }
+    } else {
+      const S = SUBDIVISIONS;
+      if (this.coarse.length < n * 2) this.coarse = new Float64Array(n * 2);
+      const coarse = this.coarse;
+      for (let k = 0; k < n; k++) {
+        coarse[k * 2] = flat[k * S * 2]!;
+        coarse[k * 2 + 1] = flat[k * S * 2 + 1]!;
+      }
+      if (look.tris.length !== (n - 2) * 3 || look.triCount === 0 || !stillValid(coarse, look.tris, look.triCount)) {
+        const tris = earcut(coarse.length === n * 2 ? coarse : coarse.subarray(0, n * 2));
+        if (look.tris.length !== (n - 2) * 3) look.tris = new Uint32Array((n - 2) * 3);
+        look.triCount = Math.min(tris.length, look.tris.length);
+        for (let k = 0; k < look.triCount; k++) look.tris[k] = tris[k]!;
+        orient(coarse, look.tris, look.triCount);
+      }
+      for (let k = 0; k < look.triCount; k++) ind[index++] = vertex + look.tris[k]! * S * 2 + 1;
+      for (let k = 0; k < n; k++) {
+        const a0 = k * S;
+        for (let q = 1; q < S; q++) {
+          ind[index++] = vertex + a0 * 2 + 1;
+          ind[index++] = vertex + (a0 + q) * 2 + 1;
+          ind[index++] = vertex + ((a0 + q + 1) % m) * 2 + 1;
+        }
+      }
+    }
+    while (index < end) ind[index++] = vertex;
+    return m;
   }
 
   /** A segmented nucleus: lobes on an arc behind the centre joined by thin strands, slowly writhing. */
@@ -263,6 +331,30 @@ export class AmoebaLayer {
       st.color = packColor(NUCLEUS_TINT, 0.6);
     }
   }
+}
+
+/** Twice the signed area of triangle (a, b, c) of the flat point list. */
+function cross(p: Float64Array, a: number, b: number, c: number): number {
+  return (p[b * 2]! - p[a * 2]!) * (p[c * 2 + 1]! - p[a * 2 + 1]!) - (p[b * 2 + 1]! - p[a * 2 + 1]!) * (p[c * 2]! - p[a * 2]!);
+}
+
+/** Winds every triangle counter-clockwise (ear clipping may give either orientation). */
+function orient(p: Float64Array, tris: Uint32Array, count: number): void {
+  for (let k = 0; k < count; k += 3) {
+    if (cross(p, tris[k]!, tris[k + 1]!, tris[k + 2]!) < 0) {
+      const t = tris[k + 1]!;
+      tris[k + 1] = tris[k + 2]!;
+      tris[k + 2] = t;
+    }
+  }
+}
+
+/** A triangulation of a polygon stays a cover without overlaps while no triangle turns over
+ * (a locally orientation-preserving map of a disc with a simple boundary is one-to-one). */
+function stillValid(p: Float64Array, tris: Uint32Array, count: number): boolean {
+  if (count === 0) return false;
+  for (let k = 0; k < count; k += 3) if (cross(p, tris[k]!, tris[k + 1]!, tris[k + 2]!) <= 1e-9) return false;
+  return true;
 }
 
 const smooth = (e0: number, e1: number, x: number): number => {

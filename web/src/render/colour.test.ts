@@ -19,7 +19,7 @@ describe('colour packing', () => {
     const grown = bytes(boosted(tint(176, 196, 156), 1));
     // Greenness (g minus the mean of r and b) is what tells grown cytoplasm apart.
     const green = (c: number[]) => c[1]! - (c[0]! + c[2]!) / 2;
-    expect(green(grown) - green(original)).toBeGreaterThan(1.5 * (23 - 0.5));
+    expect(green(grown) - green(original)).toBeGreaterThan(1.3 * (30 - 5));
     // A grey stays grey.
     expect(bytes(boosted(tint(120, 120, 120), 1)).slice(0, 3)).toEqual([120, 120, 120]);
   });

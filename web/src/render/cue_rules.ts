@@ -16,7 +16,7 @@ export interface Cue {
 
 /** Lifetimes, seconds of simulated time. */
 export const RIPPLE_SECONDS = 0.9;
-export const PUFF_SECONDS = 1.5;
+export const PUFF_SECONDS = 1.8;
 /** At most this many cues live at once (a burst of events must not flood the batch). */
 export const MAX_CUES = 64;
 
@@ -41,7 +41,7 @@ export function cueShape(cue: Cue, progress: number, reducedMotion: boolean): { 
     return { radius: r0 + (r1 - r0) * grow, alpha };
   }
   const r0 = cue.radius * 0.5 + 0.3, r1 = cue.radius * 1.5 + 0.8;
-  const alpha = 0.55 * (1 - p) ** 1.5 * Math.min(1, p * 6 + 0.3);
+  const alpha = 0.6 * (1 - p) ** 1.2 * Math.min(1, p * 6 + 0.3);
   return { radius: r0 + (r1 - r0) * grow, alpha };
 }
 

@@ -11,7 +11,7 @@ import type { ParticleBatch } from './particle_batch';
 import { eventKind, eventSize, EventType } from './state_fields';
 
 const RIPPLE_TINT = rgba(0.5, 0.54, 0.6, 1);
-const PUFF_TINT = rgba(0.78, 0.76, 0.72, 1);
+const PUFF_TINT = rgba(0.7, 0.68, 0.64, 1);
 
 export class CueLayer {
   readonly list = new CueList();

@@ -20,7 +20,7 @@ export const BODY_FILL: readonly [number, number, number] = [0.914, 0.906, 0.886
 export function membraneProfile(u: number): [number, number, number] {
   const d = BAND_OUTSIDE - u * (BAND_OUTSIDE + BAND_INSIDE); // link radii, positive outside
   const halo = 1 - 0.24 * 0.22 * (1 - smooth(0.45, 0.75, Math.abs(d))) - 0.24 * 0.25 * (1 - smooth(0.25, 0.45, Math.abs(d)));
-  const line = 0.62 * (1 - smooth(0.08, 0.16, Math.abs(d)));
+  const line = 0.56 * (1 - smooth(0.06, 0.13, Math.abs(d)));
   const dark = [0.43, 0.41, 0.38];
   const inside = smooth(-0.02, -0.1, d); // 1 inside the outline
   const bright = bell(d, -0.45, 0.12); // the refractive bright line, just inside

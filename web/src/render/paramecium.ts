@@ -23,7 +23,7 @@ const bell = (x: number, w: number): number => Math.exp(-((x / w) ** 2));
 
 /** Where the oral groove meets the outline (texture angle) and how deep it notches it. */
 export const GROOVE_ANGLE = 1.05;
-const GROOVE_DEPTH = 0.06;
+const GROOVE_DEPTH = 0.075;
 const GROOVE_WIDTH = 0.32;
 
 /**

@@ -23,6 +23,8 @@ export class PlateletLayer {
   /** Soft-body record index of each drawn platelet; rebuilt when the topology changes. */
   private records: number[] = [];
   private signature: number | null = null;
+  /** Per platelet: satellites 0 and n/2 as last drawn (raw), to skip unmoved platelets. */
+  private last = new Float32Array(0);
 
   constructor(private readonly atlas: Atlas) {
     this.mesh = new TransmissionMesh(atlas.texture);
@@ -30,14 +32,32 @@ export class PlateletLayer {
   }
 
   update(s: StateBuffer): void {
-    this.ensureTopology(s);
+    const rebuilt = this.ensureTopology(s);
     const f = s.f32, u = s.u32, pos = this.mesh.positions, push = this.push;
     const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
+    // Resting platelets sleep in the physics and do not move: only the vertex range that changed
+    // goes to the GPU.
+    let lo = rebuilt ? 0 : Infinity, hi = rebuilt ? pos.length / 2 : -1;
     let p = 0;
     for (let k = 0; k < this.records.length; k++) {
       const r = s.record(Section.SoftBodies, this.records[k]!);
       const first = u[r + 2]!, n = u[r + 3]!;
       const kx = f[r + 4]!, ky = f[r + 5]!, satR = f[r + 7]!;
+      const start = p;
+      const end = p + 1 + 2 * n;
+      // Unmoved: its kernel and two opposite satellites are bit for bit where they were (exact
+      // for sleeping bodies; an awake body never keeps all three still).
+      const w0 = vOff + first * vStride, wh = vOff + (first + (n >> 1)) * vStride, last = this.last;
+      if (!rebuilt && pos[p * 2] === kx && pos[p * 2 + 1] === ky && last[k * 4] === f[w0] && last[k * 4 + 1] === f[w0 + 1] && last[k * 4 + 2] === f[wh] && last[k * 4 + 3] === f[wh + 1]) {
+        p = end;
+        continue;
+      }
+      last[k * 4] = f[w0]!;
+      last[k * 4 + 1] = f[w0 + 1]!;
+      last[k * 4 + 2] = f[wh]!;
+      last[k * 4 + 3] = f[wh + 1]!;
+      if (start < lo) lo = start;
+      if (end > hi) hi = end;
       pos[p * 2] = kx;
       pos[p * 2 + 1] = ky;
       const ring = p + 1; // satellites at ring + 2i, midpoints at ring + 2i + 1
@@ -55,13 +75,14 @@ export class PlateletLayer {
         pos[m * 2] = (9 * (pos[b * 2]! + pos[c * 2]!) - pos[a * 2]! - pos[d * 2]!) / 16;
         pos[m * 2 + 1] = (9 * (pos[b * 2 + 1]! + pos[c * 2 + 1]!) - pos[a * 2 + 1]! - pos[d * 2 + 1]!) / 16;
       }
-      p = ring + 2 * n;
+      p = end;
     }
-    if (p > 0) this.mesh.uploadPositions();
+    if (hi > lo) this.mesh.uploadPositions(lo, hi);
   }
 
-  /** (Re)builds the shared geometry when platelets or their satellite counts change. */
-  private ensureTopology(s: StateBuffer): void {
+  /** (Re)builds the shared geometry when platelets or their satellite counts change; returns
+   * whether it did. */
+  private ensureTopology(s: StateBuffer): boolean {
     // A hash of ids and vertex counts, so the per-frame check allocates nothing.
     let sig = 0x811c9dc5, m = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
@@ -72,8 +93,9 @@ export class PlateletLayer {
     }
     this.records.length = m;
     sig = Math.imul(sig ^ m, 16777619);
-    if (sig === this.signature) return;
+    if (sig === this.signature) return false;
     this.signature = sig;
+    this.last = new Float32Array(this.records.length * 4);
 
     let verts = 0, tris = 0;
     for (const i of this.records) {
@@ -113,5 +135,6 @@ export class PlateletLayer {
     mesh.uploadUVs();
     mesh.uploadColors();
     mesh.uploadIndices();
+    return true;
   }
 }

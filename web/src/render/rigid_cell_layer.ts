@@ -41,9 +41,9 @@ const CILIA_MIN = 24;
 const CILIA_MAX = 180;
 /** Cilium length (world units at full scale) and the thinnest it is drawn, in CSS pixels. */
 const CILIUM_LENGTH = 0.5;
-const CILIUM_WIDTH = 0.09;
-const CILIUM_MIN_PX = 1.3;
-const CILIA_ALPHA = 0.42;
+const CILIUM_WIDTH = 0.07;
+const CILIUM_MIN_PX = 1.4;
+const CILIA_ALPHA = 0.38;
 /** Seconds of the cross-fade when the front swaps ends. */
 const TURN_SECONDS = 0.55;
 /** Organelle quads per orientation: nucleus, 2 vacuoles, 2 rosettes, cyclosis food vacuoles. */
@@ -66,7 +66,25 @@ interface CellLook {
   speed: number;
   phase: number;
   sites: [CiliumSite[], CiliumSite[]];
+  /** Per site and orientation: where its base sits, as a fraction of the outline radius. */
+  bases: [Float32Array, Float32Array];
 }
+
+/** The beat as a table over one cycle: cos and sin of the base segment's angle and of the tip's
+ * (base angle plus bend), so a frame's cilia cost no trigonometry. */
+const POSE_STEPS = 128;
+const POSES = (() => {
+  const out = new Float32Array(POSE_STEPS * 4);
+  const pose = { angle: 0, bend: 0 };
+  for (let i = 0; i < POSE_STEPS; i++) {
+    ciliumPose(i / POSE_STEPS, pose);
+    out[i * 4] = Math.cos(pose.angle);
+    out[i * 4 + 1] = Math.sin(pose.angle);
+    out[i * 4 + 2] = Math.cos(pose.angle + pose.bend);
+    out[i * 4 + 3] = Math.sin(pose.angle + pose.bend);
+  }
+  return out;
+})();
 
 /** Where one cell's vertices lie in the shared mesh (set by the topology pass). */
 interface Block {
@@ -103,7 +121,6 @@ export class RigidCellLayer {
   private lastTime = -1;
   /** Scratch: the smoothed outline ring of the cell being written (x, y per point). */
   private ring = new Float32Array(0);
-  private readonly pose = { angle: 0, bend: 0 };
   private readonly orient: [Orientation, Orientation] = [
     { turned: false, mirrored: false },
     { turned: true, mirrored: false },
@@ -122,7 +139,7 @@ export class RigidCellLayer {
     if (this.blocks.length === 0) return;
     const widthWorld = Math.max(CILIUM_WIDTH, CILIUM_MIN_PX / zoom);
     const thin = Math.min(1, (CILIUM_WIDTH * zoom) / CILIUM_MIN_PX);
-    const ciliaAlpha = CILIA_ALPHA * (0.45 + 0.55 * thin);
+    const ciliaAlpha = CILIA_ALPHA * (0.7 + 0.3 * thin);
     for (const b of this.blocks) this.writeCell(s, b, time, dt, widthWorld, ciliaAlpha, view, options);
     this.mesh.uploadPositions();
     this.mesh.uploadColors();
@@ -239,7 +256,7 @@ export class RigidCellLayer {
         const rv = ORGANELLES.vacuoleRadius * bLen * (0.2 + 0.8 * fill);
         v = this.quad(v, px, py, ux * rv, uy * rv, wx * rv, wy * rv, white(weight * (0.35 + 0.65 * fill)));
         const rr = ORGANELLES.rosetteRadius * bLen;
-        v = this.quad(v, px, py, ux * rr, uy * rr, wx * rr, wy * rr, white(weight * (0.15 + 0.7 * (1 - fill))));
+        v = this.quad(v, px, py, ux * rr, uy * rr, wx * rr, wy * rr, white(weight * (0.15 + 0.6 * (1 - fill))));
       }
       const C = ORGANELLES.cyclosis;
       const rf = C.radius * bLen;
@@ -252,11 +269,10 @@ export class RigidCellLayer {
 
     // Cilia along the silhouette of the orientation that shows most.
     const shown = look.turn >= 0.5 ? 1 : 0;
-    const or = orient[shown]!;
-    const sites = look.sites[shown]!;
+    const sites = look.sites[shown]!, bases = look.bases[shown]!;
     const length = CILIUM_LENGTH * scale;
     const ca = white(ciliaAlpha * ciliaFade);
-    const pose = this.pose;
+    const beats = look.beats + look.phase;
     let v = b.cilia;
     for (let j = 0; j < sites.length; j++) {
       const site = sites[j]!;
@@ -269,14 +285,15 @@ export class RigidCellLayer {
       ty /= tl;
       const nx = ty, ny = -tx; // outward: the counter-clockwise tangent turned clockwise
       const rx = tx * site.rear, ry = ty * site.rear;
-      const sil = silhouette(textureAngle(site.t, or)) - 0.012;
+      const sil = bases[j]!;
       const px = x0 + (x1 - x0) * fr, py = y0 + (y1 - y0) * fr;
       const baseX = cx + (px - cx) * sil, baseY = cy + (py - cy) * sil;
-      ciliumPose(beatPhase(site.along, look.beats + look.phase, false), pose);
+      const phase = beatPhase(site.along, beats, false);
+      const q = ((Math.floor((phase - Math.floor(phase)) * POSE_STEPS) % POSE_STEPS) + POSE_STEPS) % POSE_STEPS * 4;
       const len = length * site.length;
-      const a1 = pose.angle, a2 = pose.angle + pose.bend;
-      const d1x = nx * Math.cos(a1) + rx * Math.sin(a1), d1y = ny * Math.cos(a1) + ry * Math.sin(a1);
-      const d2x = nx * Math.cos(a2) + rx * Math.sin(a2), d2y = ny * Math.cos(a2) + ry * Math.sin(a2);
+      const c1 = POSES[q]!, s1 = POSES[q + 1]!, c2 = POSES[q + 2]!, s2 = POSES[q + 3]!;
+      const d1x = nx * c1 + rx * s1, d1y = ny * c1 + ry * s1;
+      const d2x = nx * c2 + rx * s2, d2y = ny * c2 + ry * s2;
       const midX = baseX + d1x * len * 0.55, midY = baseY + d1y * len * 0.55;
       const tipX = midX + d2x * len * 0.45, tipY = midY + d2y * len * 0.45;
       const hw = ciliumWidth / 2;
@@ -412,7 +429,12 @@ export class RigidCellLayer {
         speed: 0,
         phase: hash01(id * 17 + 9),
         sites: [ciliaSites(count, aspect, { turned: false, mirrored }), ciliaSites(count, aspect, { turned: true, mirrored })],
+        bases: [new Float32Array(0), new Float32Array(0)],
       };
+      for (let o = 0; o < 2; o++) {
+        const or: Orientation = { turned: o === 1, mirrored };
+        look.bases[o] = Float32Array.from(look.sites[o]!, (site) => silhouette(textureAngle(site.t, or)) - 0.012);
+      }
       this.looks.set(id, look);
     }
     look.pass = pass;

@@ -72,6 +72,7 @@ export class SceneRenderer {
   private readonly agar: AgarLayer;
   private readonly cues: CueLayer;
   private readonly batch: ParticleBatch;
+  private readonly cytoplasm: ParticleBatch;
   private readonly markers: MarkerLayer;
   private readonly bounds: Bounds = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
   private readonly viewRect: ViewRect = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
@@ -88,9 +89,12 @@ export class SceneRenderer {
     this.agar = new AgarLayer(this.atlas);
     this.cues = new CueLayer(this.atlas);
     this.batch = new ParticleBatch(this.atlas.texture);
+    this.cytoplasm = new ParticleBatch(this.atlas.texture, true);
+    this.cytoplasm.reserve(2048, this.atlas.frames.splat);
+    this.batch.reserve(256, this.atlas.frames.coccus);
     this.markers = new MarkerLayer(this.atlas);
     this.markers.setHints({ ...DEFAULT_HINTS, ...options.hints });
-    this.world.addChild(this.platelets.view, this.rigid.view, this.amoebas.view, this.batch.view);
+    this.world.addChild(this.platelets.view, this.rigid.view, this.amoebas.view, this.cytoplasm.view, this.batch.view);
     app.stage.addChild(this.slide.view, this.depth.view, this.world, this.markers.view);
     this.countDrawCalls();
     this.prewarm();
@@ -111,6 +115,10 @@ export class SceneRenderer {
       resolution: Math.min(2, window.devicePixelRatio || 1),
       autoStart: false, // the frame loop renders after each step
       failIfMajorPerformanceCaveat: false,
+      // Input is read from DOM events (web/src/input); Pixi's hit testing would walk the scene
+      // on every pointer move for nothing.
+      eventMode: 'none',
+      eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
     options.host.appendChild(app.canvas);
     return new SceneRenderer(app, options);
@@ -176,12 +184,14 @@ export class SceneRenderer {
     if (fx.depthLayer) this.depth.update(camera, dt, !fx.reducedMotion);
     this.platelets.update(s);
     this.rigid.update(s, time, z, v, fx);
-    const batch = this.batch;
+    const batch = this.batch, cytoplasm = this.cytoplasm;
     batch.begin();
-    this.amoebas.update(s, batch, time, dt, fx);
+    cytoplasm.begin();
+    this.amoebas.update(s, cytoplasm, batch, time, dt, fx);
     this.agar.update(s, batch);
     this.cues.collect(s, time);
     this.cues.write(batch, time, fx.reducedMotion);
+    cytoplasm.end();
     batch.end();
     this.markers.update(s, camera, dt, fx.reducedMotion);
     const t1 = performance.now();
@@ -194,11 +204,15 @@ export class SceneRenderer {
   /** Renders once before the first frame with a particle of every kind, so shaders compile and
    * the atlas and tiles upload now rather than inside the first frames the loop times. */
   private prewarm(): void {
-    const batch = this.batch;
+    const batch = this.batch, cytoplasm = this.cytoplasm;
     batch.begin();
-    const p: Particle = batch.next(this.atlas.frames.splat);
-    p.x = p.y = -1e4;
+    cytoplasm.begin();
+    for (const b of [batch, cytoplasm]) {
+      const p: Particle = b.next(this.atlas.frames.splat);
+      p.x = p.y = -1e4;
+    }
     batch.end();
+    cytoplasm.end();
     const probe = new TransmissionMesh(this.atlas.texture);
     probe.allocate(3, 3);
     probe.positions.set([-1e4, -1e4, -1e4 + 1, -1e4, -1e4, -1e4 + 1]);
@@ -208,6 +222,8 @@ export class SceneRenderer {
     probe.mesh.destroy();
     batch.begin();
     batch.end();
+    cytoplasm.begin();
+    cytoplasm.end();
   }
 
   /** Wraps the context's draw entry points to count calls; costs a counter increment each. */

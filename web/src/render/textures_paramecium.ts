@@ -71,7 +71,7 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
   const endo: Rgb = [0.9, 0.918, 0.94];
   const ecto: Rgb = [0.952, 0.965, 0.978];
   const rim: Rgb = [0.46, 0.5, 0.56];
-  const groove: Rgb = [0.8, 0.835, 0.875];
+  const groove: Rgb = [0.76, 0.8, 0.85];
   // The oral groove in normalised ellipse coordinates (x toward the anterior end, y toward the
   // oral side): from the outline beside the anterior end obliquely back to the cytostome.
   const gStart = [Math.cos(GROOVE_ANGLE) * 0.93, Math.sin(GROOVE_ANGLE) * 0.9];
@@ -105,10 +105,14 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
       dark += 0.05 * palisade * bell(d, 9, 3.2);
       // Oral groove: a shallow shaded funnel, its ridge darker.
       const [gd, gt] = bezierDistance(ex * A, ey * B, [gStart[0]! * A, gStart[1]! * B], [gBend[0]! * A, gBend[1]! * B], [gEnd[0]! * A, gEnd[1]! * B]);
-      const gw = mix(17, 5, gt);
+      const gw = mix(19, 6, gt);
       const gIn = bell(gd, 0, gw) * smooth(0, 6, d);
-      for (let c = 0; c < 3; c++) rgb[c] = mix(rgb[c]!, groove[c]!, 0.75 * gIn);
-      dark += 0.12 * bell(gd, gw * 1.05, 1.6) * smooth(0, 6, d);
+      for (let c = 0; c < 3; c++) rgb[c] = mix(rgb[c]!, groove[c]!, 0.85 * gIn);
+      // Its ridge: a dark line along one edge, a light one along the other (relief).
+      const side = (ex * A - gBend[0]! * A) * (gEnd[1]! - gStart[1]!) * B - (ey * B - gBend[1]! * B) * (gEnd[0]! - gStart[0]!) * A;
+      const edge = bell(gd, gw * 1.05, 1.8) * smooth(0, 6, d);
+      if (side > 0) dark += 0.24 * edge;
+      else dark -= 0.06 * edge;
       // Rim: a dark refractive band at the outline, a bright line just inside it.
       const rimT = 0.92 * bell(d, 2.0, 1.7);
       const bright = 0.7 * bell(d, 5.2, 1.2);
@@ -136,8 +140,8 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
 
   // The cytopharynx: a curved tube from the cytostome into the body, a food vacuole forming at its end.
   ctx.lineCap = 'round';
-  ctx.strokeStyle = 'rgba(70,80,92,0.28)';
-  ctx.lineWidth = 6;
+  ctx.strokeStyle = 'rgba(70,80,92,0.36)';
+  ctx.lineWidth = 7;
   ctx.beginPath();
   ctx.moveTo(px(gEnd[0]!), py(gEnd[1]!));
   ctx.quadraticCurveTo(px(-0.05), py(0.12), px(-0.14), py(-0.02));
@@ -266,16 +270,16 @@ export function drawVacuole(ctx: CanvasRenderingContext2D, ox: number, oy: numbe
 export function drawRosette(ctx: CanvasRenderingContext2D, ox: number, oy: number, size: number, seed: number): void {
   const rng = createRng(seed ^ 0x51e);
   const h = size / 2;
-  const canals = 7 + Math.floor(rng() * 3);
+  const canals = 8 + Math.floor(rng() * 4);
   ctx.save();
   ctx.translate(ox + h, oy + h);
   ctx.lineCap = 'round';
   for (let k = 0; k < canals; k++) {
     const a = (k / canals) * Math.PI * 2 + gauss(rng) * 0.12;
     const len = h * range(rng, 0.72, 0.95);
-    const bendA = gauss(rng) * 0.18;
-    // A spindle: drawn as a few strokes of decreasing width along a slightly bent path.
-    for (const [w, col] of [[5.5, 'rgba(96,108,122,0.5)'], [3.2, 'rgba(240,245,250,0.6)']] as const) {
+    const bendA = gauss(rng) * 0.3;
+    // A spindle: a faint wall and a clear lumen along a gently bent path.
+    for (const [w, col] of [[3.8, 'rgba(92,104,118,0.5)'], [1.8, 'rgba(244,248,252,0.6)']] as const) {
       ctx.strokeStyle = col;
       ctx.lineWidth = w;
       ctx.beginPath();

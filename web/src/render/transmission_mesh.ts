@@ -75,8 +75,12 @@ export class TransmissionMesh {
     return true;
   }
 
-  uploadPositions(): void {
-    this.geometry.getBuffer('aPosition').update();
+  /** Uploads positions, all or only vertices [from, to) (a sub-range costs less to send). */
+  uploadPositions(from = 0, to = this.vertexCount): void {
+    if (to <= from) return;
+    const b = this.geometry.getBuffer('aPosition');
+    if (from === 0 && to === this.vertexCount) b.update();
+    else b.update((to - from) * 8, from * 8);
   }
 
   uploadUVs(): void {
