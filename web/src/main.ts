@@ -9,6 +9,7 @@ import { parseLaunchParams, type LaunchParams } from './app/url_params';
 import { PhagoApp, defaultAssetsUrl } from './embed/app';
 import { embedConfig, listenForCommands } from './embed/iframe_protocol';
 import { validateOptions, type PhagoOptions } from './embed/options';
+import './page.css';
 
 interface PhagoPage {
   snapshot(): Snapshot;

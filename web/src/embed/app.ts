@@ -11,6 +11,9 @@ import type { LaunchParams } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
 import { Ui } from '../ui/ui';
+// Pixi's shader and uniform code without new Function(), so a strict Content-Security-Policy
+// (no 'unsafe-eval', docs/embedding.md) works.
+import 'pixi.js/unsafe-eval';
 import { Emitter } from './events';
 import { EmbedOptionError } from './options';
 
