@@ -14,9 +14,9 @@ export interface Hints {
 export const DEFAULT_HINTS: Hints = { absorbableArrows: false, consumeMarker: false, consumeKeyLabel: 'hold Q' };
 
 /** Screen sizes, CSS pixels. */
-export const ARROW_PX = { w: 26, h: 30, gap: 8, bob: 4 } as const;
-export const CHEVRON_PX = { w: 24, h: 21, gap: 5 } as const;
-export const SCORE_SECONDS = 1.4;
+export const ARROW_PX = { w: 30, h: 34, gap: 8, bob: 4 } as const;
+export const CHEVRON_PX = { w: 28, h: 24, gap: 6 } as const;
+export const SCORE_SECONDS = 2;
 export const SCORE_RISE_PX = 42;
 
 /** Where the arrow over a cell goes: its tip `gap` px above the cell's top on screen, bobbing. */
@@ -34,9 +34,12 @@ export function scorePopup(progress: number, reducedMotion: boolean): { rise: nu
 }
 
 /** Where the key label goes: centred over the highest chevron (smallest y), above its top. */
-export function labelPlacement(chevrons: readonly { x: number; y: number }[]): { x: number; y: number } | null {
+export function labelPlacement(chevrons: readonly { x: number; y: number }[], count = chevrons.length): { x: number; y: number } | null {
   let best: { x: number; y: number } | null = null;
-  for (const c of chevrons) if (!best || c.y < best.y) best = c;
+  for (let i = 0; i < count; i++) {
+    const c = chevrons[i]!;
+    if (!best || c.y < best.y) best = c;
+  }
   return best ? { x: best.x, y: best.y - CHEVRON_PX.h - 4 } : null;
 }
 

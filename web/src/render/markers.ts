@@ -69,9 +69,9 @@ export class MarkerLayer {
   }
 
   /** `elapsed`: wall seconds since the last frame (popups keep their pace however fast the
-   * simulation runs). */
+   * simulation runs; a frame counts at most 0.1 s, so a stalled page still shows them). */
   update(s: StateBuffer, camera: Camera, elapsed: number, reducedMotion: boolean): void {
-    this.clock += elapsed;
+    this.clock += Math.min(0.1, Math.max(0, elapsed));
     const time = this.clock;
     let arrows = 0, chevrons = 0;
     const pt = this.pt;
@@ -110,8 +110,7 @@ export class MarkerLayer {
     }
     hideFrom(this.arrows, arrows);
     hideFrom(this.chevrons, chevrons);
-    this.chevronXY.length = chevrons;
-    const at = chevrons > 0 ? labelPlacement(this.chevronXY) : null;
+    const at = chevrons > 0 ? labelPlacement(this.chevronXY, chevrons) : null;
     if (at) {
       this.ensureFont();
       if (!this.label) {
@@ -154,7 +153,9 @@ export class MarkerLayer {
     const tipY = pt.y - radius * camera.zoom - CHEVRON_PX.gap;
     if (!this.onScreen(camera, pt.x, tipY, 30)) return count;
     this.place(this.chevrons, count, 'chevron', pt.x, tipY, CHEVRON_PX.w, CHEVRON_PX.h, stage === Stage.Consuming ? 0.55 : 1);
-    this.chevronXY[count] = { x: pt.x, y: tipY };
+    const at = (this.chevronXY[count] ??= { x: 0, y: 0 });
+    at.x = pt.x;
+    at.y = tipY;
     return count + 1;
   }
 
