@@ -1,7 +1,8 @@
 // Rigid cells (soft bodies of kind 1) drawn as paramecia (thesis 3.2.1, 4.1.1): one mesh for all
 // of them, one draw call. Per cell:
 // - the body: a fan from the outline's centroid to the outer satellites pushed out by the
-//   satellite radius (Fig. 3.8), with a Catmull-Rom midpoint between neighbours, texture-mapped by
+//   satellite radius (Fig. 3.8; along the outline's normal, so slender cells keep round ends),
+//   with a Catmull-Rom midpoint between neighbours, texture-mapped by
 //   parametric angle onto the body image's ellipse (satellite 0 and n/2 are the long axis' ends),
 //   so the image deforms and shrinks with the body;
 // - organelles as quads in the body's frame: the macronucleus on the physics kernel (it jiggles
@@ -36,14 +37,14 @@ import { SOFT_BODY_RIGID, softFrontIndex, softScale, softStage, Stage } from './
 import { TransmissionMesh, white } from './transmission_mesh';
 
 /** Cilia per unit of outline length. */
-const CILIA_PER_UNIT = 3.2;
+const CILIA_PER_UNIT = 5.5;
 const CILIA_MIN = 24;
-const CILIA_MAX = 180;
+const CILIA_MAX = 280;
 /** Cilium length (world units at full scale) and the thinnest it is drawn, in CSS pixels. */
-const CILIUM_LENGTH = 0.5;
+const CILIUM_LENGTH = 0.42;
 const CILIUM_WIDTH = 0.07;
 const CILIUM_MIN_PX = 1.4;
-const CILIA_ALPHA = 0.38;
+const CILIA_ALPHA = 0.3;
 /** Seconds of the cross-fade when the front swaps ends. */
 const TURN_SECONDS = 0.55;
 /** Organelle quads per orientation: nucleus, 2 vacuoles, 2 rosettes, cyclosis food vacuoles. */
@@ -171,14 +172,16 @@ export class RigidCellLayer {
     if (this.ring.length < m * 2) this.ring = new Float32Array(m * 2);
     const ring = this.ring;
     const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
+    // Pushed out along the outline's normal (from the neighbours), not radially from the kernel:
+    // on a slender ellipse a radial push pinches the ends into points.
     let cx = 0, cy = 0;
+    const w0 = vOff + first * vStride;
     for (let i = 0; i < n; i++) {
-      const w = vOff + (first + i) * vStride;
-      const x = f[w]!, y = f[w + 1]!;
-      const dx = x - kx, dy = y - ky;
-      const out = satR / (Math.hypot(dx, dy) || 1);
-      ring[4 * i] = x + dx * out;
-      ring[4 * i + 1] = y + dy * out;
+      const w = w0 + i * vStride, wp = w0 + ((i + n - 1) % n) * vStride, wn = w0 + ((i + 1) % n) * vStride;
+      const tx = f[wn]! - f[wp]!, ty = f[wn + 1]! - f[wp + 1]!;
+      const out = satR / (Math.hypot(tx, ty) || 1);
+      ring[4 * i] = f[w]! + ty * out;
+      ring[4 * i + 1] = f[w + 1]! - tx * out;
       cx += ring[4 * i]!;
       cy += ring[4 * i + 1]!;
     }
