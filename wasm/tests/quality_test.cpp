@@ -13,21 +13,6 @@ using namespace phago::test;
 
 namespace {
 
-std::vector<QualitySpec> levels() {
-  std::ifstream in(PHAGO_QUALITY_FILE);
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto file = nlohmann::json::parse(text.str(), nullptr, false);
-  std::vector<QualitySpec> out;
-  for (const auto& level : file["levels"]) {
-    const std::string s = level.dump();
-    QualityResult q = parseQuality(s.data(), uint32_t(s.size()));
-    EXPECT_TRUE(q.ok) << q.error;
-    out.push_back(q.quality);
-  }
-  return out;
-}
-
 void apply(World& w, const QualitySpec& q) {
   std::string error;
   ASSERT_TRUE(w.setQuality(q, error)) << error;

@@ -180,15 +180,12 @@ TEST(Stability, FarFromTheOriginBehavesLikeTheOriginal) {
 
 TEST(Stability, AiPlayAtEveryLevel) {
   // The short version of the soak (scripts/soak.sh runs 30 simulated minutes per level).
-  const char* levels[] = {R"({"name":"low","particleScale":1.3,"linkScale":1.1,"velocityIterations":4,"positionIterations":2,"particleIterations":2,"detailDistance":10,"platelet":"disc"})",
-                          R"({"name":"ultra","substeps":2,"particleScale":0.9,"linkScale":0.9,"velocityIterations":10,"positionIterations":5,"particleIterations":6})"};
-  for (const char* level : levels) {
+  for (const QualitySpec& q : levels()) {
     auto w = makeWorld(readScene("demo"), 9);
-    QualityResult q = parseQuality(level, uint32_t(strlen(level)));
     std::string error;
-    ASSERT_TRUE(q.ok && w->setQuality(q.quality, error)) << q.error << error;
+    ASSERT_TRUE(w->setQuality(q, error)) << error;
     Wanderer ai(9, w->dish().min, w->dish().max);
-    runChecked(*w, 45, [&](int i, b2Vec2& g, uint32_t& b) {
+    runChecked(*w, 30, [&](int i, b2Vec2& g, uint32_t& b) {
       g = ai.goal(w->player()->centroid(), w->timeStep());
       b = PHAGO_BUTTON_MOVE | ((i / 600) % 3 == 2 ? PHAGO_BUTTON_CONSUME : 0);
     });

@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "phago.h"
+#include "quality.h"
 #include "scene.h"
 #include "world.h"
 
@@ -43,6 +46,22 @@ inline std::string lonePlayerScene(const std::string& extra = "") {
   return R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":120},
     "amoebas":[{"x":0,"y":0,"radius":9,"player":true,"speed":4}])" +
          extra + "}";
+}
+
+// The quality levels of public/quality.json, in file order.
+inline std::vector<QualitySpec> levels() {
+  std::ifstream in(PHAGO_QUALITY_FILE);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto file = nlohmann::json::parse(text.str(), nullptr, false);
+  std::vector<QualitySpec> out;
+  for (const auto& level : file["levels"]) {
+    const std::string s = level.dump();
+    QualityResult q = parseQuality(s.data(), uint32_t(s.size()));
+    EXPECT_TRUE(q.ok) << q.error;
+    out.push_back(q.quality);
+  }
+  return out;
 }
 
 } // namespace phago::test
