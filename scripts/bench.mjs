@@ -3,9 +3,10 @@
 // on the same seed and recorded session; cost natively (g++ -O3), in Node on the real wasm build
 // and in headless Chromium on the real page; sizes; the thesis's Table 4.1 replicated.
 // Writes docs/performance.json, docs/performance.md and docs/performance-pareto.svg.
-// `--render` rewrites the Markdown and the plot from docs/performance.json without measuring.
+// `--render` rewrites the Markdown and the plot from docs/performance.json without measuring;
+// `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`).
 import { execFileSync, spawn } from 'node:child_process';
-import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -14,6 +15,8 @@ import { fileURLToPath } from 'node:url';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const quick = process.argv.includes('--quick');
 const renderOnly = process.argv.includes('--render');
+const outArg = process.argv.indexOf('--out');
+const outDir = outArg > 0 ? process.argv[outArg + 1] : join(root, 'docs');
 const started = Date.now();
 const tmp = mkdtempSync(join(tmpdir(), 'phago-bench-'));
 const say = (text) => process.stderr.write(`[bench ${((Date.now() - started) / 1000).toFixed(0).padStart(3)} s] ${text}\n`);
@@ -34,7 +37,7 @@ const native = (...args) => JSON.parse(execFileSync(nativeBench, args, { encodin
 const wasm = (...args) =>
   JSON.parse(execFileSync(process.execPath, [join(root, 'scripts/bench/wasm_cost.mjs'), ...args], { encoding: 'utf8' }));
 
-const seconds = { accuracy: quick ? 15 : 60, cost: quick ? 4 : 20, table: quick ? 2 : 8, page: quick ? 6 : 15 };
+const seconds = { accuracy: quick ? 11 : 60, cost: quick ? 2 : 20, table: quick ? 1 : 8, page: quick ? 4 : 15 };
 if (renderOnly) {
   const saved = JSON.parse(readFileSync(join(root, 'docs/performance.json'), 'utf8'));
   writeFileSync(join(root, 'docs/performance-pareto.svg'), pareto(saved));
@@ -118,10 +121,11 @@ result.sizes = {
   jsGzip: jsBundle.reduce((s, f) => s + gzipSync(readFileSync(f), { level: 9 }).length, 0),
 };
 
-writeFileSync(join(root, 'docs/performance.json'), JSON.stringify(result, null, 2) + '\n');
-writeFileSync(join(root, 'docs/performance-pareto.svg'), pareto(result));
-writeFileSync(join(root, 'docs/performance.md'), markdown(result));
-say(`done: docs/performance.md, docs/performance.json, docs/performance-pareto.svg`);
+mkdirSync(outDir, { recursive: true });
+writeFileSync(join(outDir, 'performance.json'), JSON.stringify(result, null, 2) + '\n');
+writeFileSync(join(outDir, 'performance-pareto.svg'), pareto(result));
+writeFileSync(join(outDir, 'performance.md'), markdown(result));
+say(`done: ${outDir}/performance.md, performance.json, performance-pareto.svg`);
 
 async function pageBench() {
   const { chromium } = await import('@playwright/test');
@@ -136,11 +140,13 @@ async function pageBench() {
       await new Promise((r) => setTimeout(r, 200));
     }
     const browser = await chromium.launch({ executablePath: '/usr/bin/chromium' });
-    const runs = [
-      ...levels.map((l) => ({ scene: 'demo', quality: l.name })),
-      { scene: 'table41-400', quality: 'medium' },
-      { scene: 'dish-3000', quality: 'medium' },
-    ];
+    const runs = quick
+      ? [{ scene: 'demo', quality: 'high' }, { scene: 'table41-400', quality: 'medium' }]
+      : [
+          ...levels.map((l) => ({ scene: 'demo', quality: l.name })),
+          { scene: 'table41-400', quality: 'medium' },
+          { scene: 'dish-3000', quality: 'medium' },
+        ];
     const out = [];
     for (const run of runs) {
       say(`page: ${run.scene} at ${run.quality} in Chromium (${seconds.page} s)`);

@@ -4,6 +4,7 @@
 #   2. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
 #   3. vitest: TypeScript unit tests and Node tests that load the real wasm build
 #   4. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
+#   5. the benchmark's --quick mode, whose JSON must have every field (figures go to build/bench)
 # Run `bash scripts/setup.sh --test` first (`npm test` does both).
 # Extra arguments are passed to Playwright, e.g. `bash scripts/test.sh --grep zoom`.
 set -euo pipefail
@@ -15,7 +16,7 @@ t_all=$SECONDS
 stage_no=0
 stage() {
   stage_no=$((stage_no + 1))
-  printf '\n==================== [test %d/4] %s ====================\n' "$stage_no" "$*"
+  printf '\n==================== [test %d/5] %s ====================\n' "$stage_no" "$*"
   t_stage=$SECONDS
 }
 passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
@@ -52,5 +53,11 @@ if [ -z "${PHAGO_E2E_PORT:-}" ]; then
 fi
 node node_modules/@playwright/test/cli.js test "$@"
 passed "Playwright"
+
+# --- 5. bench --quick ----------------------------------------------------------------------------
+stage "npm run bench -- --quick (into build/bench; docs/performance.md comes from a full run)"
+node scripts/bench.mjs --quick --out build/bench
+node scripts/bench/check.mjs build/bench/performance.json
+passed "bench --quick"
 
 printf '\n[test] all suites passed in %d s\n' "$((SECONDS - t_all))"
