@@ -52,7 +52,7 @@ export class AmoebaLayer {
   readonly view = new Container();
   private readonly mesh: TransmissionMesh;
   private readonly looks = new Map<number, CellLook>();
-  private outline: number[] = [];
+  private outline = new Float64Array(0);
   private ring = new Float32Array(0);
   private flat = new Float64Array(0);
   private coarse = new Float64Array(0);
@@ -210,10 +210,10 @@ export class AmoebaLayer {
       ring[i * 2] = vx(i) + (ty / tl) * lr;
       ring[i * 2 + 1] = vy(i) + (-tx / tl) * lr;
     }
+    if (this.outline.length < n * SUBDIVISIONS * 2) this.outline = new Float64Array(n * SUBDIVISIONS * 2);
     const pts = this.outline;
-    pts.length = 0;
     catmullRom(ring, n, SUBDIVISIONS, pts);
-    const m = pts.length / 2;
+    const m = n * SUBDIVISIONS;
     if (this.flat.length < m * 2) this.flat = new Float64Array(m * 2);
     const pos = this.mesh.positions, ind = this.mesh.indices, flat = this.flat;
     const out = BAND_OUTSIDE * lr, inn = BAND_INSIDE * lr;
@@ -363,15 +363,17 @@ const smooth = (e0: number, e1: number, x: number): number => {
 };
 
 
-/** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`. */
-function catmullRom(ring: Float32Array, n: number, sub: number, out: number[]): void {
+/** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`
+ * (n * sub points). */
+function catmullRom(ring: Float32Array, n: number, sub: number, out: Float64Array): void {
+  let o = 0;
   for (let i = 0; i < n; i++) {
     const i0 = ((i - 1 + n) % n) * 2, i1 = i * 2, i2 = ((i + 1) % n) * 2, i3 = ((i + 2) % n) * 2;
     for (let s = 0; s < sub; s++) {
       const t = s / sub, t2 = t * t, t3 = t2 * t;
       for (let c = 0; c < 2; c++) {
         const p0 = ring[i0 + c]!, p1 = ring[i1 + c]!, p2 = ring[i2 + c]!, p3 = ring[i3 + c]!;
-        out.push(0.5 * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t2 + (-p0 + 3 * p1 - 3 * p2 + p3) * t3));
+        out[o++] = 0.5 * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t2 + (-p0 + 3 * p1 - 3 * p2 + p3) * t3);
       }
     }
   }

@@ -159,10 +159,7 @@ export class RigidCellLayer {
     // Off screen: collapse the block (no fill, no cilia arithmetic).
     const margin = halfLength + 2;
     if (kx < view.minX - margin || kx > view.maxX + margin || ky < view.minY - margin || ky > view.maxY + margin) {
-      for (let v = b.setA; v < setEnd; v++) {
-        pos[v * 2] = kx;
-        pos[v * 2 + 1] = ky;
-      }
+      collapse(pos, b.setA, setEnd, kx, ky);
       look.lastX = kx;
       look.lastY = ky;
       return;
@@ -224,10 +221,7 @@ export class RigidCellLayer {
       const start = o === 0 ? b.setA : b.setB;
       const weight = o === 0 ? wA : wB;
       if (weight <= 0.002) {
-        for (let v = start; v < start + setVertices(n); v++) {
-          pos[v * 2] = cx;
-          pos[v * 2 + 1] = cy;
-        }
+        collapse(pos, start, start + setVertices(n), cx, cy);
         continue;
       }
       const c = white(weight);
@@ -301,9 +295,26 @@ export class RigidCellLayer {
       const tipX = midX + d2x * len * 0.45, tipY = midY + d2y * len * 0.45;
       const hw = ciliumWidth / 2;
       // Three pairs of vertices across the cilium: base, bend, tip (narrower).
-      v = pair(pos, col, v, baseX, baseY, -d1y * hw, d1x * hw, ca);
-      v = pair(pos, col, v, midX, midY, -(d1y + d2y) * 0.5 * hw, (d1x + d2x) * 0.5 * hw, ca);
-      v = pair(pos, col, v, tipX, tipY, -d2y * hw * 0.6, d2x * hw * 0.6, ca);
+      const o = v * 2;
+      let sx = -d1y * hw, sy = d1x * hw;
+      pos[o] = baseX - sx;
+      pos[o + 1] = baseY - sy;
+      pos[o + 2] = baseX + sx;
+      pos[o + 3] = baseY + sy;
+      sx = -(d1y + d2y) * 0.5 * hw;
+      sy = (d1x + d2x) * 0.5 * hw;
+      pos[o + 4] = midX - sx;
+      pos[o + 5] = midY - sy;
+      pos[o + 6] = midX + sx;
+      pos[o + 7] = midY + sy;
+      sx = -d2y * hw * 0.6;
+      sy = d2x * hw * 0.6;
+      pos[o + 8] = tipX - sx;
+      pos[o + 9] = tipY - sy;
+      pos[o + 10] = tipX + sx;
+      pos[o + 11] = tipY + sy;
+      col[v] = col[v + 1] = col[v + 2] = col[v + 3] = col[v + 4] = col[v + 5] = ca;
+      v += 6;
     }
   }
 
@@ -462,13 +473,14 @@ function estimateAspect(s: StateBuffer, i: number, n: number): number {
   return major > 1e-3 ? Math.min(1, Math.max(0.15, minor / major)) : 0.42;
 }
 
-function pair(pos: Float32Array, col: Uint32Array, v: number, x: number, y: number, sx: number, sy: number, c: number): number {
-  pos[v * 2] = x - sx;
-  pos[v * 2 + 1] = y - sy;
-  pos[v * 2 + 2] = x + sx;
-  pos[v * 2 + 3] = y + sy;
-  col[v] = col[v + 1] = c;
-  return v + 2;
+
+/** Puts vertices [from, to) on one point: nothing of them is drawn. (Its own function, so the
+ * per-frame path stays free of branches taken only now and then.) */
+function collapse(pos: Float32Array, from: number, to: number, x: number, y: number): void {
+  for (let v = from; v < to; v++) {
+    pos[v * 2] = x;
+    pos[v * 2 + 1] = y;
+  }
 }
 
 const smooth = (e0: number, e1: number, x: number): number => {
