@@ -218,3 +218,29 @@ test('the example page (two <phago-game>) runs under a strict Content-Security-P
   await page.waitForFunction(() => (window as any).phago.snapshot().frame > 3, null, { timeout: 60_000 });
   expect(await page.evaluate(() => (window as any).cspViolations ?? [])).toEqual([]);
 });
+
+test('20 restarts of a round leave the wasm heap and the JS heap where they were', async ({ page }) => {
+  await libraryPage(page);
+  expect(await page.evaluate(() => (window as any).mountAt('a', { mode: 'game', seed: 8, quality: 'low', timeLimit: 30 }))).toBe(true);
+  const cdp = await page.context().newCDPSession(page);
+  const measure = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    const heap = (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    const wasm = await page.evaluate(() => (window as any).games.a.stats().wasmBytes as number);
+    return { heap, wasm };
+  };
+  const restart = async () => {
+    const before = await page.evaluate(() => (window as any).games.a.snapshot().hashAtStart);
+    await page.evaluate(() => (window as any).games.a.restart());
+    // A fresh world from the same seed: same starting hash, frames counting again.
+    await page.waitForFunction(() => (window as any).games.a.snapshot().frame > 0 && (window as any).games.a.stats());
+    expect(await page.evaluate(() => (window as any).games.a.snapshot().hashAtStart)).toBe(before);
+  };
+  for (let i = 0; i < 5; i++) await restart(); // sizes the heaps
+  const first = await measure();
+  for (let i = 0; i < 20; i++) await restart();
+  const last = await measure();
+  expect(last.wasm).toBe(first.wasm);
+  expect(last.heap - first.heap).toBeLessThan(2_000_000);
+  expect(await page.locator('#a canvas').count()).toBe(1);
+});

@@ -45,7 +45,13 @@ export interface SessionDeps {
   updateUrl?: boolean;
 }
 
-export type SessionStats = FrameTimings & { drawCalls: number; quality: string; qualityAuto: boolean };
+export type SessionStats = FrameTimings & {
+  drawCalls: number;
+  quality: string;
+  qualityAuto: boolean;
+  /** wasm memory in bytes, for leak checks. */
+  wasmBytes: number;
+};
 
 export class Session implements UiActions {
   readonly camera = new Camera(16);
@@ -517,7 +523,13 @@ export class Session implements UiActions {
 
   stats(): SessionStats | null {
     if (!this.loop || !this.renderer) return null;
-    return { ...this.loop.timings, drawCalls: this.renderer.drawCalls, quality: this.level.name, qualityAuto: this.auto !== null };
+    return {
+      ...this.loop.timings,
+      drawCalls: this.renderer.drawCalls,
+      quality: this.level.name,
+      qualityAuto: this.auto !== null,
+      wasmBytes: this.d.core.memoryBytes(),
+    };
   }
 
   /** Stops the frame loop (after a fatal error). */

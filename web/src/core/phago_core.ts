@@ -78,6 +78,12 @@ export class PhagoCore {
     return this.module._phago_api_version() >>> 0;
   }
 
+  /** The module's memory in bytes: wasm memory only grows, so a leak across world restarts
+   * shows as growth. */
+  memoryBytes(): number {
+    return this.module.HEAPU8.buffer.byteLength;
+  }
+
   /** Builds a world from scene JSON text; throws a PhagoError naming the bad field. */
   createWorld(sceneJson: string, seed: number): PhagoWorld {
     const m = this.module;

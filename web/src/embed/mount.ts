@@ -1,4 +1,5 @@
 // mount(element, options) → Promise<PhagoHandle>: the embedding API (docs/embedding.md).
+import type { SessionStats } from '../app/session';
 import type { Snapshot } from '../app/snapshot';
 import { PhagoApp, defaultAssetsUrl } from './app';
 import type { PhagoEventName, PhagoListener } from './events';
@@ -14,6 +15,8 @@ export interface PhagoHandle {
   restart(options?: PhagoOptions): Promise<void>;
   /** The stable JSON snapshot (docs/snapshot.md). */
   snapshot(): Snapshot;
+  /** Diagnostic frame timings and wasm memory (not part of the stable snapshot); null before the first frame. */
+  stats(): SessionStats | null;
   /** Frees the WebGL context, the world in the wasm heap, the module, every listener and the
    * instance's DOM. The handle is dead afterwards. */
   destroy(): void;
@@ -62,6 +65,7 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
       current = merged;
     },
     snapshot: () => app.snapshot(),
+    stats: () => app.stats(),
     destroy: () => app.destroy(),
     on(type, fn) {
       app.events.on(type, fn);
