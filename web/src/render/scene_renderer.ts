@@ -162,6 +162,14 @@ export class SceneRenderer {
     this.markers.showScoreGain(x, y, points);
   }
 
+  /** Frees the GPU resources, the textures and the canvas (removed from the page). The shared
+   * marker font stays installed for other instances. Call once; the renderer is unusable after. */
+  destroy(): void {
+    const textures = [this.atlas.texture, ...this.slide.textures];
+    this.app.destroy({ removeView: true }, { children: true, texture: false });
+    for (const t of textures) t.destroy(true);
+  }
+
   /** Updates every layer from the state and camera, then renders. `time` is the simulated time
    * (animations freeze with the simulation), `dt` the wall seconds since the last frame. */
   draw(s: StateBuffer, camera: Camera, time: number, dt: number): void {

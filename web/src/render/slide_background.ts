@@ -10,7 +10,7 @@
 // as multiplying them over the finished picture, without a second full-screen pass. The one layer
 // drawn with normal blending (the out-of-focus depth layer) takes the vignette as its tint
 // (`vignetteAt`), so it is lit like the rest.
-import { Geometry, GlProgram, Mesh, Shader } from 'pixi.js';
+import { Geometry, GlProgram, Mesh, Shader, type Texture } from 'pixi.js';
 import type { Camera } from './camera';
 import type { Bounds } from './depth_layer';
 import { createRng, type Rng } from './rng';
@@ -135,12 +135,15 @@ export class SlideBackground {
     uGrainAlpha: number;
   };
   private readonly rng: Rng;
+  /** The tiles (held by the shader only, so not freed with the scene graph). */
+  readonly textures: Texture[];
   private width = -1;
   private height = -1;
 
   constructor(seed: number) {
     this.rng = createRng(seed ^ 0x9a1);
     const dust = slideTile(seed), broad = illuminationTile(seed), grain = grainTile(seed), wall = wallShade();
+    this.textures = [dust, broad, grain, wall];
     this.geometry = new Geometry({
       attributes: { aPosition: { buffer: this.positions, format: 'float32x2' } },
       indexBuffer: new Uint32Array([0, 1, 2, 0, 2, 3]),
