@@ -132,7 +132,8 @@ export class RigidCellLayer {
     this.view.addChild(this.mesh.mesh);
   }
 
-  /** Screen position helpers for markers: the centre and the half length of each drawn cell. */
+  /** Writes every rigid cell into the mesh. `time`: simulated seconds; `zoom`: CSS px per unit
+   * (cilia keep a visible width); `view`: the world rectangle on screen (cells off it collapse). */
   update(s: StateBuffer, time: number, zoom: number, view: ViewRect, options: RigidCellOptions): void {
     this.ensureTopology(s);
     const dt = this.lastTime < 0 ? 0 : Math.min(0.25, Math.max(0, time - this.lastTime));
@@ -454,22 +455,16 @@ export class RigidCellLayer {
     look.pass = pass;
     return look;
   }
-
-  /** World-space centres and long-axis half lengths of the drawn cells, for markers. */
-  forEachCell(s: StateBuffer, fn: (record: number, x: number, y: number, halfLength: number) => void): void {
-    for (const b of this.blocks) {
-      const r = s.record(Section.SoftBodies, b.record);
-      fn(b.record, s.f32[r + 4]!, s.f32[r + 5]!, s.f32[r + 11]!);
-    }
-  }
 }
 
-/** Minor/major axis ratio of a rigid cell's outline (satellite 0 ↔ n/2 against n/4 ↔ 3n/4). */
+/** Minor/major axis ratio of a rigid cell's outline (satellite 0 ↔ n/2 against n/4 ↔ 3n/4, plus
+ * the satellites' own radius). */
 function estimateAspect(s: StateBuffer, i: number, n: number): number {
   const first = s.softBodyFirstVertex(i);
   const d = (a: number, b: number) => Math.hypot(s.vertexX(first + a) - s.vertexX(first + b), s.vertexY(first + a) - s.vertexY(first + b));
-  const q = Math.floor(n / 4);
-  const major = d(0, n / 2), minor = (d(q, q + n / 2) + d(q + 1, (q + 1 + n / 2) % n)) / 2;
+  const q = Math.floor(n / 4), sr = 2 * s.softBodySatelliteRadius(i);
+  // Satellite centres lie inside the outline by a satellite radius at each end.
+  const major = d(0, n / 2) + sr, minor = (d(q, q + n / 2) + d(q + 1, (q + 1 + n / 2) % n)) / 2 + sr;
   return major > 1e-3 ? Math.min(1, Math.max(0.15, minor / major)) : 0.42;
 }
 
