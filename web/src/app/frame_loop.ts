@@ -9,6 +9,9 @@ import type { Camera, Point } from '../render/camera';
 import type { SceneRenderer } from '../render/scene_renderer';
 import { FixedStepClock } from './fixed_step';
 
+/** World units of the grid the level-of-detail view snaps to. */
+const VIEW_GRID = 16;
+
 /** CPU time of the frame's parts, milliseconds (exponential moving averages), and frame facts. */
 export interface FrameTimings {
   /** The core's step(n) calls of a frame (physics), frames without steps included. */
@@ -142,8 +145,12 @@ export class FrameLoop {
       camera.zoomBy(zoom);
       camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
       world.setInput(this.goal.x, this.goal.y, this.input.buttons);
-      // The view rectangle drives the core's level of detail.
-      world.setView(camera.x, camera.y, camera.width / 2 / camera.zoom, camera.height / 2 / camera.zoom);
+      // The view rectangle drives the core's level of detail. Snapped outwards to a coarse grid,
+      // it changes only when the camera really moves, not with frame timing (the eased follow and
+      // zoom), so two loads of the same seed make the same detail decisions.
+      const g = VIEW_GRID;
+      world.setView(Math.round(camera.x / g) * g, Math.round(camera.y / g) * g,
+        (Math.ceil(camera.width / 2 / camera.zoom / g) + 0.5) * g, (Math.ceil(camera.height / 2 / camera.zoom / g) + 0.5) * g);
       steps = this.clock.advance(elapsed, this.hooks.stepLimit(this.state));
       for (let left = steps; left > 0; left -= MAX_STEPS_PER_CALL) world.step(Math.min(left, MAX_STEPS_PER_CALL));
     } else {
