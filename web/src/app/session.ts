@@ -1,8 +1,8 @@
 // The page's session: which mode is played and in which state (menu → playing ⇄ paused → over),
-// the world's life (created from the scene and seed, destroyed and re-created for a fresh round),
-// the game round's rules, quality levels (fixed or auto), settings, pause on hidden/blur, and
-// the renderer's game hints. The frame loop runs the frames; the UI only displays and forwards.
-import type { PhagoCore, PhagoWorld } from '../core/phago_core';
+// settings, and the renderer's game hints. Its parts: the world's life (world_life.ts), the round
+// and its score and tips (round.ts), the quality level (quality_control.ts) and pausing when the
+// page is hidden (auto_pause.ts). The frame loop runs the frames; the UI only displays and forwards.
+import type { PhagoCore } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
 import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
@@ -10,20 +10,20 @@ import { Camera } from '../render/camera';
 import { SceneRenderer } from '../render/scene_renderer';
 import type { Ui, UiActions } from '../ui/ui';
 import type { PauseReason } from '../ui/pause_menu';
+import { listenForAutoPause } from './auto_pause';
 import { FrameLoop, type FrameHooks, type FrameTimings } from './frame_loop';
-import { GameRound } from './game_rules';
-import { AUTO, AutoQuality, findLevel, levelJson, resolveQualityChoice, type QualityDoc, type QualityLevel } from './quality';
-import { loadBest, recordBest, saveSettings, type KeyValueStore, type Settings } from './settings';
-import { InputLog, type InputLogDoc } from './input_log';
-import { stateHash, stateHashValue, takeSnapshot, type AppState, type Snapshot } from './snapshot';
+import type { InputLogDoc } from './input_log';
+import type { QualityDoc, QualityLevel } from './quality';
+import { QualityControl } from './quality_control';
+import { Round } from './round';
+import { saveSettings, type KeyValueStore, type Settings } from './settings';
+import { takeSnapshot, type AppState, type Snapshot } from './snapshot';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
+import { WorldLife, backgroundCount } from './world_life';
 
 /** The initial view: this many world units across the canvas's shorter side. */
 const INITIAL_VIEW_SPAN = 55;
-/** Amoeba flags (docs/state-buffer.md). */
-const FLAG_CONSUMING = 4;
-const FLAG_SWALLOWING = 8;
 
 export interface SessionDeps {
   core: PhagoCore;
@@ -57,24 +57,15 @@ export class Session implements UiActions {
   readonly camera = new Camera(16);
   mode: Mode;
   state: AppState = 'menu';
-  notice: string | null = null;
-  private world: PhagoWorld | null = null;
+  private readonly life: WorldLife;
+  private readonly quality: QualityControl;
   private loop: FrameLoop | null = null;
   private renderer: SceneRenderer | null = null;
   private input: InputController | null = null;
-  private sceneName: string | null = null;
-  private sceneText = '';
-  private seed: number;
-  private round: GameRound | null = null;
-  private best = 0;
-  private hashAtStart: string | null = null;
+  private round: Round | null = null;
   private settings: Settings;
-  private qualityChoice: string;
-  private level: QualityLevel;
-  private auto: AutoQuality | null = null;
   private touchUsed = false;
   private hintsOn = false;
-  private moved = false;
   private busy = false;
   private initialZoom = 16;
   private destroyed = false;
@@ -85,18 +76,16 @@ export class Session implements UiActions {
   constructor(deps: SessionDeps) {
     this.d = deps;
     this.ui = deps.ui;
-    this.seed = deps.params.seed;
     this.mode = deps.params.mode ?? 'simulation';
     this.settings = { ...deps.settings };
-    const q = resolveQualityChoice(deps.params.quality, this.settings.quality, deps.qualityDoc);
-    this.qualityChoice = q.choice;
-    if (q.notice) {
-      this.notice = q.notice;
-      this.ui.showNotice(q.notice);
-    }
-    this.level = findLevel(deps.qualityDoc, q.choice) ?? findLevel(deps.qualityDoc, deps.qualityDoc.default)!;
-    if (q.choice === AUTO) this.auto = this.newAuto();
+    this.life = new WorldLife(deps.core, deps.fetchScene, deps.params.seed);
+    this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
+    if (this.quality.notice) this.ui.showNotice(this.quality.notice);
     this.touchUsed = typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches;
+  }
+
+  get notice(): string | null {
+    return this.quality.notice;
   }
 
   // ---- start-up --------------------------------------------------------------------------------
@@ -104,16 +93,17 @@ export class Session implements UiActions {
   /** Loads the scene of the first mode, builds the world and the view, starts the frame loop. */
   async boot(progress: (fraction: number, label: string) => void): Promise<void> {
     const { params } = this.d;
+    const life = this.life;
     progress(0.8, 'Loading the dish…');
-    await this.loadScene(sceneFor(params, params.mode ?? 'game'));
+    await life.loadScene(sceneFor(params, params.mode ?? 'game'));
     progress(0.88, 'Building the world…');
-    this.world = this.buildWorld(this.seed);
-    const s = this.world.state();
+    const world = life.replace(life.seed, this.quality.level);
+    const s = world.state();
     progress(0.94, 'Preparing the microscope…');
     this.renderer = await SceneRenderer.create({
       host: this.d.host,
-      seed: this.seed,
-      backgroundCount: backgroundCount(this.sceneText),
+      seed: life.seed,
+      backgroundCount: backgroundCount(life.sceneText),
       bounds: { minX: s.boundsMinX, minY: s.boundsMinY, maxX: s.boundsMaxX, maxY: s.boundsMaxY },
     });
     const r = this.renderer;
@@ -123,45 +113,25 @@ export class Session implements UiActions {
     const input = (this.input = new InputController(r.canvas, this.d.keyTarget ?? window));
     input.onCommand = (c) => this.command(c);
     input.onTouchSeen = () => this.sawTouch();
-    this.loop = new FrameLoop(this.world, input, this.camera, r, this.hooks(), (e) => this.d.fail(e));
+    this.loop = new FrameLoop(world, input, this.camera, r, this.hooks(), (e) => this.d.fail(e));
     this.applySettings();
-    this.listenForAutoPause();
+    this.unlisten.push(
+      listenForAutoPause((reason) => {
+        // The game pauses itself when the player cannot see it; the sandbox simply runs on (a
+        // hidden tab gets no animation frames, so it stops anyway and drops the backlog).
+        if (this.mode === 'game') this.pause(reason);
+      }),
+    );
     this.loop.start();
     progress(1, 'Ready');
     if (params.mode) await this.begin(params.mode);
     else this.showMenu();
   }
 
-  private async loadScene(name: string): Promise<void> {
-    if (name === this.sceneName) return;
-    this.sceneText = await this.d.fetchScene(name);
-    this.sceneName = name;
-  }
-
-  /** A fresh world from the scene text and `seed`, at the active quality level, stepped to frame 0. */
-  private buildWorld(seed: number): PhagoWorld {
-    const w = this.d.core.createWorld(this.sceneText, seed);
-    w.recorder = new InputLog(this.sceneName ?? '', seed);
-    try {
-      w.setQuality(levelJson(this.level));
-      w.step(0);
-      this.hashAtStart = stateHash(w.state());
-    } catch (e) {
-      w.destroy();
-      throw e;
-    }
-    return w;
-  }
-
   /** Destroys the current world and puts a fresh one from `seed` in its place. */
   private replaceWorld(seed: number): void {
-    const fresh = this.buildWorld(seed);
-    const old = this.world;
-    this.world = fresh;
-    this.seed = seed;
+    const fresh = this.life.replace(seed, this.quality.level);
     this.loop?.setWorld(fresh);
-    old?.destroy();
-    this.camera.targetZoom = this.camera.zoom = this.initialZoom;
     this.centreCamera(fresh.state());
   }
 
@@ -194,12 +164,13 @@ export class Session implements UiActions {
     if (this.busy) return;
     this.busy = true;
     try {
+      const life = this.life;
       const scene = sceneFor(this.d.params, mode);
-      if (scene !== this.sceneName) {
-        await this.loadScene(scene);
-        this.replaceWorld(this.seed);
-      } else if (!this.world || this.world.state().frame > 0) {
-        this.replaceWorld(this.seed);
+      if (scene !== life.sceneName) {
+        await life.loadScene(scene);
+        this.replaceWorld(life.seed);
+      } else if (!life.world || life.world.state().frame > 0) {
+        this.replaceWorld(life.seed);
       }
       this.mode = mode;
       this.startPlaying();
@@ -212,13 +183,21 @@ export class Session implements UiActions {
 
   private startPlaying(): void {
     const mode = this.mode;
-    this.round = mode === 'game' ? new GameRound(this.d.params.timeLimit) : null;
-    this.best = mode === 'game' ? loadBest(this.d.store, this.sceneName ?? '', this.d.params.timeLimit) : 0;
-    this.moved = false;
     const hud = this.ui.hud;
+    this.round = null;
+    if (mode === 'game') {
+      const renderer = this.renderer;
+      this.round = new Round(this.d.params.timeLimit, this.life.sceneName ?? '', this.d.store, {
+        hud,
+        showGain: (x, y, points) => renderer?.showScoreGain(x, y, points),
+        emit: this.d.emit,
+      });
+      this.round.showStart(this.loop!.latest, this.camera, this.touchUsed);
+    } else {
+      hud.update(0, 0, 0);
+      hud.setTip('');
+    }
     hud.setMode(mode);
-    hud.update(0, this.round?.timeLimit ?? 0, this.best);
-    hud.setTip(mode === 'game' ? this.tip(this.loop!.latest) : '');
     hud.visible = true;
     this.ui.touch.visible = this.touchUsed;
     this.ui.simulationHelp = mode === 'simulation' && !this.touchUsed;
@@ -234,7 +213,7 @@ export class Session implements UiActions {
     this.state = 'paused';
     // Rewrite the buffer without stepping: the events of the last call have been read, and a
     // paused world's state (and hash) then holds the physics only, however the steps were grouped.
-    this.world?.step(0);
+    this.life.world?.step(0);
     this.loop?.refresh();
     this.input?.releaseAll();
     this.ui.pause.configure(this.mode, reason);
@@ -253,7 +232,7 @@ export class Session implements UiActions {
   restart(): void {
     if (this.busy) return;
     try {
-      this.replaceWorld(this.seed);
+      this.replaceWorld(this.life.seed);
       this.startPlaying();
     } catch (e) {
       this.d.fail(e);
@@ -291,18 +270,15 @@ export class Session implements UiActions {
     void this.begin(mode);
   }
 
-  private endRound(): void {
-    const round = this.round;
-    if (!round || this.state === 'over') return;
+  private endRound(round: Round): void {
+    if (this.state === 'over') return;
     this.state = 'over';
     this.input?.releaseAll();
-    const before = this.best;
-    this.best = recordBest(this.d.store, this.sceneName ?? '', round.timeLimit, round.score);
-    this.ui.hud.update(round.score, 0, this.best);
-    this.ui.hud.setTip('');
-    this.ui.over.show(round.summary(), this.best, round.score > before, this.seed, this.touchUsed ? 'EAT' : 'Q');
+    const result = round.finish();
+    const seed = this.life.seed;
+    this.ui.over.show(result, result.best, result.newBest, seed, this.touchUsed ? 'EAT' : 'Q');
     this.ui.dialogs.replace(this.ui.over);
-    this.d.emit?.('gameover', { ...round.summary(), best: this.best, newBest: round.score > before, seed: this.seed, scene: this.sceneName });
+    this.d.emit?.('gameover', { ...result, seed, scene: this.life.sceneName });
   }
 
   private command(c: KeyCommand): void {
@@ -322,20 +298,6 @@ export class Session implements UiActions {
     }
   }
 
-  private listenForAutoPause(): void {
-    // The game pauses itself when the player cannot see it; the sandbox simply runs on (a hidden
-    // tab gets no animation frames, so it stops anyway and drops the backlog).
-    const hidden = () => {
-      if (document.visibilityState === 'hidden' && this.mode === 'game') this.pause('hidden');
-    };
-    const blur = () => {
-      if (this.mode === 'game') this.pause('blur');
-    };
-    document.addEventListener('visibilitychange', hidden);
-    window.addEventListener('blur', blur);
-    this.unlisten.push(() => document.removeEventListener('visibilitychange', hidden), () => window.removeEventListener('blur', blur));
-  }
-
   private sawTouch(): void {
     if (this.touchUsed) return;
     this.touchUsed = true;
@@ -352,7 +314,7 @@ export class Session implements UiActions {
 
   changeSettings(patch: Partial<Settings>): void {
     this.settings = { ...this.settings, ...patch };
-    if (patch.quality !== undefined && patch.quality !== null) this.setQualityChoice(patch.quality);
+    if (patch.quality !== undefined && patch.quality !== null) this.quality.choose(patch.quality);
     saveSettings(this.d.store, this.settings);
     this.applySettings();
   }
@@ -362,37 +324,14 @@ export class Session implements UiActions {
     this.ui.box.classList.toggle('reduced-motion', s.reducedMotion);
     this.ui.fps.visible = s.showFps;
     this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion });
-    this.ui.settings.update(s, this.d.qualityDoc, this.qualityChoice, this.level.name);
+    this.ui.settings.update(s, this.d.qualityDoc, this.quality.choice, this.quality.level.name);
   }
 
-  private setQualityChoice(choice: string): void {
-    const doc = this.d.qualityDoc;
-    if (choice === AUTO) {
-      this.qualityChoice = AUTO;
-      this.auto = this.newAuto();
-      return;
-    }
-    const level = findLevel(doc, choice);
-    if (!level) return;
-    this.qualityChoice = choice;
-    this.auto = null;
-    this.applyLevel(level);
-  }
-
-  private newAuto(): AutoQuality {
-    const names = this.d.qualityDoc.levels.map((l) => l.name);
-    return new AutoQuality(names.length, Math.max(0, names.indexOf(this.level.name)));
-  }
-
-  /** Re-parameterises the running world in place (nothing is lost). */
+  /** Re-parameterises the running world at `level` (QualityControl decides when). */
   private applyLevel(level: QualityLevel): void {
-    if (level === this.level) return;
-    this.world?.setQuality(levelJson(level));
-    this.level = level;
+    this.life.setQuality(level);
     this.loop?.refresh();
-    // A world still at frame 0 (behind the start screen) starts from the re-parameterised state.
-    if (this.world && this.world.state().frame === 0) this.hashAtStart = stateHash(this.world.state());
-    this.ui.settings.update(this.settings, this.d.qualityDoc, this.qualityChoice, level.name);
+    this.ui.settings.update(this.settings, this.d.qualityDoc, this.quality.choice, level.name);
   }
 
   // ---- frames ------------------------------------------------------------------------------------
@@ -402,26 +341,22 @@ export class Session implements UiActions {
       running: () => this.state === 'playing',
       // Score pop-ups finish and the background drifts on behind menus; a paused view holds still.
       ambient: () => this.state !== 'paused',
-      stepLimit: (s) => (this.round ? this.round.stepsLeft(s.time, s.timeStep) : Infinity),
+      stepLimit: (s) => (this.round ? this.round.stepLimit(s) : Infinity),
       afterStep: (s, steps, stepMs, wallMs) => this.afterStep(s, steps, stepMs, wallMs),
       afterFrame: (s, now) => this.afterFrame(s, now),
     };
   }
 
   private afterStep(s: StateBuffer, steps: number, stepMs: number, wallMs: number): void {
-    if (this.input?.move) this.moved = true;
-    if (steps > 0) {
-      this.readEvents(s);
-      if (this.auto) {
-        const next = this.auto.sample(stepMs, steps * s.timeStep * 1000, wallMs);
-        if (next !== null) this.applyLevel(this.d.qualityDoc.levels[next]!);
-      }
-    }
     const round = this.round;
+    if (round && this.input?.move) round.noteMove();
+    if (steps > 0) {
+      round?.readEvents(s);
+      this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
+    }
     if (round) {
-      this.ui.hud.update(round.score, round.timeLeft(s.time), this.best);
-      this.ui.hud.setTip(this.tip(s));
-      if (round.isOver(s.time)) this.endRound();
+      round.show(s, this.camera, this.touchUsed);
+      if (round.isOver(s)) this.endRound(round);
     }
   }
 
@@ -429,8 +364,8 @@ export class Session implements UiActions {
     this.ui.fps.update(
       {
         timings: this.loop!.timings,
-        quality: this.level.name,
-        auto: this.auto !== null,
+        quality: this.quality.level.name,
+        auto: this.quality.isAuto,
         bodies: s.dynamicBodies,
         particles: s.particlesInWorld,
         drawCalls: this.renderer?.drawCalls ?? 0,
@@ -439,54 +374,10 @@ export class Session implements UiActions {
     );
   }
 
-  /** Consumption events of the player's cell score (game) and show their gain. */
-  private readEvents(s: StateBuffer): void {
-    const p = F.playerIndex(s);
-    if (p < 0 || !this.round) return;
-    const id = s.amoebaId(p);
-    for (let i = 0; i < s.eventCount; i++) {
-      if (s.eventType(i) !== F.EVENT_CONSUMED || F.eventCell(s, i) !== id) continue;
-      const points = this.round.consume(F.eventKind(s, i), F.eventSize(s, i));
-      if (points <= 0) continue;
-      this.ui.hud.flashGain(points);
-      this.d.emit?.('consume', { kind: F.eventKind(s, i), size: F.eventSize(s, i), points, score: this.round.score, x: s.eventX(i), y: s.eventY(i) });
-      this.d.emit?.('score', { score: this.round.score, points });
-      this.renderer?.showScoreGain(s.eventX(i), s.eventY(i), points);
-    }
-  }
-
   private applyHints(): void {
     // Thesis B.1: the simulation mode has "no hints".
     const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu');
     this.renderer?.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q' });
-  }
-
-  /** One short line of advice for a newcomer, from what is happening now. */
-  private tip(s: StateBuffer): string {
-    const p = F.playerIndex(s);
-    if (p < 0) return '';
-    const key = this.touchUsed ? 'EAT' : 'Q';
-    const flags = s.amoebaFlags(p);
-    const agar = F.agarInside(s, p), rigid = F.rigidInside(s, p);
-    if (flags & FLAG_CONSUMING && agar + rigid > 0) return `Digesting… keep holding ${key}`;
-    if (flags & FLAG_SWALLOWING) return 'Swallowing the cell…';
-    if (agar + rigid > 0) {
-      const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
-      return `${what} inside: hold ${key} to digest for points`;
-    }
-    if (!this.moved) return this.touchUsed ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl';
-    if (this.absorbableInView(s)) return 'Green arrow: small enough to swallow. Push into it';
-    return 'Push into the dark dots (agar) to swallow them';
-  }
-
-  /** Whether a rigid cell the player could absorb now is on screen (with its green arrow). */
-  private absorbableInView(s: StateBuffer): boolean {
-    const c = this.camera, hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
-    for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
-      if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
-    }
-    return false;
   }
 
   // ---- inspection --------------------------------------------------------------------------------
@@ -494,31 +385,30 @@ export class Session implements UiActions {
   snapshot(error: string | null): Snapshot {
     const s = this.loop?.latest ?? null;
     const game = this.mode === 'game' && this.state !== 'menu';
+    const round = this.round;
     return takeSnapshot({
       state: s,
       camera: this.camera,
       error,
-      notice: this.notice,
+      notice: this.quality.notice,
       mode: this.mode,
       appState: this.state,
-      score: this.round?.score ?? 0,
-      timeLeft: game && this.round && s ? this.round.timeLeft(s.time) : null,
+      score: round?.score ?? 0,
+      timeLeft: game && round && s ? round.timeLeft(s) : null,
       timeLimit: game ? this.d.params.timeLimit : null,
-      best: game ? this.best : null,
-      seed: this.seed,
-      scene: this.sceneName,
-      hashAtStart: this.hashAtStart,
-      quality: this.level.name,
-      qualityAuto: this.auto !== null,
+      best: game ? (round?.best ?? 0) : null,
+      seed: this.life.seed,
+      scene: this.life.sceneName,
+      hashAtStart: this.life.hashAtStart,
+      quality: this.quality.level.name,
+      qualityAuto: this.quality.isAuto,
       hints: this.hintsOn,
     });
   }
 
   /** The input log of the current world since it was created (docs/replay.md). */
   inputLog(): InputLogDoc | null {
-    const w = this.world;
-    if (!w || !(w.recorder instanceof InputLog)) return null;
-    return w.recorder.toJSON({ step: w.steps, hash: stateHashValue(w.state()) });
+    return this.life.inputLog();
   }
 
   stats(): SessionStats | null {
@@ -526,8 +416,8 @@ export class Session implements UiActions {
     return {
       ...this.loop.timings,
       drawCalls: this.renderer.drawCalls,
-      quality: this.level.name,
-      qualityAuto: this.auto !== null,
+      quality: this.quality.level.name,
+      qualityAuto: this.quality.isAuto,
       wasmBytes: this.d.core.memoryBytes(),
     };
   }
@@ -547,15 +437,9 @@ export class Session implements UiActions {
     this.input?.dispose();
     this.input = null;
     for (const off of this.unlisten.splice(0)) off();
-    try {
-      this.world?.destroy();
-    } catch {
-      // a core that failed mid-step may refuse; its memory goes with the module
-    }
-    this.world = null;
-    const r = this.renderer;
+    this.life.destroy();
+    this.renderer?.destroy();
     this.renderer = null;
-    if (r) destroyRenderer(r);
     this.round = null;
   }
 
@@ -569,37 +453,7 @@ export class Session implements UiActions {
 
   /** Re-sizes the canvas to its host (an embedded box resizes without a window resize). */
   resizeView(): void {
-    (this.renderer?.app as unknown as { resize?: () => void } | undefined)?.resize?.();
-  }
-}
-
-/** Pixi's destroy (scene, textures, the canvas) and then the WebGL context itself, which a
- * browser otherwise keeps until the canvas is garbage-collected (and caps at ~16 per page). */
-function destroyRenderer(r: SceneRenderer): void {
-  const canvas = r.canvas;
-  const gl = (r.app.renderer as unknown as { gl?: WebGLRenderingContext }).gl ?? null;
-  try {
-    r.app.destroy({ removeView: true }, { children: true, texture: true, textureSource: true });
-  } catch (e) {
-    console.warn('phago: renderer destroy', e);
-  }
-  try {
-    gl?.getExtension('WEBGL_lose_context')?.loseContext();
-  } catch {
-    // already lost
-  }
-  canvas.remove();
-  canvas.width = canvas.height = 0;
-}
-
-/** The one field the front end reads from the scene itself (the core validates the rest). */
-export function backgroundCount(sceneText: string): number {
-  try {
-    const scene = JSON.parse(sceneText) as { background?: { count?: unknown } };
-    const count = scene.background?.count;
-    return typeof count === 'number' && Number.isFinite(count) && count > 0 ? Math.min(500, Math.floor(count)) : 0;
-  } catch {
-    return 0;
+    this.renderer?.resize();
   }
 }
 

@@ -162,12 +162,36 @@ export class SceneRenderer {
     this.markers.showScoreGain(x, y, points);
   }
 
-  /** Frees the GPU resources, the textures and the canvas (removed from the page). The shared
-   * marker font stays installed for other instances. Call once; the renderer is unusable after. */
+  /** Re-sizes the canvas to its host (an embedded box resizes without a window resize). */
+  resize(): void {
+    this.app.resize();
+  }
+
+  /** Frees the GPU resources, the textures, the canvas (removed from the page) and then the WebGL
+   * context itself, which a browser otherwise keeps until the canvas is garbage-collected (and
+   * caps at ~16 per page). The shared marker font stays installed for other instances. Call
+   * once; the renderer is unusable after. */
   destroy(): void {
+    const canvas = this.app.canvas;
+    const gl = this.gl();
     const textures = [this.atlas.texture, ...this.slide.textures];
-    this.app.destroy({ removeView: true }, { children: true, texture: false });
-    for (const t of textures) t.destroy(true);
+    try {
+      this.app.destroy({ removeView: true }, { children: true, texture: false });
+      for (const t of textures) t.destroy(true);
+    } catch (e) {
+      console.warn('phago: renderer destroy', e);
+    }
+    try {
+      gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    } catch {
+      // already lost
+    }
+    canvas.remove();
+    canvas.width = canvas.height = 0;
+  }
+
+  private gl(): WebGL2RenderingContext | null {
+    return (this.app.renderer as Renderer & { gl?: WebGL2RenderingContext }).gl ?? null;
   }
 
   /** Updates every layer from the state and camera, then renders. `time` is the simulated time
@@ -236,7 +260,7 @@ export class SceneRenderer {
 
   /** Wraps the context's draw entry points to count calls; costs a counter increment each. */
   private countDrawCalls(): void {
-    const gl = (this.app.renderer as Renderer & { gl?: WebGL2RenderingContext }).gl;
+    const gl = this.gl();
     if (!gl) return;
     for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced'] as const) {
       const original = gl[name].bind(gl) as (...args: unknown[]) => void;
