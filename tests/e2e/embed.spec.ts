@@ -244,3 +244,76 @@ test('20 restarts of a round leave the wasm heap and the JS heap where they were
   expect(last.heap - first.heap).toBeLessThan(2_000_000);
   expect(await page.locator('#a canvas').count()).toBe(1);
 });
+
+/** Counts animation-frame callbacks that run (window.rafRuns), from before the page's scripts. */
+const countAnimationFrames = (page: Page) =>
+  page.addInitScript(() => {
+    const w = window as any;
+    w.rafRuns = 0;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) => raf((t) => {
+      w.rafRuns++;
+      cb(t);
+    });
+  });
+
+test('two restarts without awaiting the first end in one session (the last one\'s) with one canvas; destroy() leaves no animation frame running', async ({ page }) => {
+  test.setTimeout(120_000);
+  await countAnimationFrames(page);
+  await libraryPage(page);
+  expect(await page.evaluate(() => (window as any).mountAt('a', { mode: 'simulation', seed: 1, quality: 'low' }))).toBe(true);
+  const results = await page.evaluate(async () => {
+    const g = (window as any).games.a;
+    const settled = await Promise.allSettled([g.restart({ seed: 2 }), g.restart({ seed: 3 })]);
+    return settled.map((s) => s.status);
+  });
+  // The first is superseded by the second: it settles either way, and the second one wins.
+  expect(results[1]).toBe('fulfilled');
+  await expect.poll(() => page.evaluate(() => (window as any).games.a.snapshot().frame), { timeout: 30_000 }).toBeGreaterThan(2);
+  expect(await page.evaluate(() => (window as any).games.a.snapshot().seed)).toBe(3);
+  expect(await page.locator('canvas').count()).toBe(1);
+
+  // A restart still booting when the instance is destroyed: nothing of it survives.
+  const after = await page.evaluate(async () => {
+    const w = window as any;
+    const g = w.games.a;
+    const pending = g.restart({ seed: 4 }).catch(() => null);
+    g.destroy();
+    await pending;
+    w.rafRuns = 0;
+    await new Promise((done) => setTimeout(done, 2000));
+    return { rafRuns: w.rafRuns, canvases: document.querySelectorAll('canvas').length };
+  });
+  expect(after).toEqual({ rafRuns: 0, canvases: 0 });
+});
+
+test('iframe protocol: two restart commands in a row leave one canvas and the last seed; a restart to a missing scene and then a valid one clears the error', async ({ page }) => {
+  test.setTimeout(150_000);
+  await iframeParent(page, (parent) => parent);
+  await expect.poll(async () => (await frameSnap(page).catch(() => ({ frame: 0 }))).frame, { timeout: 60_000 }).toBeGreaterThan(2);
+  const replyTo = (id: string) => page.waitForFunction((i) => (window as any).received.find((m: any) => m.data?.id === i)?.data, id, { timeout: 45_000 }).then((h) => h.jsonValue());
+
+  await page.evaluate(() => {
+    const w = window as any;
+    w.send({ phago: 1, id: 'r1', command: 'restart', options: { seed: 21 } });
+    w.send({ phago: 1, id: 'r2', command: 'restart', options: { seed: 22 } });
+  });
+  expect(await replyTo('r2')).toMatchObject({ reply: 'restart', ok: true });
+  await replyTo('r1');
+  await expect.poll(async () => (await frameSnap(page)).frame, { timeout: 30_000 }).toBeGreaterThan(2);
+  expect((await frameSnap(page)).seed).toBe(22);
+  expect(await frame(page).locator('canvas').count()).toBe(1);
+
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'missing', command: 'restart', options: { scene: 'no-such-scene' } }));
+  expect(await replyTo('missing')).toMatchObject({ ok: false, error: expect.stringContaining('no-such-scene') });
+  await expect(frame(page).locator('#fatal')).toBeVisible();
+  expect((await frameSnap(page)).error).toContain('no-such-scene');
+
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'valid', command: 'restart', options: { scene: 'demo', seed: 23 } }));
+  expect(await replyTo('valid')).toMatchObject({ ok: true });
+  await expect.poll(async () => (await frameSnap(page)).frame, { timeout: 30_000 }).toBeGreaterThan(2);
+  const snap = await frameSnap(page);
+  expect({ error: snap.error, seed: snap.seed, scene: snap.scene, state: snap.state }).toEqual({ error: null, seed: 23, scene: 'demo', state: 'playing' });
+  await expect(frame(page).locator('#fatal')).toBeHidden();
+  expect(await frame(page).locator('canvas').count()).toBe(1);
+});

@@ -94,3 +94,23 @@ test('the demo scene builds what demo.json lists', async ({ page, request }) => 
   expect(s.counts.platelets).toBe(listed('platelets'));
   expect(s.counts.agar).toBe(listed('agar'));
 });
+
+test('a frame timestamp that goes backwards (a clock jump) neither stops the page nor moves the camera off the dish', async ({ page }) => {
+  // Once the world has run a few frames, every timestamp is 100 s earlier than the real one.
+  await page.addInitScript(() => {
+    let shift = 0;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        if (shift === 0 && (window.phago?.snapshot?.().frame ?? 0) > 5) shift = 100_000;
+        cb(t - shift);
+      });
+  });
+  await page.goto('/?mode=simulation');
+  await waitForRunning(page);
+  await waitFrames(page, 40);
+  const s = await snapshot(page);
+  expect(s.error).toBeNull();
+  expect([s.camera.x, s.camera.y, s.camera.zoom].every(Number.isFinite)).toBe(true);
+  expect(s.camera.zoom).toBeGreaterThan(0);
+});

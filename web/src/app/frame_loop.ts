@@ -58,7 +58,8 @@ export class FrameLoop {
   };
   private readonly clock: FixedStepClock;
   private readonly goal: Point = { x: 0, y: 0 };
-  private last = -1;
+  /** The previous frame's timestamp (null before the first frame). */
+  private last: number | null = null;
   private handle = 0;
   private state: StateBuffer;
   private first = true;
@@ -129,7 +130,9 @@ export class FrameLoop {
   }
 
   private frame(now: number): void {
-    const wallMs = this.last < 0 ? 0 : now - this.last;
+    // A timestamp before the last one (a clock jump) counts as no time: a negative interval would
+    // run the camera's easing backwards into NaN.
+    const wallMs = this.last === null ? 0 : Math.max(0, now - this.last);
     const elapsed = Math.min(1, wallMs / 1000);
     this.last = now;
     const t0 = performance.now();

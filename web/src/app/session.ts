@@ -96,17 +96,24 @@ export class Session implements UiActions {
     const life = this.life;
     progress(0.8, 'Loading the dish…');
     await life.loadScene(sceneFor(params, params.mode ?? 'game'));
+    // After every await: a session destroyed meanwhile (a later restart, the page's destroy())
+    // stops here and leaves nothing behind.
+    if (this.destroyed) return;
     progress(0.88, 'Building the world…');
     const world = life.replace(life.seed, this.quality.level);
     const s = world.state();
     progress(0.94, 'Preparing the microscope…');
-    this.renderer = await SceneRenderer.create({
+    const r = await SceneRenderer.create({
       host: this.d.host,
       seed: life.seed,
       backgroundCount: backgroundCount(life.sceneText),
       bounds: { minX: s.boundsMinX, minY: s.boundsMinY, maxX: s.boundsMaxX, maxY: s.boundsMaxY },
     });
-    const r = this.renderer;
+    if (this.destroyed) {
+      r.destroy();
+      return;
+    }
+    this.renderer = r;
     this.camera.setViewport(r.width, r.height);
     this.initialZoom = this.camera.clampZoom(Math.min(r.width, r.height) / INITIAL_VIEW_SPAN);
     this.centreCamera(s);
@@ -161,13 +168,14 @@ export class Session implements UiActions {
 
   /** Starts `mode` with a fresh world at frame 0 (reusing the current one if it is still fresh). */
   async begin(mode: Mode): Promise<void> {
-    if (this.busy) return;
+    if (this.busy || !this.loop) return;
     this.busy = true;
     try {
       const life = this.life;
       const scene = sceneFor(this.d.params, mode);
       if (scene !== life.sceneName) {
         await life.loadScene(scene);
+        if (this.destroyed) return;
         this.replaceWorld(life.seed);
       } else if (!life.world || life.world.state().frame > 0) {
         this.replaceWorld(life.seed);
@@ -175,7 +183,7 @@ export class Session implements UiActions {
       this.mode = mode;
       this.startPlaying();
     } catch (e) {
-      this.d.fail(e);
+      if (!this.destroyed) this.d.fail(e);
     } finally {
       this.busy = false;
     }
@@ -230,7 +238,7 @@ export class Session implements UiActions {
 
   /** A fresh round (or a fresh sandbox) from the same seed: same seed, same world. */
   restart(): void {
-    if (this.busy) return;
+    if (this.busy || !this.loop) return;
     try {
       this.replaceWorld(this.life.seed);
       this.startPlaying();
@@ -242,7 +250,7 @@ export class Session implements UiActions {
   /** A fresh round in a new dish: a random seed (a few tries, since a crowded scene may not fit
    * every seed), written into the URL so a reload gives the same dish. */
   newDish(): void {
-    if (this.busy) return;
+    if (this.busy || !this.loop) return;
     let lastError: unknown = null;
     for (let attempt = 0; attempt < 8; attempt++) {
       const seed = randomSeed();

@@ -45,6 +45,8 @@ export class PhagoApp {
   private session: Session | null = null;
   private core: PhagoCore | null = null;
   private destroyed = false;
+  /** Relaunches begun so far; only the newest may finish. */
+  private launches = 0;
   private readonly idleCamera = new Camera(16);
   private readonly resize: ResizeObserver | null;
   private readonly offFocus: () => void;
@@ -131,16 +133,20 @@ export class PhagoApp {
   private qualityDoc: QualityDoc | null = null;
 
   private newSession(core: PhagoCore, qualityDoc: QualityDoc, params: LaunchParams, store: ReturnType<typeof browserStore>, settings: ReturnType<typeof loadSettings>): Session {
-    return new Session({
+    const session: Session = new Session({
       core, qualityDoc, params, store, settings,
       ui: this.ui,
       host: this.ui.view,
       fetchScene: (name) => this.fetchText(`scenes/${name}.json`, `scene "${name}"`),
-      fail: (e) => this.fail(e),
+      // A superseded session's late failure is not this instance's.
+      fail: (e) => {
+        if (!session.isDestroyed) this.fail(e);
+      },
       keyTarget: this.config.windowKeys ? window : this.ui.box,
       updateUrl: !!this.config.updateUrl,
       emit: (type, detail) => this.events.emit(type, detail as never),
     });
+    return session;
   }
 
   private emitReady(): void {
@@ -148,25 +154,37 @@ export class PhagoApp {
     this.events.emit('ready', { mode: this.config.params.mode, scene: s.scene, seed: s.seed, quality: s.quality, timeLimit: this.config.params.timeLimit });
   }
 
-  /** A fresh session (new world and renderer, same wasm module) with new launch parameters. */
+  /** A fresh session (new world and renderer, same wasm module) with new launch parameters.
+   * Relaunches do not overlap: a later one (or destroy()) supersedes one still booting, which
+   * then rejects and leaves nothing behind; the last one wins. A relaunch that succeeds clears
+   * the error of one that failed. */
   async relaunch(params: LaunchParams): Promise<void> {
-    if (this.destroyed) throw new Error('this Phago instance was destroyed');
+    const launch = ++this.launches;
+    const current = () => {
+      if (this.destroyed) throw new Error('this Phago instance was destroyed');
+      if (launch !== this.launches) throw new Error('this restart was superseded by a later one');
+    };
+    current();
     await this.ready;
+    current();
     const core = this.core!, doc = this.qualityDoc!;
     checkQuality(params, doc, !!this.config.lenientQuality);
     const old = this.session!;
     const settings = old.currentSettings;
     old.destroy();
-    this.session = null;
     this.config.params = params;
+    this.error = null;
+    this.ui.hideFatal();
     this.ui.dialogs.replace(null);
+    const session = (this.session = this.newSession(core, doc, params, browserStore(), settings));
     try {
-      this.session = this.newSession(core, doc, params, browserStore(), settings);
-      await this.session.boot(() => {});
+      await session.boot(() => {});
     } catch (e) {
+      current();
       this.fail(e);
       throw e;
     }
+    current();
     this.emitReady();
   }
 

@@ -137,6 +137,13 @@ export class Ui {
     this.notice.hidden = true;
   }
 
+  /** Takes the fatal error away (a relaunch that succeeded after one that failed). */
+  hideFatal(): void {
+    this.errorBox.textContent = '';
+    this.errorBox.hidden = true;
+    this.fatal.hidden = true;
+  }
+
   /** A problem that stops the page: shown in #error (the snapshot reports the same text). */
   showFatal(message: string): void {
     this.errorBox.textContent = message;
