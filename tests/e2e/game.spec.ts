@@ -104,12 +104,13 @@ test('Play again starts a fresh round without reloading; the same seed gives the
 
   await page.getByRole('button', { name: 'Play again' }).click();
   const fresh = await until(page, (s) => s.state === 'playing', null, 20_000, 'playing again');
+  // Checked at once: the fresh round lasts one simulated second, then its own end screen shows.
+  await expect(page.locator('#game-over')).toBeHidden({ timeout: 1000 });
   expect(fresh.frame, 'a fresh world, not the old one').toBeLessThan(over.frame);
   expect(fresh.score).toBe(0);
   expect(fresh.timeLeft!).toBeGreaterThan(0);
   expect(fresh.hashAtStart, 'same seed, same world at frame 0').toBe(first.hashAtStart);
   expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(42);
-  await expect(page.locator('#game-over')).toBeHidden();
 
   // Another page with the same seed builds the same world; another seed a different one.
   const other = await browser.newPage({ viewport: { width: 320, height: 200 } });
