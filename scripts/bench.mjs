@@ -5,6 +5,7 @@
 // Writes docs/performance.json, docs/performance.md and docs/performance-pareto.svg.
 // `--render` rewrites the Markdown and the plot from docs/performance.json without measuring;
 // `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`).
+/* global window -- inside page.evaluate() */
 import { execFileSync, spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -40,7 +40,8 @@ test('the same ?seed= gives the same world, frame for frame, across two loads', 
     runs.push(await recordRun(page, '/?mode=simulation&scene=demo&seed=4242&quality=high', 90));
     await context.close();
   }
-  const common = [...runs[0].keys()].filter((f) => runs[1].has(f)).sort((a, b) => a - b);
+  const [first, second] = runs as [Map<number, Rec>, Map<number, Rec>];
+  const common = [...first.keys()].filter((f) => second.has(f)).sort((a, b) => a - b);
   expect(common.length, 'frames seen in both loads').toBeGreaterThanOrEqual(10);
-  for (const f of common) expect(runs[1].get(f), `state at frame ${f}`).toEqual(runs[0].get(f));
+  for (const f of common) expect(second.get(f), `state at frame ${f}`).toEqual(first.get(f));
 });

@@ -5,7 +5,8 @@
 // Headless Chromium renders in software, so rounds are short (?timeLimit=) and the scene is small
 // (public/scenes/test-feed.json: agar right in front of the player).
 import { expect, test } from '@playwright/test';
-import { greenPixels, holdKey, openAt, pastTarget, simSeconds, snap, steer, until } from './game_helpers';
+import { holdKey, openAt, pastTarget, simSeconds, snap, steer, until } from './game_helpers';
+import { greenPixels } from './png';
 
 // Small enough that SwiftShader keeps ~20-30 physics steps a second.
 test.use({ viewport: { width: 640, height: 400 } });
@@ -204,20 +205,20 @@ test('green arrows mark the paramecia small enough to swallow in the game; the s
   // The view of the HUD and the tips: the dish, without the dark UI boxes (no green there either).
   const picture = () => page.locator('#view canvas').screenshot({ path: testInfo.outputPath('green-arrows.png') });
 
-  let s = await openAt(page, '/?mode=game&timeLimit=60');
+  await openAt(page, '/?mode=game&timeLimit=60');
   await zoomedOut();
-  s = await snap(page);
+  let s = await snap(page);
   expect(s.hints).toBe(true);
   expect(s.absorbableRigidCells, 'the game dish has paramecia small enough at the start').toBeGreaterThan(0);
-  const game = await greenPixels(page, await picture());
+  const game = greenPixels(await picture());
   expect(game, 'green arrow pixels in the game').toBeGreaterThan(40);
   await page.screenshot({ path: testInfo.outputPath('game-zoomed-out.png') });
 
-  s = await openAt(page, '/?mode=simulation&scene=game');
+  await openAt(page, '/?mode=simulation&scene=game');
   await zoomedOut();
   s = await snap(page);
   expect(s.hints).toBe(false);
   expect(s.absorbableRigidCells).toBeGreaterThan(0);
-  const sim = await greenPixels(page, await page.locator('#view canvas').screenshot());
+  const sim = greenPixels(await page.locator('#view canvas').screenshot());
   expect(sim, 'the simulation has no hints').toBeLessThan(5);
 });

@@ -2,75 +2,31 @@
 // waiting on snapshot conditions instead of sleeping, and steering the player by holding the
 // mouse (or a finger) at a world point that follows the camera.
 import { expect, type Page } from '@playwright/test';
+import type { SessionStats } from '../../web/src/app/session';
+import type { Snapshot } from '../../web/src/app/snapshot';
 
-export interface GameSnapshot {
-  frame: number;
-  time: number;
-  mode: 'simulation' | 'game';
-  state: 'menu' | 'playing' | 'paused' | 'over';
-  paused: boolean;
-  score: number;
-  timeLeft: number | null;
-  timeLimit: number | null;
-  best: number | null;
-  seed: number;
-  scene: string | null;
-  player: { x: number; y: number; area: number; particles: number; links: number } | null;
-  counts: { amoebas: number; platelets: number; agar: number; particles: number; bodies: number; rigidCells: number };
-  leaked: number;
-  absorbed: { agar: number; rigidCells: number };
-  consumed: { agar: number; rigidCells: number };
-  improper: number;
-  camera: { x: number; y: number; zoom: number };
-  hash: string | null;
-  hashAtStart: string | null;
-  quality: string | null;
-  qualityAuto: boolean;
-  substeps: number;
-  timeStep: number;
-  detail: { fullPlatelets: number; sleepingRigidCells: number };
-  nearestAgar: { x: number; y: number; radius: number; distance: number } | null;
-  nearestRigidCell: { x: number; y: number; length: number; distance: number; absorbable: boolean } | null;
-  absorbableRigidCells: number;
-  hints: boolean;
-  notice: string | null;
-  error: string | null;
+export async function snap(page: Page): Promise<Snapshot> {
+  return page.evaluate(() => window.phago!.snapshot());
 }
 
-export interface Stats {
-  stepMs: number;
-  stepMsPerStep: number;
-  stepsPerFrame: number;
-  firstFrameMs: number | null;
-  quality: string;
-  qualityAuto: boolean;
-  fps: number;
-}
-
-type PhagoWindow = { phago?: { snapshot(): GameSnapshot; stats(): Stats | null } };
-
-export async function snap(page: Page): Promise<GameSnapshot> {
-  return page.evaluate(() => (window as unknown as PhagoWindow).phago!.snapshot());
-}
-
-export async function stats(page: Page): Promise<Stats | null> {
-  return page.evaluate(() => (window as unknown as PhagoWindow).phago!.stats());
+export async function stats(page: Page): Promise<SessionStats | null> {
+  return page.evaluate(() => window.phago!.stats());
 }
 
 /** Waits until `test(snapshot, arg)` holds; the function runs in the page, so it must be
  * self-contained. Fails early when the page reports an error. */
 export async function until<A>(
   page: Page,
-  test: (s: GameSnapshot, arg: A) => boolean,
+  test: (s: Snapshot, arg: A) => boolean,
   arg: A,
   timeout = 45_000,
   message = 'snapshot condition',
-): Promise<GameSnapshot> {
+): Promise<Snapshot> {
   const source = test.toString();
   try {
     await page.waitForFunction(
       ([src, a]) => {
-        const s = (window as unknown as PhagoWindow).phago?.snapshot?.();
+        const s = window.phago?.snapshot?.();
         if (!s) return false;
         if (s.error) throw new Error(`page reports an error: ${s.error}`);
         return (0, eval)(`(${src})`)(s, a) as boolean;
@@ -80,13 +36,13 @@ export async function until<A>(
     );
   } catch (e) {
     const s = await snap(page).catch(() => null);
-    throw new Error(`${message}: ${(e as Error).message}\nlast snapshot: ${JSON.stringify(s && { ...s, hash: undefined })}`);
+    throw new Error(`${message}: ${(e as Error).message}\nlast snapshot: ${JSON.stringify(s && { ...s, hash: undefined })}`, { cause: e });
   }
   return snap(page);
 }
 
 /** Waits until the world has run `seconds` more simulated seconds. */
-export async function simSeconds(page: Page, seconds: number, timeout = 60_000): Promise<GameSnapshot> {
+export async function simSeconds(page: Page, seconds: number, timeout = 60_000): Promise<Snapshot> {
   const t0 = (await snap(page)).time;
   return until(page, (s, t) => s.time >= t, t0 + seconds, timeout, `${seconds} simulated seconds`);
 }
@@ -98,7 +54,7 @@ export async function canvasBox(page: Page) {
 }
 
 /** Where a world point appears in the page (CSS px), clamped into the canvas. */
-export async function screenPoint(page: Page, s: GameSnapshot, wx: number, wy: number, inset = 12) {
+export async function screenPoint(page: Page, s: Snapshot, wx: number, wy: number, inset = 12) {
   const box = await canvasBox(page);
   const x = box.x + box.width / 2 + (wx - s.camera.x) * s.camera.zoom;
   const y = box.y + box.height / 2 - (wy - s.camera.y) * s.camera.zoom;
@@ -110,7 +66,7 @@ export async function screenPoint(page: Page, s: GameSnapshot, wx: number, wy: n
 
 /** A point `beyond` world units past the target on the line from the player through it, so the
  * cell's front keeps pushing into the target rather than stopping on it. */
-export function pastTarget(s: GameSnapshot, tx: number, ty: number, beyond = 4): { x: number; y: number } {
+export function pastTarget(s: Snapshot, tx: number, ty: number, beyond = 4): { x: number; y: number } {
   const p = s.player!;
   const dx = tx - p.x, dy = ty - p.y, d = Math.hypot(dx, dy) || 1;
   return { x: tx + (dx / d) * beyond, y: ty + (dy / d) * beyond };
@@ -120,11 +76,11 @@ export function pastTarget(s: GameSnapshot, tx: number, ty: number, beyond = 4):
  * until `done(snapshot)` holds; releases the button at the end. */
 export async function steer(
   page: Page,
-  target: (s: GameSnapshot) => { x: number; y: number } | null,
-  done: (s: GameSnapshot) => boolean,
+  target: (s: Snapshot) => { x: number; y: number } | null,
+  done: (s: Snapshot) => boolean,
   timeout = 60_000,
   message = 'steering',
-): Promise<GameSnapshot> {
+): Promise<Snapshot> {
   const t0 = Date.now();
   let s = await snap(page);
   let held = false;
@@ -151,7 +107,7 @@ export async function steer(
 }
 
 /** Holds Q until `done(snapshot)` holds. */
-export async function holdKey(page: Page, key: string, done: (s: GameSnapshot) => boolean, timeout = 45_000, message = `holding ${key}`) {
+export async function holdKey(page: Page, key: string, done: (s: Snapshot) => boolean, timeout = 45_000, message = `holding ${key}`) {
   await page.keyboard.down(key);
   try {
     const t0 = Date.now();
@@ -169,27 +125,8 @@ export async function holdKey(page: Page, key: string, done: (s: GameSnapshot) =
 }
 
 /** Opens `url` and waits until the page is in `state` with a world and a running frame loop. */
-export async function openAt(page: Page, url: string, state: GameSnapshot['state'] = 'playing'): Promise<GameSnapshot> {
+export async function openAt(page: Page, url: string, state: Snapshot['state'] = 'playing'): Promise<Snapshot> {
   await page.goto(url);
-  await page.waitForFunction(() => (window as unknown as PhagoWindow).phago?.stats?.() != null || !!(window as unknown as PhagoWindow).phago?.snapshot().error, null, { timeout: 45_000, polling: 100 });
+  await page.waitForFunction(() => window.phago?.stats?.() != null || !!window.phago?.snapshot().error, null, { timeout: 45_000, polling: 100 });
   return until(page, (s, st) => s.state === st && s.hashAtStart !== null, state, 45_000, `page in state ${state}`);
-}
-
-/** Pixels of a PNG screenshot that are clearly green (the hint arrows' colour; nothing in the
- * bright-field picture is saturated green). Decoded in the page: no image library in Node. */
-export async function greenPixels(page: Page, png: Buffer): Promise<number> {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.naturalWidth;
-    c.height = img.naturalHeight;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i + 1]! > d[i]! + 50 && d[i + 1]! > d[i + 2]! + 50) n++;
-    return n;
-  }, png.toString('base64'));
 }

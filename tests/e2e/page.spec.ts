@@ -1,6 +1,7 @@
 // The built page starts, draws a real picture and exposes the documented snapshot API.
 import { expect, test } from '@playwright/test';
-import { collectErrors, mainCanvas, pixelStats, snapshot, waitForRunning, waitFrames } from './helpers';
+import { collectErrors, mainCanvas, snapshot, waitForRunning, waitFrames } from './helpers';
+import { pixelStats } from './png';
 
 test('the page loads and runs for a second with no console error or failed request', async ({ page }) => {
   const errors = collectErrors(page);
@@ -20,7 +21,7 @@ test('the canvas is not blank: its pixels vary like a microscope picture, not a 
   expect(box.width).toBeGreaterThan(400);
   expect(box.height).toBeGreaterThan(250);
   const png = await canvas.screenshot({ path: testInfo.outputPath('canvas.png') });
-  const stats = await pixelStats(page, png);
+  const stats = pixelStats(png);
   testInfo.annotations.push({ type: 'pixels', description: JSON.stringify(stats) });
   console.log(`canvas pixels: ${JSON.stringify(stats)}`);
   // A blank or cleared canvas has one colour; a debug view is mostly one flat background colour.

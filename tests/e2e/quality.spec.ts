@@ -3,7 +3,7 @@
 // settings panel changes it at run time and remembers it, and stats() has the frame timings the
 // bench reads.
 import { expect, test } from '@playwright/test';
-import { openAt, simSeconds, snap, stats, until } from './game_helpers';
+import { openAt, simSeconds, stats, until } from './game_helpers';
 
 test.use({ viewport: { width: 480, height: 300 } });
 
@@ -78,10 +78,14 @@ test('the settings panel changes the level at run time, keeps every object, and 
   await expect(page.locator('#fps')).toBeHidden();
 });
 
-test('the view rectangle reaches the core: far platelets are simplified at low quality', async ({ page }) => {
-  await openAt(page, '/?mode=simulation&scene=game&quality=low');
+test('the view rectangle reaches the core: at medium only platelets near the view are full rings, at low none', async ({ page }) => {
+  await openAt(page, '/?mode=simulation&scene=game&quality=medium');
   const s = await simSeconds(page, 0.2);
-  expect(s.detail.fullPlatelets).toBeLessThan(s.counts.platelets);
-  expect(s.detail.fullPlatelets).toBeGreaterThanOrEqual(0);
-  expect((await snap(page)).error).toBeNull();
+  expect(s.detail.fullPlatelets, 'platelets near the view in full detail').toBeGreaterThan(0);
+  expect(s.detail.fullPlatelets, 'far platelets simplified').toBeLessThan(s.counts.platelets);
+  await openAt(page, '/?mode=simulation&scene=game&quality=low');
+  const low = await simSeconds(page, 0.2);
+  expect(low.counts.platelets).toBe(s.counts.platelets);
+  expect(low.detail.fullPlatelets, 'low quality: every platelet a disc').toBe(0);
+  expect(low.error).toBeNull();
 });

@@ -33,6 +33,7 @@ test('without WebAssembly the page says so instead of staying blank', async ({ p
 
 test('without WebGL the page says so instead of staying blank', async ({ page }) => {
   await page.addInitScript(() => {
+    // eslint-disable-next-line @typescript-eslint/unbound-method -- called below with .call(this)
     const original = HTMLCanvasElement.prototype.getContext;
     HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
       if (/webgl/i.test(type)) return null;

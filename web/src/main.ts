@@ -11,7 +11,8 @@ import { embedConfig, listenForCommands } from './embed/iframe_protocol';
 import { validateOptions, type PhagoOptions } from './embed/options';
 import './page.css';
 
-interface PhagoPage {
+/** window.phago on the standalone page (docs/snapshot.md); the e2e tests use this type. */
+export interface PhagoPage {
   snapshot(): Snapshot;
   /** Per-frame CPU timings, draw calls and the active quality level; diagnostic, not part of the
    * stable snapshot. */
@@ -37,7 +38,6 @@ const app = new PhagoApp(document.getElementById('view')!, {
   initialError,
 });
 
-// Typed locally: the e2e helpers declare their own (narrower) view of window.phago.
 (window as unknown as { phago: PhagoPage }).phago = {
   snapshot: () => app.snapshot(),
   stats: () => app.stats(),

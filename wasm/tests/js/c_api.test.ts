@@ -32,8 +32,8 @@ describe('phago C API in wasm', () => {
     const playerX = () => {
       const h = header(w).base;
       const table = h + 16 + 1 * 4; // amoeba section entry
-      const rec = h + m.HEAPU32[table] + m.HEAPU32[table + 2] * m.HEAPU32[h + 7];
-      return m.HEAPF32[rec + 5];
+      const rec = h + m.HEAPU32[table]! + m.HEAPU32[table + 2]! * m.HEAPU32[h + 7]!;
+      return m.HEAPF32[rec + 5]!;
     };
     const x0 = playerX();
     expect(m._phago_world_set_input(w, x0 + 40, 0, MOVE)).toBe(OK);
@@ -87,7 +87,7 @@ describe('phago C API in wasm', () => {
       m._phago_world_set_input(w, 0, 10, MOVE);
       for (let i = 0; i < 30; i++) m._phago_world_step(w, 2);
       const h = header(w).base;
-      const words = Array.from(m.HEAPU32.subarray(h, h + m.HEAPU32[h + 3]));
+      const words = Array.from(m.HEAPU32.subarray(h, h + m.HEAPU32[h + 3]!));
       m._phago_world_destroy(w);
       return words;
     };

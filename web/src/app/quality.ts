@@ -35,7 +35,7 @@ export function parseQualityDoc(text: string): QualityDoc {
   try {
     j = JSON.parse(text);
   } catch (e) {
-    throw new Error(`quality.json is not valid JSON: ${(e as Error).message}`);
+    throw new Error(`quality.json is not valid JSON: ${(e as Error).message}`, { cause: e });
   }
   const doc = j as { format?: unknown; default?: unknown; levels?: unknown };
   if (!doc || doc.format !== 'phago-quality' || !Array.isArray(doc.levels) || doc.levels.length === 0) {

@@ -78,7 +78,7 @@ export class Session implements UiActions {
     this.ui = deps.ui;
     this.mode = deps.params.mode ?? 'simulation';
     this.settings = { ...deps.settings };
-    this.life = new WorldLife(deps.core, deps.fetchScene, deps.params.seed);
+    this.life = new WorldLife(deps.core, (name) => deps.fetchScene(name), deps.params.seed);
     this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
     if (this.quality.notice) this.ui.showNotice(this.quality.notice);
     this.touchUsed = typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches;
@@ -198,7 +198,7 @@ export class Session implements UiActions {
       this.round = new Round(this.d.params.timeLimit, this.life.sceneName ?? '', this.d.store, {
         hud,
         showGain: (x, y, points) => renderer?.showScoreGain(x, y, points),
-        emit: this.d.emit,
+        emit: (type, detail) => this.d.emit?.(type, detail),
       });
       this.round.showStart(this.loop!.latest, this.camera, this.touchUsed);
     } else {

@@ -27,7 +27,9 @@ describe('the page and the core agree', () => {
       w.step(5);
       const s = w.state();
       const coreHash = s.u32[s.baseWord + 51]!;
-      if (s.headerWords > 51 && coreHash !== 0) expect(stateHashValue(s)).toBe(coreHash);
+      expect(s.headerWords).toBeGreaterThan(51);
+      expect(coreHash).not.toBe(0);
+      expect(stateHashValue(s)).toBe(coreHash);
       expect(stateHash(s)).toMatch(/^[0-9a-f]{8}$/);
     } finally {
       w.destroy();
@@ -86,7 +88,7 @@ describe('the page and the core agree', () => {
     }
   });
 
-  it('an input log recorded through PhagoWorld replays to the same hash', async () => {
+  it('an input log recorded through PhagoWorld replays to the same hash', () => {
     const log = new InputLog('test-feed', 9);
     const w = core.createWorld(feed, 9);
     w.recorder = log;

@@ -33,7 +33,7 @@ export function browserStore(): KeyValueStore | null {
 
 export function loadSettings(store: KeyValueStore | null, defaults: Settings): Settings {
   const out = { ...defaults };
-  let raw: string | null = null;
+  let raw: string | null;
   try {
     raw = store?.getItem(SETTINGS_KEY) ?? null;
   } catch {

@@ -73,7 +73,8 @@ export class PhagoApp {
     // Pixi's resizeTo listens to the window only; an embedded box also resizes on its own.
     this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.session?.resizeView()) : null;
     this.resize?.observe(box);
-    this.ready = config.initialError !== undefined ? Promise.reject(config.initialError) : this.start();
+    const initial = config.initialError;
+    this.ready = initial !== undefined ? Promise.reject(initial instanceof Error ? initial : new Error('invalid launch parameters', { cause: initial })) : this.start();
     this.ready.catch((e) => this.fail(e));
   }
 

@@ -36,7 +36,7 @@ export class PhagoGameElement extends HTMLElement {
       const v = this.getAttribute(attr);
       if (v !== null) o[key] = v;
     }
-    return o as PhagoOptions;
+    return o;
   }
 
   connectedCallback(): void {

@@ -26,11 +26,11 @@ export class Emitter {
   on<K extends PhagoEventName>(type: K, fn: PhagoListener<K>): void {
     let set = this.map.get(type);
     if (!set) this.map.set(type, (set = new Set()));
-    set.add(fn as (d: never) => void);
+    set.add(fn);
   }
 
   off<K extends PhagoEventName>(type: K, fn: PhagoListener<K>): void {
-    this.map.get(type)?.delete(fn as (d: never) => void);
+    this.map.get(type)?.delete(fn);
   }
 
   emit<K extends PhagoEventName>(type: K, detail: PhagoEventMap[K]): void {

@@ -61,7 +61,7 @@ export function parseCommand(data: unknown): CommandMessage | null {
       if (typeof v !== 'string' && typeof v !== 'number') return null;
       o[k] = v;
     }
-    options = o as PhagoOptions;
+    options = o;
   }
   return { phago: 1, id: (id as string | number | undefined) ?? null, command: m.command as Command, ...(options ? { options } : {}) };
 }
@@ -103,7 +103,8 @@ export function listenForCommands(win: Window, allow: readonly string[], target:
       post({ ...reply, ok: false, error: err instanceof Error ? err.message : String(err) }, e.origin);
     }
   };
-  win.addEventListener('message', onMessage);
+  const listener = (e: MessageEvent) => void onMessage(e);
+  win.addEventListener('message', listener);
   for (const name of EVENT_NAMES) target.on(name, (detail) => post({ phago: PROTOCOL_VERSION, event: name, detail }));
-  return () => win.removeEventListener('message', onMessage);
+  return () => win.removeEventListener('message', listener);
 }

@@ -43,7 +43,7 @@ describe('outline UVs on the texture ellipse', () => {
   it('keeps every outline vertex on the ellipse for any orientation', () => {
     for (const o of [upright, { turned: true, mirrored: false }, { turned: false, mirrored: true }, { turned: true, mirrored: true }]) {
       for (let k = 0; k < 40; k++) {
-        const [u, v] = uv((k / 40) * TAU, o);
+        const [u, v] = uv((k / 40) * TAU, o) as [number, number];
         expect(((u - E.cu) / E.ru) ** 2 + ((v - E.cv) / E.rv) ** 2).toBeCloseTo(1, 5);
       }
     }

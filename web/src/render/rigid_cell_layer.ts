@@ -267,7 +267,7 @@ export class RigidCellLayer {
 
     // Cilia along the silhouette of the orientation that shows most.
     const shown = look.turn >= 0.5 ? 1 : 0;
-    const sites = look.sites[shown]!, bases = look.bases[shown]!;
+    const sites = look.sites[shown], bases = look.bases[shown];
     const length = CILIUM_LENGTH * scale;
     const ca = white(ciliaAlpha * ciliaFade);
     const beats = look.beats + look.phase;

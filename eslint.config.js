@@ -1,0 +1,34 @@
+// typescript-eslint over the front end, the tests and the scripts (`npm run lint`, a stage of
+// scripts/test.sh). TypeScript files get the recommended and the type-aware recommended rules;
+// the Node scripts (.mjs, outside tsconfig.json) the recommended rules without type information.
+import js from '@eslint/js';
+import { defineConfig } from 'eslint/config';
+import globals from 'globals';
+import tseslint from 'typescript-eslint';
+
+export default defineConfig(
+  { ignores: ['node_modules/', 'dist/', 'build/', 'test-results/', 'web/src/core/generated/', 'wasm/third_party/'] },
+  js.configs.recommended,
+  tseslint.configs.recommendedTypeChecked,
+  {
+    languageOptions: { parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname } },
+  },
+  {
+    // Tests read JSON fixtures and, inside page.evaluate(), the globals their own test pages
+    // define: untyped by nature, so `any` is allowed there and nowhere else.
+    files: ['**/*.test.ts', 'tests/**/*.ts', 'wasm/tests/js/**/*.ts'],
+    rules: {
+      '@typescript-eslint/no-explicit-any': 'off',
+      '@typescript-eslint/no-unsafe-argument': 'off',
+      '@typescript-eslint/no-unsafe-assignment': 'off',
+      '@typescript-eslint/no-unsafe-call': 'off',
+      '@typescript-eslint/no-unsafe-member-access': 'off',
+      '@typescript-eslint/no-unsafe-return': 'off',
+    },
+  },
+  {
+    files: ['**/*.mjs', '**/*.js'],
+    extends: [tseslint.configs.disableTypeChecked],
+    languageOptions: { globals: globals.node },
+  },
+);
