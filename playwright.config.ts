@@ -35,6 +35,8 @@ export default defineConfig({
   webServer: {
     command: `node node_modules/vite/bin/vite.js preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     url: `${baseURL}/`,
+    // The preview server also serves the test fixtures of tests/scenes/ as /scenes/<name>.json.
+    env: { PHAGO_TEST_SCENES: '1' },
     reuseExistingServer: false,
     timeout: 60_000,
     stdout: 'ignore',

@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { fileURLToPath } from 'node:url';
+import { scenePath } from './scene_path.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const quick = process.argv.includes('--quick');
@@ -32,7 +33,7 @@ const levelFile = (level) => {
   writeFileSync(path, JSON.stringify(level));
   return path;
 };
-const scene = (name) => join(root, 'public/scenes', `${name}.json`);
+const scene = scenePath;
 const nativeBench = join(root, 'build/native/phago_bench');
 const native = (...args) => JSON.parse(execFileSync(nativeBench, args, { encoding: 'utf8' }));
 const wasm = (...args) =>
@@ -132,7 +133,7 @@ async function pageBench() {
   const { chromium } = await import('@playwright/test');
   const port = 4390 + Math.floor(Math.random() * 100);
   const server = spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: root, stdio: 'ignore',
+    cwd: root, stdio: 'ignore', env: { ...process.env, PHAGO_TEST_SCENES: '1' }, // the page runs load the Table 4.1 and big-dish fixtures
   });
   try {
     const base = `http://127.0.0.1:${port}/`;

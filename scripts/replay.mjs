@@ -3,6 +3,7 @@
 // and this run ends on another.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { scenePath } from './scene_path.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const generated = `${root}web/src/core/generated/`;
@@ -21,7 +22,7 @@ export async function replay(log) {
     if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
     return rc;
   };
-  const scene = readFileSync(`${root}public/scenes/${log.scene}.json`, 'utf8');
+  const scene = readFileSync(scenePath(log.scene), 'utf8');
   const world = check(withString(scene, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)), 'create');
   const apply = (e) => {
     if (e[0] === 'i') check(m._phago_world_set_input(world, e[2], e[3], e[4]), `input at step ${e[1]}`);

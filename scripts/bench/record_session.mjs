@@ -2,13 +2,14 @@
 // (docs/replay.md): `node scripts/bench/record_session.mjs <scene-name> <seconds> <out.json>`.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { scenePath } from '../scene_path.mjs';
 import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const [sceneName, secondsText, out] = process.argv.slice(2);
 const { default: createPhagoCore } = await import(`${root}web/src/core/generated/phago_core.js`);
 const m = await createPhagoCore({ wasmBinary: readFileSync(`${root}web/src/core/generated/phago_core.wasm`) });
-const text = readFileSync(`${root}public/scenes/${sceneName}.json`, 'utf8');
+const text = readFileSync(scenePath(sceneName), 'utf8');
 const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
 m.stringToUTF8(text, p, n + 1);
 const world = m._phago_world_create(p, n, 1);

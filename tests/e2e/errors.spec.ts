@@ -23,7 +23,7 @@ test('a scene with an invalid field shows a visible error naming the field and t
   const uncaught: string[] = [];
   page.on('pageerror', (e) => uncaught.push(e.message));
   await page.goto('/?scene=test-invalid');
-  // public/scenes/test-invalid.json has "count": -5 in platelets[0].
+  // tests/scenes/test-invalid.json has "count": -5 in platelets[0].
   await expectVisibleError(page, /platelets\[0\]\.count/);
   expect(await visibleText(page)).toMatch(/platelets\[0\]\.count\W+\w+/);
   expect(uncaught).toEqual([]);

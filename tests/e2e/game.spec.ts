@@ -3,7 +3,7 @@
 // tab, a blurred window); the round ends at zero with the game-over panel and a best score that
 // survives a reload; restart gives a fresh round, and the same seed gives the same world.
 // Headless Chromium renders in software, so rounds are short (?timeLimit=) and the scene is small
-// (public/scenes/test-feed.json: agar right in front of the player).
+// (tests/scenes/test-feed.json: agar right in front of the player).
 import { expect, test } from '@playwright/test';
 import { holdKey, openAt, pastTarget, simSeconds, snap, steer, until } from './game_helpers';
 import { greenPixels } from './png';

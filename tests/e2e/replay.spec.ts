@@ -27,7 +27,7 @@ async function replay(log: Log): Promise<{ step: number; hash: number }> {
     m.stringToUTF8(text, p, n + 1);
     try { return f(p, n); } finally { m._free(p); }
   };
-  const scene = readFileSync(new URL(`../../public/scenes/${log.scene}.json`, import.meta.url), 'utf8');
+  const scene = readFileSync(new URL(`../scenes/${log.scene}.json`, import.meta.url), 'utf8');
   const w = withString(scene, (p, n) => m._phago_world_create(p, n, log.seed >>> 0));
   expect(w).toBeGreaterThan(0);
   let next = 0;

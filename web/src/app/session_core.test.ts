@@ -12,7 +12,7 @@ import { stateHash, stateHashValue, takeSnapshot } from './snapshot';
 
 const root = new URL('../../../', import.meta.url);
 const read = (path: string) => readFileSync(fileURLToPath(new URL(path, root)), 'utf8');
-const feed = read('public/scenes/test-feed.json');
+const feed = read('tests/scenes/test-feed.json');
 const quality = parseQualityDoc(read('public/quality.json'));
 
 let core: PhagoCore;

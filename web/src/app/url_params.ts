@@ -4,7 +4,7 @@
 // value falls back with a visible notice instead of stopping the page.
 //
 //   ?mode=simulation|game   skip the start screen
-//   ?scene=<name>           public/scenes/<name>.json (default: demo for simulation, game for game)
+//   ?scene=<name>           scenes/<name>.json, from public/scenes (default: demo for simulation, game for game)
 //   ?seed=<n>               0 … 2³²−1, the seed of all randomness (default 1)
 //   ?timeLimit=<seconds>    length of a game round, 1 … 3600 (default 90)
 //   ?quality=<level>|auto   a level of public/quality.json, or auto
