@@ -5,7 +5,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
-export const SCENE_DIRS = [join(root, 'public/scenes'), join(root, 'tests/scenes')];
+const SCENE_DIRS = [join(root, 'public/scenes'), join(root, 'tests/scenes')];
 
 /** The file of scene `name` (a-z 0-9 -); throws naming both folders if neither holds it. */
 export function scenePath(name) {

@@ -2,7 +2,7 @@
 // interlaced) into RGBA pixels, in Node with zlib, and the pixel measures the specs use.
 import { inflateSync } from 'node:zlib';
 
-export interface Pixels {
+interface Pixels {
   width: number;
   height: number;
   /** RGBA, 4 bytes a pixel, rows top to bottom. */
@@ -11,7 +11,7 @@ export interface Pixels {
 
 const SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
 
-export function decodePng(png: Buffer): Pixels {
+function decodePng(png: Buffer): Pixels {
   if (png.length < 8 || SIGNATURE.some((b, i) => png[i] !== b)) throw new Error('not a PNG');
   let width = 0, height = 0, channels = 0;
   const idat: Buffer[] = [];

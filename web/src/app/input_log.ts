@@ -19,7 +19,7 @@ export interface InputLogDoc {
 
 /** About half an hour of continuous crawling (an input and a view entry per frame); beyond it
  * recording stops rather than eat memory, and the log says it was truncated. */
-export const MAX_ENTRIES = 200_000;
+const MAX_ENTRIES = 200_000;
 
 export class InputLog implements CallRecorder {
   readonly entries: LogEntry[] = [];

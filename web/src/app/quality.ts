@@ -108,7 +108,7 @@ export interface AutoQualityOptions {
   probeMs: number;
 }
 
-export const AUTO_DEFAULTS: AutoQualityOptions = {
+const AUTO_DEFAULTS: AutoQualityOptions = {
   budget: 0.5,
   windowMs: 2000,
   minFrames: 10,

@@ -171,7 +171,7 @@ export function stateHash(s: StateBuffer): string {
 }
 
 /** The free (not absorbed) agar pellet nearest to (x, y). */
-export function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar | null {
+function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar | null {
   let best: NearestAgar | null = null;
   for (let i = 0; i < s.agarCount; i++) {
     if (F.agarStage(s, i) !== F.STAGE_FREE) continue;
@@ -182,7 +182,7 @@ export function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar |
 }
 
 /** The free rigid cell nearest to (x, y), preferring one the player could absorb now. */
-export function nearestRigidCell(s: StateBuffer, x: number, y: number): NearestRigidCell | null {
+function nearestRigidCell(s: StateBuffer, x: number, y: number): NearestRigidCell | null {
   let best: NearestRigidCell | null = null;
   for (let i = 0; i < s.softBodyCount; i++) {
     if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || F.softBodyStage(s, i) !== F.STAGE_FREE) continue;

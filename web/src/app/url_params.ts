@@ -23,14 +23,14 @@ export interface LaunchParams {
   quality: string | null;
 }
 
-export const DEFAULT_SCENE = 'demo';
+const DEFAULT_SCENE = 'demo';
 /** The scene a game round is played in when ?scene= is not given. */
-export const GAME_SCENE = 'game';
-export const DEFAULT_SEED = 1;
+const GAME_SCENE = 'game';
+const DEFAULT_SEED = 1;
 /** Thesis 3.3.2: "The user plays as an amoeboid cell that has 90 seconds to increase its score." */
-export const DEFAULT_TIME_LIMIT = 90;
-export const MIN_TIME_LIMIT = 1;
-export const MAX_TIME_LIMIT = 3600;
+const DEFAULT_TIME_LIMIT = 90;
+const MIN_TIME_LIMIT = 1;
+const MAX_TIME_LIMIT = 3600;
 
 export class ParamError extends Error {
   override name = 'ParamError';

@@ -16,7 +16,7 @@ const STATUS_NAMES: Record<number, string> = {
   [-5]: 'internal error',
 };
 
-/** What the glue exports (see scripts/build-wasm.sh for the export lists). */
+/** What the glue exports (PHAGO_EXPORTS in wasm/CMakeLists.txt lists them). */
 interface PhagoModule {
   _phago_api_version(): number;
   _phago_world_create(json: number, length: number, seed: number): number;
@@ -24,8 +24,8 @@ interface PhagoModule {
   _phago_world_set_input(world: number, goalX: number, goalY: number, buttons: number): number;
   _phago_world_step(world: number, steps: number): number;
   _phago_world_state(world: number): number;
-  _phago_world_set_quality?(world: number, json: number, length: number): number;
-  _phago_world_set_view?(world: number, x: number, y: number, halfWidth: number, halfHeight: number): number;
+  _phago_world_set_quality(world: number, json: number, length: number): number;
+  _phago_world_set_view(world: number, x: number, y: number, halfWidth: number, halfHeight: number): number;
   _phago_last_error(): number;
   _malloc(bytes: number): number;
   _free(pointer: number): void;
@@ -136,12 +136,11 @@ export class PhagoWorld {
     this.steps += steps | 0;
   }
 
-  /** Re-parameterises the running world with one level of public/quality.json (API v2): the
+  /** Re-parameterises the running world with one level of public/quality.json: the
    * level object as JSON text. Objects are kept; an invalid level changes nothing and throws a
    * PhagoError naming the field. */
   setQuality(levelJson: string): void {
     const m = this.module;
-    if (!m._phago_world_set_quality) throw new PhagoError(-5, 'phago_world_set_quality: this core build predates API v2');
     const length = m.lengthBytesUTF8(levelJson);
     const pointer = m._malloc(length + 1);
     if (pointer === 0) throw new PhagoError(-4, 'out of wasm memory for the quality level');
@@ -157,10 +156,9 @@ export class PhagoWorld {
   }
 
   /** The camera's view rectangle in world units (centre and half extents), for the core's level
-   * of detail (API v2). A core without it ignores the call. */
+   * of detail. */
   setView(x: number, y: number, halfWidth: number, halfHeight: number): void {
     const m = this.module;
-    if (!m._phago_world_set_view) return;
     check(m, m._phago_world_set_view(this.live(), x, y, halfWidth, halfHeight), 'phago_world_set_view');
     this.recorder?.record('v', this.steps, [Math.fround(x), Math.fround(y), Math.fround(halfWidth), Math.fround(halfHeight)]);
   }

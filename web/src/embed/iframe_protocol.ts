@@ -11,7 +11,7 @@ import { OPTION_NAMES, type PhagoOptions } from './options';
 
 export const PROTOCOL_VERSION = 1;
 export const COMMANDS = ['pause', 'resume', 'restart', 'snapshot'] as const;
-export type Command = (typeof COMMANDS)[number];
+type Command = (typeof COMMANDS)[number];
 
 export interface CommandMessage {
   phago: 1;

@@ -43,7 +43,7 @@ export const KEY_ZOOM_STEP = 1.15;
 /** Zoom per second while a zoom key stays down. */
 export const KEY_ZOOM_RATE = 2.2;
 /** Zoom per wheel pixel (deltaY > 0, scrolling down, zooms out). */
-export const WHEEL_ZOOM_PER_PIXEL = 0.0015;
+const WHEEL_ZOOM_PER_PIXEL = 0.0015;
 
 export function wheelZoomFactor(deltaY: number, deltaMode: number): number {
   // deltaMode 1 = lines, 2 = pages; turn both into rough pixels.

@@ -13,9 +13,9 @@ import type { Atlas } from './atlas';
 import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
-import { boosted, packColor } from './colour';
+import { boosted, packColor, white } from './colour';
 import { particleIdAt } from './state_fields';
-import { TransmissionMesh, white } from './transmission_mesh';
+import { TransmissionMesh } from './transmission_mesh';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
 const SUBDIVISIONS = 3;

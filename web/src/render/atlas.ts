@@ -27,10 +27,10 @@ import {
   drawVacuole,
 } from './textures_paramecium';
 
-export const ATLAS_SIZE = 1024;
+const ATLAS_SIZE = 1024;
 
 /** Pixel rectangles of the atlas regions. */
-export const REGIONS = {
+const REGIONS = {
   platelets: { x: 0, y: 0, w: 512, h: 512 },
   paramecium0: { x: 512, y: 0, w: 512, h: 224 },
   paramecium1: { x: 512, y: 232, w: 512, h: 224 },
@@ -54,8 +54,8 @@ export const REGIONS = {
 } as const;
 export type RegionName = keyof typeof REGIONS;
 /** Horizontal step between the out-of-focus object images, from REGIONS.blurred. */
-export const BLURRED_STEP = 136;
-export const PARAMECIUM_VARIANTS = 2;
+const BLURRED_STEP = 136;
+const PARAMECIUM_VARIANTS = 2;
 
 export interface Atlas {
   texture: Texture;

@@ -3,7 +3,7 @@
 // (so `c & 0xff` is red). Pure (no Pixi), tested in colour.test.ts.
 
 /** Tint saturation boost for cytoplasm particles. */
-export const CHROMA = 1.4;
+const CHROMA = 1.4;
 
 /** RGBA bytes r, g, b, a in memory order as one little-endian u32 (the state buffer's tint layout). */
 export function rgba(r: number, g: number, b: number, a: number): number {

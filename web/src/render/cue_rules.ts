@@ -2,7 +2,7 @@
 // and fades, and how long it lives. Pure, tested in cues.test.ts.
 import { EventKind, EventType } from './state_fields';
 
-export type CueKind = 'ripple' | 'puff';
+type CueKind = 'ripple' | 'puff';
 
 export interface Cue {
   kind: CueKind;

@@ -155,7 +155,7 @@ export function ciliumPose(phase: number, out: { angle: number; bend: number }):
 }
 
 /** Metachronal waves along each side of the body at a time: crests per side. */
-export const WAVES_PER_SIDE = 5;
+const WAVES_PER_SIDE = 5;
 
 /**
  * Beat phase (cycles) of a cilium at `along` (0 anterior … 1 posterior) at time `time` (s):

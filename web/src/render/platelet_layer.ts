@@ -9,7 +9,8 @@ import { Container } from 'pixi.js';
 import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
 import type { Atlas } from './atlas';
 import { hash01 } from './rng';
-import { TransmissionMesh, white } from './transmission_mesh';
+import { white } from './colour';
+import { TransmissionMesh } from './transmission_mesh';
 
 /** How far the outline's push-out varies around a platelet, as a fraction of the satellite radius:
  * the thesis (4.1.1) found perfectly round platelets too regular. */

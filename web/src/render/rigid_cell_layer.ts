@@ -34,7 +34,8 @@ import {
 } from './paramecium';
 import { hash01 } from './rng';
 import { SOFT_BODY_RIGID, softFrontIndex, softScale, softStage, Stage } from './state_fields';
-import { TransmissionMesh, white } from './transmission_mesh';
+import { white } from './colour';
+import { TransmissionMesh } from './transmission_mesh';
 
 /** Cilia per unit of outline length. */
 const CILIA_PER_UNIT = 5.5;

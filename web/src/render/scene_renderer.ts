@@ -23,7 +23,7 @@ import { TransmissionMesh } from './transmission_mesh';
 /** The slide's base tone where nothing lies on it: warm, light grey-beige (also the clear colour). */
 const SLIDE_COLOUR = (Math.round(SLIDE_RGB[0] * 255) << 16) | (Math.round(SLIDE_RGB[1] * 255) << 8) | Math.round(SLIDE_RGB[2] * 255);
 
-export class WebGLUnavailableError extends Error {
+class WebGLUnavailableError extends Error {
   override name = 'WebGLUnavailableError';
 }
 
@@ -41,7 +41,7 @@ export interface Effects {
   reducedMotion: boolean;
 }
 
-export const DEFAULT_EFFECTS: Effects = { blur: true, depthLayer: true, grain: true, reducedMotion: false };
+const DEFAULT_EFFECTS: Effects = { blur: true, depthLayer: true, grain: true, reducedMotion: false };
 
 export interface RendererOptions {
   host: HTMLElement;

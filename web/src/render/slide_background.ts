@@ -17,10 +17,10 @@ import { createRng, type Rng } from './rng';
 import { grainTile, illuminationTile, slideTile, wallShade } from './textures';
 
 /** World units covered by one repeat of each tile. */
-export const DUST_TILE_WORLD = 47;
-export const BROAD_TILE_WORLD = 173;
+const DUST_TILE_WORLD = 47;
+const BROAD_TILE_WORLD = 173;
 /** How far the wall shading reaches into the dish, world units. */
-export const SHADE_DEPTH = 9;
+const SHADE_DEPTH = 9;
 /** The slide's base tone where nothing lies on it: warm, light grey-beige. */
 export const SLIDE_RGB: readonly [number, number, number] = [0xe4 / 255, 0xdf / 255, 0xd2 / 255];
 /** The chamber beyond the walls (multiplied). */
@@ -29,7 +29,7 @@ const OUTSIDE_RGB = [0x9c / 255, 0x94 / 255, 0x86 / 255];
 const GRAIN_ALPHA = 0.6;
 
 /** The lamp's radial falloff: brightness (0 … 1 per channel) at stops of the normalised radius. */
-export const VIGNETTE_STOPS: readonly (readonly [number, number, number, number])[] = [
+const VIGNETTE_STOPS: readonly (readonly [number, number, number, number])[] = [
   [0, 255 / 255, 255 / 255, 253 / 255],
   [0.35, 251 / 255, 249 / 255, 244 / 255],
   [0.62, 232 / 255, 226 / 255, 214 / 255],
@@ -37,8 +37,8 @@ export const VIGNETTE_STOPS: readonly (readonly [number, number, number, number]
   [1, 150 / 255, 142 / 255, 128 / 255],
 ];
 /** The lamp's bright spot is slightly off-centre; the falloff radius, as a share of the view. */
-export const VIGNETTE_CENTRE = [0.47, 0.45] as const;
-export const VIGNETTE_RADIUS = 0.725;
+const VIGNETTE_CENTRE = [0.47, 0.45] as const;
+const VIGNETTE_RADIUS = 0.725;
 
 /** The lamp's brightness at a point of the view given as fractions (0 … 1) of its width and
  * height, averaged over the channels: the tint the normally blended depth layer takes. */

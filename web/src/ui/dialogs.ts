@@ -114,11 +114,3 @@ function focusables(el: HTMLElement): HTMLElement[] {
     (x) => !x.hasAttribute('disabled') && !x.closest('[hidden]'),
   );
 }
-
-/** A panel's frame: a titled dialog. */
-export function panelFrame(id: string, title: string, cls = ''): { el: HTMLElement; body: HTMLElement; title: HTMLElement } {
-  const titleEl = h('h2', { id: `${id}-title`, class: 'panel-title' }, title);
-  const body = h('div', { class: 'panel-body' });
-  const el = h('section', { id, class: `panel ${cls}`.trim(), role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': `${id}-title`, hidden: true }, titleEl, body);
-  return { el, body, title: titleEl };
-}
