@@ -271,7 +271,7 @@ int replay(int argc, char** argv) {
   w->step(0);
   const b2Vec2 p = w->player() ? w->player()->centroid() : b2Vec2(0, 0);
   std::printf("{\"step\":%u,\"hash\":%u,\"playerX\":%.6f,\"playerY\":%.6f}\n", w->frame(),
-              w->state()[header::kHash], p.x, p.y);
+              w->state()[layout::header::kHash], p.x, p.y);
   return 0;
 }
 

@@ -20,10 +20,6 @@ uint32_t mix(uint32_t x) {
   return x;
 }
 
-uint32_t particleId(const b2ParticleSystem& ps, int32 i) {
-  return uint32_t(reinterpret_cast<uintptr_t>(ps.GetUserDataBuffer()[i]));
-}
-
 // Cytoplasm tints: mostly pale grey-beige hyaloplasm with darker refractive granules (thesis 4.1.1).
 b2ParticleColor cytoplasmTint(Rng& rng) {
   const float u = rng.uniform();
@@ -51,9 +47,10 @@ float particleSizeFactor(uint32_t particleId) {
   return 0.6f + 1.0f * u * u; // mostly small, a few large
 }
 
-Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng)
+Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng,
+               ParticleIds& particleIds)
     : spec_(spec), id_(id), world_(world), rng_(rng.next64()), timeStep_(physics.timeStep),
-      linearDamping_(physics.linearDamping) {
+      linearDamping_(physics.linearDamping), particleIds_(particleIds) {
   goal_ = b2Vec2(spec.x, spec.y);
   buildChain();
   b2ParticleSystemDef def;
@@ -119,7 +116,30 @@ void Amoeba::joinLinks(b2Body* a, b2Body* b) {
   world_.CreateJoint(&cap);
 }
 
+const ParticleTag& Amoeba::particleTag(int32_t i) const {
+  return tags_[reinterpret_cast<uintptr_t>(particles_->GetUserDataBuffer()[i])];
+}
+
+void* Amoeba::newTag(uint32_t generation) {
+  const ParticleTag tag{particleIds_.next++, generation};
+  uintptr_t slot = tags_.size();
+  if (freeTags_.empty()) {
+    tags_.push_back(tag);
+  } else {
+    slot = freeTags_.back();
+    freeTags_.pop_back();
+    tags_[slot] = tag;
+  }
+  return reinterpret_cast<void*>(slot);
+}
+
+void Amoeba::destroyParticle(int32 index) {
+  freeTags_.push_back(uint32_t(reinterpret_cast<uintptr_t>(particles_->GetUserDataBuffer()[index])));
+  particles_->DestroyParticle(index);
+}
+
 void Amoeba::grow(float area) {
+  ++meals_;
   const float r = particles_->GetRadius();
   pendingParticles_ += int(std::lround(area / (b2_pi * r * r)));
 }
@@ -148,7 +168,7 @@ void Amoeba::applyGrowth() {
     const float dx = rng_.uniform(-jitter, jitter), dy = rng_.uniform(-jitter, jitter); // in this order on every compiler
     def.position = at + b2Vec2(dx, dy);
     def.color = grownTint(rng_);
-    def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+    def.userData = newTag(meals_);
     particles_->CreateParticle(def);
   }
   pendingParticles_ -= batch;
@@ -189,7 +209,7 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
       std::vector<int32> order(static_cast<size_t>(count));
       for (int32 i = 0; i < count; ++i) order[size_t(i)] = i;
       for (int32 i = count - 1; i > 0; --i) std::swap(order[size_t(i)], order[rng_.next() % uint32_t(i + 1)]);
-      for (int32 i = target; i < count; ++i) particles_->DestroyParticle(order[size_t(i)]);
+      for (int32 i = target; i < count; ++i) destroyParticle(order[size_t(i)]);
     } else {
       const b2Vec2* pos = particles_->GetPositionBuffer();
       for (int32 i = count; i < target; ++i) {
@@ -199,7 +219,7 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
         const float dx = rng_.uniform(-0.5f, 0.5f), dy = rng_.uniform(-0.5f, 0.5f);
         def.position = pos[source] + particleRadius * b2Vec2(dx, dy);
         def.color = particles_->GetColorBuffer()[source];
-        def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+        def.userData = newTag(particleTag(source).generation);
         particles_->CreateParticle(def);
         pos = particles_->GetPositionBuffer(); // creation may reallocate
       }
@@ -257,7 +277,7 @@ void Amoeba::fill(Rng& rng) {
   void** user = particles_->GetUserDataBuffer();
   for (int32 i = 0; i < count; ++i) {
     colors[i] = cytoplasmTint(rng);
-    user[i] = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+    user[i] = newTag(0);
   }
 }
 
@@ -325,7 +345,7 @@ void Amoeba::measure(EventList& events) {
   std::vector<uint32_t> now;
   for (int32 i = 0; i < count; ++i) {
     if (pointInPolygon(outline_.data(), n, pos[i])) continue;
-    const uint32_t pid = particleId(*particles_, i);
+    const uint32_t pid = particleTag(i).id;
     now.push_back(pid);
     if (!std::binary_search(outsideIds_.begin(), outsideIds_.end(), pid))
       events.push_back({EventType::ParticleLeaked, pid, pos[i].x, pos[i].y, ObjectKind::Particle, 0, id_});

@@ -15,9 +15,23 @@ namespace phago {
 
 enum class Part : uint8_t { Front, Rear, Wing };
 
+// One counter per world hands out particle ids in creation order: unique across all the world's
+// cells (the owner is not packed into the id) and deterministic.
+struct ParticleIds {
+  uint32_t next = 0;
+};
+
+// What the core knows of one particle beyond LiquidFun's buffers: its id and the growth it came
+// from (0 the initial fill, n the growth after the cell's n-th meal).
+struct ParticleTag {
+  uint32_t id;
+  uint32_t generation;
+};
+
 class Amoeba {
 public:
-  Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng);
+  Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng,
+         ParticleIds& particleIds);
   ~Amoeba();
   Amoeba(const Amoeba&) = delete;
   Amoeba& operator=(const Amoeba&) = delete;
@@ -55,6 +69,8 @@ public:
   b2ParticleSystem& particles() const { return *particles_; }
   int32_t particleCount() const { return particles_->GetParticleCount(); }
   int32_t initialParticles() const { return initialParticles_; }
+  // Particle i of LiquidFun's buffers (which it reorders; the tag travels with the particle).
+  const ParticleTag& particleTag(int32_t i) const;
   // While it swallows a rigid cell the amoeba ignores input (thesis 3.1.3).
   bool frozen = false;
   uint32_t consumedAgar = 0, consumedRigid = 0;
@@ -69,6 +85,9 @@ private:
   b2Body* createLink(b2Vec2 at);
   void joinLinks(b2Body* a, b2Body* b);
   b2Vec2 spawnPoint();
+  // A tag slot for a new particle (its LiquidFun user data), reusing freed slots.
+  void* newTag(uint32_t generation);
+  void destroyParticle(int32 index);
 
   AmoebaSpec spec_;
   uint32_t id_;
@@ -76,7 +95,10 @@ private:
   Rng rng_;
   float timeStep_, linearDamping_;
   int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
-  uint32_t nextParticleId_ = 0;
+  ParticleIds& particleIds_;
+  std::vector<ParticleTag> tags_; // by slot; a particle's user data is its slot
+  std::vector<uint32_t> freeTags_;
+  uint32_t meals_ = 0; // grow() calls so far: the generation of particles added now
   b2ParticleSystem* particles_ = nullptr;
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;

@@ -24,26 +24,37 @@ std::string str(float f) {
 
 std::optional<Violation> checkState(const World& w) {
   const std::vector<uint32_t>& s = w.state();
-  if (s.size() < header::kWords) return Violation{"state buffer", "header", "shorter than the header"};
-  if (s[header::kTotalWords] != s.size()) return Violation{"state buffer", "header", "total words differ from the buffer"};
-  for (uint32_t k = 0; k < kSectionCount; ++k) {
-    const uint32_t* e = &s[header::kTable + k * header::kTableEntryWords];
-    if (e[0] + uint64_t(e[1]) * e[2] > s.size())
+  using layout::Section;
+  namespace T = layout::table;
+  if (s.size() < layout::kHeaderWords) return Violation{"state buffer", "header", "shorter than the header"};
+  if (s[layout::header::kTotalWords] != s.size())
+    return Violation{"state buffer", "header", "total words differ from the buffer"};
+  auto entry = [&](Section k) { return &s[layout::kSectionTable + uint32_t(k) * layout::kTableEntryWords]; };
+  for (uint32_t k = 0; k < layout::kSectionCount; ++k) {
+    const uint32_t* e = entry(Section(k));
+    if (e[T::kOffset] + uint64_t(e[T::kCount]) * e[T::kStride] > s.size())
       return Violation{"state buffer", "section " + std::to_string(k), "runs past the end"};
   }
-  const uint32_t* table = &s[header::kTable];
-  if (table[kAmoebas * 4 + 1] != w.amoebas().size() ||
-      table[kSoftBodies * 4 + 1] != w.platelets().size() + w.rigidCells().size() ||
-      table[kAgarSection * 4 + 1] != w.agar().size() || table[kParticles * 4 + 1] != uint32_t(w.particleCount()))
+  if (entry(Section::Amoebas)[T::kCount] != w.amoebas().size() ||
+      entry(Section::SoftBodies)[T::kCount] != w.platelets().size() + w.rigidCells().size() ||
+      entry(Section::Agar)[T::kCount] != w.agar().size() ||
+      entry(Section::Particles)[T::kCount] != uint32_t(w.particleCount()))
     return Violation{"state buffer", "section table", "counts differ from the world"};
-  // Every float word of the position-bearing sections is finite.
-  for (uint32_t k : {uint32_t(kVertices), uint32_t(kParticles), uint32_t(kAgarSection)}) {
-    const uint32_t* e = &s[header::kTable + k * header::kTableEntryWords];
-    for (uint32_t i = 0; i < e[1]; ++i)
-      for (uint32_t j = 0; j < 2; ++j) {
+  // Every position word (x, y) of the position-bearing sections is finite.
+  struct Position {
+    Section section;
+    uint32_t x, y;
+  };
+  for (const Position& p : {Position{Section::Vertices, layout::vertex::kX, layout::vertex::kY},
+                            Position{Section::Particles, layout::particle::kX, layout::particle::kY},
+                            Position{Section::Agar, layout::agar::kX, layout::agar::kY}}) {
+    const uint32_t* e = entry(p.section);
+    for (uint32_t i = 0; i < e[T::kCount]; ++i)
+      for (uint32_t word : {p.x, p.y}) {
         float f;
-        std::memcpy(&f, &s[e[0] + i * e[2] + j], 4);
-        if (!std::isfinite(f)) return Violation{"finite", "state section " + std::to_string(k), "record " + std::to_string(i)};
+        std::memcpy(&f, &s[e[T::kOffset] + i * e[T::kStride] + word], 4);
+        if (!std::isfinite(f))
+          return Violation{"finite", "state section " + std::to_string(uint32_t(p.section)), "record " + std::to_string(i)};
       }
   }
   return std::nullopt;

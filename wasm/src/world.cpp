@@ -9,8 +9,6 @@
 
 namespace phago {
 
-constexpr size_t kMaxEventsPerCall = 1024;
-
 World::World(const SceneSpec& scene)
     : scene_(scene), world_(b2Vec2(0, 0)), absorption_(scene_.absorption, scene_.physics.timeStep) {
   world_.SetContactListener(&absorption_);
@@ -40,7 +38,7 @@ bool World::populate(uint32_t seed, std::string& error) {
   Placer placer(dish_.min, dish_.max, 2 * largest);
 
   for (const AmoebaSpec& spec : scene_.amoebas) {
-    pop_.amoebas.push_back(std::make_unique<Amoeba>(world_, spec, physics, nextId_++, rng));
+    pop_.amoebas.push_back(std::make_unique<Amoeba>(world_, spec, physics, nextId_++, rng, particleIds_));
     Amoeba& a = *pop_.amoebas.back();
     if (spec.player) player_ = &a;
     else if (spec.wander) pop_.wanderers.emplace(a.id(), Wanderer(uint64_t(seed) << 32 | a.id(), dish_.min, dish_.max));
@@ -232,159 +230,18 @@ int32_t World::particleCount() const {
 }
 
 void World::writeState() {
-  StateBuffer& s = state_;
-  s.begin();
-  s.setU32(header::kFrame, frame_);
-  s.setF32(header::kTime, float(time()));
-  s.setF32(header::kTimeStep, timeStep());
-  s.setU32(header::kPlayer, uint32_t(-1));
-  s.setU32(header::kBodies, uint32_t(dynamicBodies()));
-  s.setU32(header::kOutside, particlesOutside());
-  s.setF32(header::kBoundsMinX, dish_.min.x);
-  s.setF32(header::kBoundsMinY, dish_.min.y);
-  s.setF32(header::kBoundsMaxX, dish_.max.x);
-  s.setF32(header::kBoundsMaxY, dish_.max.y);
-  s.setU32(header::kParticleCount, uint32_t(particleCount()));
-  s.setU32(header::kImproper, absorption_.improperEntries());
-  s.setU32(header::kFullDetailPlatelets, uint32_t(fullDetailPlatelets()));
-  uint32_t dormant = 0;
-  for (const auto& r : pop_.rigidCells) dormant += r->dormant;
-  s.setU32(header::kDormantRigidCells, dormant);
-  s.setU32(header::kSubsteps, uint32_t(quality_.substeps));
-
-  auto vertex = [&](b2Vec2 v) {
-    uint32_t* r = s.record();
-    StateBuffer::put(r, v.x);
-    StateBuffer::put(r + 1, v.y);
-  };
-  s.open(kVertices);
-  for (const auto& a : pop_.amoebas)
-    for (const b2Vec2& v : a->outline()) vertex(v);
-  for (const auto& p : pop_.platelets)
-    for (int i = 0; i < p->vertexCount(); ++i) vertex(p->vertex(i));
-  for (const auto& c : pop_.rigidCells)
-    for (const b2Body* b : c->outer()) vertex(b->GetPosition());
-
-  s.open(kAmoebas);
-  uint32_t firstVertex = 0, firstParticle = 0;
-  for (size_t i = 0; i < pop_.amoebas.size(); ++i) {
-    const Amoeba& a = *pop_.amoebas[i];
-    if (&a == player_) s.setU32(header::kPlayer, uint32_t(i));
-    uint32_t absorbedAgar = 0, absorbedRigid = 0;
-    for (const auto& g : pop_.agar) absorbedAgar += g->owner == a.id() && g->stage >= Stage::Absorbed;
-    for (const auto& c : pop_.rigidCells) absorbedRigid += c->owner == a.id() && c->stage >= Stage::Absorbed;
-    uint32_t* r = s.record();
-    r[0] = a.id();
-    r[1] = firstVertex;
-    r[2] = uint32_t(a.outline().size());
-    r[3] = firstParticle;
-    r[4] = uint32_t(a.particleCount());
-    StateBuffer::put(r + 5, a.centroid().x);
-    StateBuffer::put(r + 6, a.centroid().y);
-    StateBuffer::put(r + 7, a.area());
-    StateBuffer::put(r + 8, a.spec().chain.linkRadius);
-    r[9] = a.outside();
-    r[10] = (a.isPlayer() ? 1u : 0u) | (a.moving() ? 2u : 0u) | (absorption_.consuming(a) ? 4u : 0u) |
-            (a.frozen ? 8u : 0u);
-    StateBuffer::put(r + 11, a.goal().x);
-    StateBuffer::put(r + 12, a.goal().y);
-    StateBuffer::put(r + 13, a.maxStretch());
-    r[14] = absorbedAgar;
-    r[15] = absorbedRigid;
-    r[16] = a.consumedAgar;
-    r[17] = a.consumedRigid;
-    StateBuffer::put(r + 18, a.consumedArea);
-    r[19] = uint32_t(a.initialParticles());
-    firstVertex += r[2];
-    firstParticle += r[4];
-  }
-
-  s.open(kSoftBodies);
-  for (const auto& p : pop_.platelets) {
-    uint32_t* r = s.record();
-    r[0] = p->id();
-    r[1] = 0;
-    r[2] = firstVertex;
-    r[3] = uint32_t(p->vertexCount());
-    StateBuffer::put(r + 4, p->kernel()->GetPosition().x);
-    StateBuffer::put(r + 5, p->kernel()->GetPosition().y);
-    StateBuffer::put(r + 6, p->kernelRadius());
-    StateBuffer::put(r + 7, p->satelliteRadius());
-    StateBuffer::put(r + 8, p->kernel()->GetAngle());
-    StateBuffer::put(r + 9, p->anchor().x);
-    StateBuffer::put(r + 10, p->anchor().y);
-    StateBuffer::put(r + 11, p->restRadius());
-    StateBuffer::put(r + 14, 1.0f);
-    firstVertex += r[3];
-  }
-  for (const auto& c : pop_.rigidCells) {
-    uint32_t* r = s.record();
-    const b2Vec2 k = c->kernel()->GetPosition();
-    b2Vec2 heading = c->outer()[size_t(c->front())]->GetPosition() - k;
-    heading.Normalize();
-    r[0] = c->id();
-    r[1] = 1;
-    r[2] = firstVertex;
-    r[3] = uint32_t(c->outer().size());
-    StateBuffer::put(r + 4, k.x);
-    StateBuffer::put(r + 5, k.y);
-    StateBuffer::put(r + 6, c->kernelRadius());
-    StateBuffer::put(r + 7, c->satelliteRadius());
-    StateBuffer::put(r + 8, c->kernel()->GetAngle());
-    StateBuffer::put(r + 9, heading.x);
-    StateBuffer::put(r + 10, heading.y);
-    StateBuffer::put(r + 11, 0.5f * c->length() * c->scale());
-    r[12] = uint32_t(c->front());
-    r[13] = uint32_t(c->stage);
-    StateBuffer::put(r + 14, c->scale());
-    r[15] = (player_ && absorption_.canAbsorb(pop_, *player_, *c) ? 1u : 0u) | (c->improperlyInside ? 2u : 0u);
-    firstVertex += r[3];
-  }
-
-  s.open(kAgarSection);
-  for (const auto& g : pop_.agar) {
-    uint32_t* r = s.record();
-    StateBuffer::put(r, g->position().x);
-    StateBuffer::put(r + 1, g->position().y);
-    StateBuffer::put(r + 2, g->radius * g->scale());
-    r[3] = g->id();
-    r[4] = uint32_t(g->stage);
-    r[5] = g->owner;
-  }
-
-  s.open(kParticles);
-  for (const auto& a : pop_.amoebas) {
-    const b2ParticleSystem& ps = a->particles();
-    const b2Vec2* pos = ps.GetPositionBuffer();
-    const b2ParticleColor* color = ps.GetColorBuffer();
-    void* const* user = ps.GetUserDataBuffer();
-    const float radius = ps.GetRadius();
-    for (int32 i = 0; i < ps.GetParticleCount(); ++i) {
-      uint32_t* r = s.record();
-      StateBuffer::put(r, pos[i].x);
-      StateBuffer::put(r + 1, pos[i].y);
-      const uint32_t id = uint32_t(reinterpret_cast<uintptr_t>(user[i]));
-      StateBuffer::put(r + 2, radius * particleSizeFactor(id));
-      r[3] = uint32_t(color[i].r) | uint32_t(color[i].g) << 8 | uint32_t(color[i].b) << 16 | uint32_t(color[i].a) << 24;
-      r[4] = id;
-    }
-  }
-
-  s.open(kEvents);
-  // A storm of events (thousands of leaks in a broken scene) must not balloon the buffer.
-  const size_t shown = std::min(events_.size(), kMaxEventsPerCall);
-  for (size_t i = 0; i < shown; ++i) {
-    const Event& e = events_[i];
-    uint32_t* r = s.record();
-    r[0] = uint32_t(e.type);
-    r[1] = e.subject;
-    StateBuffer::put(r + 2, e.x);
-    StateBuffer::put(r + 3, e.y);
-    r[4] = uint32_t(e.kind);
-    StateBuffer::put(r + 5, e.size);
-    r[6] = e.cell;
-  }
-  s.finish();
+  const WorldFacts facts{frame_,
+                         float(time()),
+                         timeStep(),
+                         dish_.min,
+                         dish_.max,
+                         uint32_t(dynamicBodies()),
+                         particlesOutside(),
+                         uint32_t(particleCount()),
+                         uint32_t(fullDetailPlatelets()),
+                         uint32_t(quality_.substeps),
+                         player_};
+  phago::writeState(state_, pop_, absorption_, events_, facts);
 }
 
 } // namespace phago

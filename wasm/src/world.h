@@ -62,6 +62,7 @@ private:
 
   SceneSpec scene_; // owned: objects keep references into it
   b2World world_;
+  ParticleIds particleIds_; // shared by the amoebas
   Dish dish_{};
   Population pop_;
   Absorption absorption_;

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "polygon.h"
 #include "test_support.h"
@@ -102,4 +104,62 @@ TEST(Amoeba, GoalOnTheCentroidProducesNoNaN) {
     ASSERT_TRUE(std::isfinite(b->GetPosition().x) && std::isfinite(b->GetPosition().y));
   }
   EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+// Ids once packed the cell id above 20 bits of a per-cell counter, so a cell's millionth
+// particle took the next cell's ids. Two cells share one world counter started just below 2^20:
+// every particle they create (fill, growth, a quality change) keeps a unique id past that limit.
+TEST(Amoeba, ParticleIdsStayUniqueAcrossCellsPastTheOldPackingLimit) {
+  const SceneSpec scene = parseOrFail(R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":120},
+    "amoebas":[{"x":-20,"y":0,"radius":9},{"x":20,"y":0,"radius":9}]})");
+  b2World box(b2Vec2(0, 0));
+  Rng rng(7);
+  const uint32_t start = (1u << 20) - 100;
+  ParticleIds ids{start};
+  Amoeba a(box, scene.amoebas[0], scene.physics, 1, rng, ids);
+  Amoeba b(box, scene.amoebas[1], scene.physics, 2, rng, ids);
+  a.grow(20);
+  for (int i = 0; i < 30; ++i) a.applyGrowth();
+  const float r = a.spec().cytoplasm.particleRadius;
+  b.reparameterize(b.spec().chain.linkSpacing, 0.8f * r); // re-creates particles
+  box.Step(1.0f / 60, 8, 3, 3);
+
+  std::set<uint32_t> seen;
+  for (const Amoeba* cell : {&a, &b})
+    for (int32 i = 0; i < cell->particleCount(); ++i) {
+      const uint32_t id = cell->particleTag(i).id;
+      EXPECT_TRUE(seen.insert(id).second) << "id " << id << " twice";
+      EXPECT_GE(id, start);
+    }
+  EXPECT_GT(*seen.rbegin(), 1u << 20) << "the test must cross the old limit";
+}
+
+// Generation: 0 for the initial fill, n for the growth after the n-th meal; a quality change that
+// re-creates particles keeps each one's generation.
+TEST(Amoeba, ParticlesKeepTheGenerationOfTheGrowthTheyCameFrom) {
+  auto world = makeWorld(lonePlayerScene());
+  Amoeba& a = *world->player();
+  const int32_t initial = a.particleCount();
+  a.grow(10);
+  for (int i = 0; i < 40; ++i) a.applyGrowth();
+  a.grow(10);
+  for (int i = 0; i < 40; ++i) a.applyGrowth();
+  std::map<uint32_t, int> byGeneration;
+  const int32_t before = a.particleCount();
+  for (int32 i = 0; i < before; ++i) byGeneration[a.particleTag(i).generation]++;
+  EXPECT_EQ(byGeneration[0], initial);
+  EXPECT_GT(byGeneration[1], 0);
+  EXPECT_GT(byGeneration[2], 0);
+  EXPECT_EQ(byGeneration.size(), 3u);
+
+  const float r = a.spec().cytoplasm.particleRadius;
+  a.reparameterize(a.spec().chain.linkSpacing, 0.7f * r);
+  world->step(1);
+  std::map<uint32_t, int> after;
+  for (int32 i = 0; i < a.particleCount(); ++i) after[a.particleTag(i).generation]++;
+  EXPECT_EQ(after.size(), 3u);
+  // About twice the particles, in about the same proportions.
+  EXPECT_GT(a.particleCount(), 3 * before / 2);
+  for (const auto& [generation, n] : byGeneration)
+    EXPECT_NEAR(double(after[generation]) / a.particleCount(), double(n) / before, 0.05) << "generation " << generation;
 }

@@ -21,7 +21,7 @@ int32_t create(const std::string& json, uint32_t seed = 1) {
 
 std::vector<uint32_t> stateOf(int32_t w) {
   const uint32_t* s = phago_world_state(w);
-  return std::vector<uint32_t>(s, s + s[3]);
+  return std::vector<uint32_t>(s, s + s[phago::layout::header::kTotalWords]);
 }
 
 std::string lastError() { return phago_last_error(); }

@@ -108,11 +108,11 @@ TEST(Scene, StateHashCoversTheWholeBufferAndRepeatsForTheSameInputs) {
       w->setInput(b2Vec2(-40, float(i)), PHAGO_BUTTON_MOVE);
       w->step(3);
     }
-    ASSERT_EQ(a->state()[header::kHash], b->state()[header::kHash]);
+    ASSERT_EQ(a->state()[layout::header::kHash], b->state()[layout::header::kHash]);
   }
   std::vector<uint32_t> words = a->state();
-  const uint32_t hash = words[header::kHash];
-  words[header::kHash] = 0;
+  const uint32_t hash = words[layout::header::kHash];
+  words[layout::header::kHash] = 0;
   uint32_t h = 2166136261u;
   for (uint32_t w : words)
     for (int k = 0; k < 4; ++k) h = (h ^ ((w >> (8 * k)) & 0xffu)) * 16777619u;
@@ -121,5 +121,5 @@ TEST(Scene, StateHashCoversTheWholeBufferAndRepeatsForTheSameInputs) {
   a->step(1);
   b->setInput(b2Vec2(-40, 0), PHAGO_BUTTON_MOVE);
   b->step(1);
-  EXPECT_NE(a->state()[header::kHash], b->state()[header::kHash]) << "a different input must change the hash";
+  EXPECT_NE(a->state()[layout::header::kHash], b->state()[layout::header::kHash]) << "a different input must change the hash";
 }
