@@ -26,11 +26,12 @@ const ROOTS = ['web/src', 'wasm/src', 'wasm/tests', 'tests', 'scripts', 'example
 const JS_VIEWS = String.raw`(?:HEAPU32|HEAPF32|HEAP32|u32|f32|i32|u|f|h)`;
 const CPP_VIEWS = String.raw`(?:r|e|table|entry|words_|words|s)`;
 // `…](?!\.)`: not a member access on the element (`e[0].is_number()` is JSON, not the buffer).
-const literalOffset = (views) => new RegExp(String.raw`(?<![\w$])${views}\[[^\][]*(?:\+\s*\d+|\d+\s*\+)[^\][]*\](?!\.)|(?<![\w])${views}\[\s*\d+\s*\](?!\.)`);
+const literalOffset = (views) => new RegExp(String.raw`(?<![\w$])${views}\[[^\][]*(?:\+\s*\d+(?![\w$.])|(?<![\w$.])\d+\s*\+)[^\][]*\](?!\.)|(?<![\w])${views}\[\s*\d+\s*\](?!\.)`);
 const JS_RULES = [
   [literalOffset(JS_VIEWS), 'a view indexed by a literal word'],
   [new RegExp(String.raw`(?<![\w$])${JS_VIEWS}\[\s*(?:r|rec|b|base|h)\s*\]`), 'a record or header read at its implied word 0'],
-  [/Section\.\w+\s*,\s*\w+\s*,\s*\d+\s*[,)]/, 'a field reader given a literal word'],
+  [/\(\s*s\s*,\s*Section\.\w+\s*,\s*\w+\s*,\s*\d+\s*[,)]/, 'a field reader given a literal word'],
+  [/(?:\bbase|\bbaseWord|\bheader\(\))\s*\+\s*\d+|\+\s*16\s*\+/, 'a literal word added to the buffer start'],
   [/stride\([^)]*\)\s*>\s*\d+/, 'a stride guard on a literal word'],
 ];
 const CPP_RULES = [

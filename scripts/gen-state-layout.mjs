@@ -141,9 +141,9 @@ function constants(schema, typed) {
     '/** Words per record now, by section index (0: unused section). */',
     `export const STRIDE${typed ? ': readonly number[]' : ''} = [${Array.from({ length: t.entries }, (_, i) => schema.sections.find((s) => s.index === i)?.stride ?? 0).join(', ')}];`,
     '',
-    ...obj('HeaderWord', 'Header words.', schema.header.fields.map((f) => [f.name, f.word, `${f.type}: ${f.doc.split('.')[0]}`.slice(0, 90)])),
+    ...obj('HeaderWord', 'Header words.', schema.header.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`])),
   ];
-  for (const s of schema.sections) out.push(...obj(`${pascal(s.record)}Word`, `Words of a ${s.name} record (section ${s.index}), from the record's first word.`, s.fields.map((f) => [f.name, f.word, f.type])));
+  for (const s of schema.sections) out.push(...obj(`${pascal(s.record)}Word`, `Words of a ${s.name} record (section ${s.index}), from the record's first word.`, s.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`])));
   for (const [name, bits] of Object.entries(schema.flags)) out.push(...obj(pascal(name).replace(/s$/, ''), `Bits of the ${name} word.`, bits.map((b) => [pascal(b.name), `${1 << b.bit}`, b.doc])));
   for (const [name, values] of Object.entries(schema.enums)) out.push(...obj(pascal(name), `Values of ${name}.`, values.map((v) => [pascal(v.name), v.value, v.doc])));
   return out;

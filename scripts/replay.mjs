@@ -3,6 +3,7 @@
 // and this run ends on another.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { AmoebaWord, HeaderWord, recordWord, Section } from './state_layout.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const generated = `${root}web/src/core/generated/`;
@@ -40,8 +41,13 @@ export async function replay(log) {
   // grouped steps into calls does not show in the hash (the recorder ends the same way).
   check(m._phago_world_step(world, 0), 'final step(0)');
   const b = m._phago_world_state(world) >>> 2;
-  const amoebas = b + 16 + 4, rec = b + m.HEAPU32[amoebas] + m.HEAPU32[amoebas + 2] * Math.max(0, m.HEAPU32[b + 7] | 0);
-  const result = { step: m.HEAPU32[b + 4], hash: m.HEAPU32[b + 51], playerX: m.HEAPF32[rec + 5], playerY: m.HEAPF32[rec + 6] };
+  const rec = recordWord(m.HEAPU32, b, Section.Amoebas, Math.max(0, m.HEAPU32[b + HeaderWord.playerIndex] | 0));
+  const result = {
+    step: m.HEAPU32[b + HeaderWord.frame],
+    hash: m.HEAPU32[b + HeaderWord.hash],
+    playerX: m.HEAPF32[rec + AmoebaWord.centroidX],
+    playerY: m.HEAPF32[rec + AmoebaWord.centroidY],
+  };
   m._phago_world_destroy(world);
   return result;
 }

@@ -32,32 +32,32 @@ export const STRIDE = [2, 20, 17, 8, 8, 8, 0, 0];
 
 /** Header words. */
 export const HeaderWord = {
-  magic: 0, // u32: magic `0x47414850` (`PHAG`)
-  version: 1, // u32: layout version (`PHAGO_STATE_VERSION`, now 1)
-  headerWords: 2, // u32: header words, including the section table and the fields after it (now 56; 48 before 
-  totalWords: 3, // u32: total words in the buffer
-  frame: 4, // u32: frame: fixed steps taken since the world was created
-  time: 5, // f32: simulated time
-  timeStep: 6, // f32: fixed time step (the scene's divided by the quality level's substeps)
-  playerIndex: 7, // i32: index of the player's record in the amoeba section, or -1
-  dynamicBodies: 8, // u32: dynamic bodies in the world
-  leaked: 9, // u32: particles outside their cell now, all cells (the leak count)
-  boundsMinX: 10, // f32: dish bounds, min x (inner face of the wall)
-  boundsMinY: 11, // f32: dish bounds, min y
-  boundsMaxX: 12, // f32: dish bounds, max x
-  boundsMaxY: 13, // f32: dish bounds, max y
-  particlesInWorld: 14, // u32: particles in the world
-  improperEntries: 15, // u32: improper entries so far: objects found inside a cell without having been absorbed (th
-  fullDetailPlatelets: 48, // u32: platelets in full (ring) detail now; the rest are simplified to discs
-  dormantRigidCells: 49, // u32: rigid cells asleep now because they are far from the view
-  substeps: 50, // u32: substeps of the current quality level (physics steps per scene time step)
-  hash: 51, // u32: state hash: FNV-1a (32-bit, offset basis 2166136261, prime 16777619) over every byte 
+  magic: 0, // u32
+  version: 1, // u32
+  headerWords: 2, // u32 (words)
+  totalWords: 3, // u32 (words)
+  frame: 4, // u32 (steps)
+  time: 5, // f32 (s)
+  timeStep: 6, // f32 (s)
+  playerIndex: 7, // i32
+  dynamicBodies: 8, // u32
+  leaked: 9, // u32 (particles)
+  boundsMinX: 10, // f32 (m)
+  boundsMinY: 11, // f32 (m)
+  boundsMaxX: 12, // f32 (m)
+  boundsMaxY: 13, // f32 (m)
+  particlesInWorld: 14, // u32 (particles)
+  improperEntries: 15, // u32
+  fullDetailPlatelets: 48, // u32
+  dormantRigidCells: 49, // u32
+  substeps: 50, // u32
+  hash: 51, // u32
 };
 
 /** Words of a vertices record (section 0), from the record's first word. */
 export const VertexWord = {
-  x: 0, // f32
-  y: 1, // f32
+  x: 0, // f32 (m)
+  y: 1, // f32 (m)
 };
 
 /** Words of a amoebas record (section 1), from the record's first word. */
@@ -67,21 +67,21 @@ export const AmoebaWord = {
   vertexCount: 2, // u32
   firstParticle: 3, // u32
   particleCount: 4, // u32
-  centroidX: 5, // f32
-  centroidY: 6, // f32
-  area: 7, // f32
-  linkRadius: 8, // f32
-  leaked: 9, // u32
+  centroidX: 5, // f32 (m)
+  centroidY: 6, // f32 (m)
+  area: 7, // f32 (m²)
+  linkRadius: 8, // f32 (m)
+  leaked: 9, // u32 (particles)
   flags: 10, // u32
-  goalX: 11, // f32
-  goalY: 12, // f32
+  goalX: 11, // f32 (m)
+  goalY: 12, // f32 (m)
   maxStretch: 13, // f32
   agarInside: 14, // u32
   rigidInside: 15, // u32
   agarConsumed: 16, // u32
   rigidConsumed: 17, // u32
-  areaConsumed: 18, // f32
-  startParticles: 19, // u32
+  areaConsumed: 18, // f32 (m²)
+  startParticles: 19, // u32 (particles)
 };
 
 /** Words of a softBodies record (section 2), from the record's first word. */
@@ -90,14 +90,14 @@ export const SoftBodyWord = {
   kind: 1, // u32
   firstVertex: 2, // u32
   vertexCount: 3, // u32
-  kernelX: 4, // f32
-  kernelY: 5, // f32
-  kernelRadius: 6, // f32
-  satelliteRadius: 7, // f32
-  angle: 8, // f32
+  kernelX: 4, // f32 (m)
+  kernelY: 5, // f32 (m)
+  kernelRadius: 6, // f32 (m)
+  satelliteRadius: 7, // f32 (m)
+  angle: 8, // f32 (rad)
   anchorX: 9, // f32
   anchorY: 10, // f32
-  restRadius: 11, // f32
+  restRadius: 11, // f32 (m)
   frontIndex: 12, // u32
   stage: 13, // u32
   scale: 14, // f32
@@ -107,9 +107,9 @@ export const SoftBodyWord = {
 
 /** Words of a agar record (section 3), from the record's first word. */
 export const AgarWord = {
-  x: 0, // f32
-  y: 1, // f32
-  radius: 2, // f32
+  x: 0, // f32 (m)
+  y: 1, // f32 (m)
+  radius: 2, // f32 (m)
   id: 3, // u32
   stage: 4, // u32
   owner: 5, // u32
@@ -117,12 +117,12 @@ export const AgarWord = {
 
 /** Words of a particles record (section 4), from the record's first word. */
 export const ParticleWord = {
-  x: 0, // f32
-  y: 1, // f32
-  radius: 2, // f32
+  x: 0, // f32 (m)
+  y: 1, // f32 (m)
+  radius: 2, // f32 (m)
   tint: 3, // u32
   id: 4, // u32
-  physicalRadius: 5, // f32
+  physicalRadius: 5, // f32 (m)
   generation: 6, // u32
   cell: 7, // u32
 };
@@ -131,10 +131,10 @@ export const ParticleWord = {
 export const EventWord = {
   type: 0, // u32
   subject: 1, // u32
-  x: 2, // f32
-  y: 3, // f32
+  x: 2, // f32 (m)
+  y: 3, // f32 (m)
   kind: 4, // u32
-  size: 5, // f32
+  size: 5, // f32 (m²)
   cell: 6, // u32
 };
 

@@ -3,6 +3,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
+import { AmoebaWord, HeaderWord, recordWord, Section } from '../state_layout.mjs';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const [sceneName, secondsText, out] = process.argv.slice(2);
@@ -17,16 +18,16 @@ const entries = [];
 const f = Math.fround;
 for (;;) {
   const b = m._phago_world_state(world) >>> 2, u = m.HEAPU32, h = m.HEAPF32;
-  const step = u[b + 4], time = h[b + 5];
+  const step = u[b + HeaderWord.frame], time = h[b + HeaderWord.time];
   if (time >= Number(secondsText)) {
     m._phago_world_step(world, 0); // ends as replays end: the hash without the last call's events
-    const hash = m.HEAPU32[(m._phago_world_state(world) >>> 2) + 51];
+    const hash = m.HEAPU32[(m._phago_world_state(world) >>> 2) + HeaderWord.hash];
     writeFileSync(out, JSON.stringify({ format: 'phago-input-log', version: 1, scene: sceneName, seed: 1, entries, final: { step, hash } }));
     break;
   }
-  const [gx, gy] = routeGoal(h[b + 10], h[b + 11], h[b + 12], h[b + 13], time).map(f);
-  const amoebas = b + 16 + 4, rec = b + u[amoebas] + u[amoebas + 2] * (u[b + 7] | 0);
-  const vx = f(h[rec + 5]), vy = f(h[rec + 6]);
+  const [gx, gy] = routeGoal(h[b + HeaderWord.boundsMinX], h[b + HeaderWord.boundsMinY], h[b + HeaderWord.boundsMaxX], h[b + HeaderWord.boundsMaxY], time).map(f);
+  const rec = recordWord(u, b, Section.Amoebas, u[b + HeaderWord.playerIndex] | 0);
+  const vx = f(h[rec + AmoebaWord.centroidX]), vy = f(h[rec + AmoebaWord.centroidY]);
   m._phago_world_set_input(world, gx, gy, 1);
   m._phago_world_set_view(world, vx, vy, VIEW_HALF_WIDTH, VIEW_HALF_HEIGHT);
   entries.push(['i', step, gx, gy, 1], ['v', step, vx, vy, VIEW_HALF_WIDTH, VIEW_HALF_HEIGHT]);

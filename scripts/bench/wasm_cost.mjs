@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
+import { AmoebaWord, HeaderWord, recordWord, Section } from '../state_layout.mjs';
 
 const generated = fileURLToPath(new URL('../../web/src/core/generated/', import.meta.url));
 const { default: createPhagoCore } = await import(`${generated}phago_core.js`);
@@ -22,10 +23,16 @@ check(withString(readFileSync(levelPath, 'utf8'), (p, n) => m._phago_world_set_q
 const header = () => {
   const b = m._phago_world_state(world) >>> 2;
   const u = m.HEAPU32, f = m.HEAPF32;
-  const amoebas = b + 16 + 4;
-  const player = u[b + 7] | 0; // i32: -1 when the scene has no player
-  const rec = b + u[amoebas] + u[amoebas + 2] * Math.max(0, player);
-  return { time: f[b + 5], dt: f[b + 6], bodies: u[b + 8], bounds: [f[b + 10], f[b + 11], f[b + 12], f[b + 13]], px: f[rec + 5], py: f[rec + 6] };
+  const player = u[b + HeaderWord.playerIndex] | 0; // i32: -1 when the scene has no player
+  const rec = recordWord(u, b, Section.Amoebas, Math.max(0, player));
+  return {
+    time: f[b + HeaderWord.time],
+    dt: f[b + HeaderWord.timeStep],
+    bodies: u[b + HeaderWord.dynamicBodies],
+    bounds: [f[b + HeaderWord.boundsMinX], f[b + HeaderWord.boundsMinY], f[b + HeaderWord.boundsMaxX], f[b + HeaderWord.boundsMaxY]],
+    px: f[rec + AmoebaWord.centroidX],
+    py: f[rec + AmoebaWord.centroidY],
+  };
 };
 const step = () => {
   const h = header();

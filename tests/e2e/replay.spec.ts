@@ -4,6 +4,7 @@
 // step at a time, it ends on the page's state hash.
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
+import { HeaderWord } from '../../web/src/core/state_layout';
 import { holdKey, openAt, pastTarget, snap, steer, until } from './game_helpers';
 
 test.use({ viewport: { width: 480, height: 300 } });
@@ -44,7 +45,7 @@ async function replay(log: Log): Promise<{ step: number; hash: number }> {
   }
   m._phago_world_step(w, 0);
   const b = m._phago_world_state(w) >>> 2;
-  const out = { step: m.HEAPU32[b + 4] as number, hash: m.HEAPU32[b + 51] as number };
+  const out = { step: m.HEAPU32[b + HeaderWord.frame] as number, hash: m.HEAPU32[b + HeaderWord.hash] as number };
   m._phago_world_destroy(w);
   return out;
 }

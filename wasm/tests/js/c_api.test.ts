@@ -1,6 +1,7 @@
 // The flat C API on the real wasm build: every function refuses bad arguments with a status
 // and a message, and a world survives them.
 import { beforeAll, describe, expect, it } from 'vitest';
+import { AmoebaWord, HeaderWord, SECTION_TABLE, STATE_MAGIC, Section, SoftBodyWord, TABLE_ENTRY_WORDS, TableEntry } from '../../../web/src/core/state_layout';
 import { type CoreModule, createWorld, demoScene, lastError, loadCore } from './load_core';
 
 // Where the native build puts platelet 0 of the demo scene with seed 1 (scene_test.cpp).
@@ -15,7 +16,13 @@ beforeAll(async () => {
 
 function header(world: number) {
   const base = m._phago_world_state(world) >>> 2;
-  return { magic: m.HEAPU32[base], frame: m.HEAPU32[base + 4], outside: m.HEAPU32[base + 9], base };
+  return { magic: m.HEAPU32[base + HeaderWord.magic], frame: m.HEAPU32[base + HeaderWord.frame], outside: m.HEAPU32[base + HeaderWord.leaked], base };
+}
+
+/** Absolute word of record `i` of `section` in the buffer at word `base`. */
+function recordWord(base: number, section: Section, i: number): number {
+  const e = base + SECTION_TABLE + section * TABLE_ENTRY_WORDS;
+  return base + m.HEAPU32[e + TableEntry.offset]! + i * m.HEAPU32[e + TableEntry.stride]!;
 }
 
 describe('phago C API in wasm', () => {
@@ -23,7 +30,7 @@ describe('phago C API in wasm', () => {
     expect(m._phago_api_version()).toBe(2);
     const w = createWorld(m, demoScene, 3);
     expect(w).toBeGreaterThan(0);
-    expect(header(w).magic).toBe(0x47414850);
+    expect(header(w).magic).toBe(STATE_MAGIC);
     expect(m._phago_world_destroy(w)).toBe(OK);
   });
 
@@ -31,9 +38,7 @@ describe('phago C API in wasm', () => {
     const w = createWorld(m, demoScene, 3);
     const playerX = () => {
       const h = header(w).base;
-      const table = h + 16 + 1 * 4; // amoeba section entry
-      const rec = h + m.HEAPU32[table] + m.HEAPU32[table + 2] * m.HEAPU32[h + 7];
-      return m.HEAPF32[rec + 5];
+      return m.HEAPF32[recordWord(h, Section.Amoebas, m.HEAPU32[h + HeaderWord.playerIndex]!) + AmoebaWord.centroidX];
     };
     const x0 = playerX();
     expect(m._phago_world_set_input(w, x0 + 40, 0, MOVE)).toBe(OK);
@@ -87,7 +92,7 @@ describe('phago C API in wasm', () => {
       m._phago_world_set_input(w, 0, 10, MOVE);
       for (let i = 0; i < 30; i++) m._phago_world_step(w, 2);
       const h = header(w).base;
-      const words = Array.from(m.HEAPU32.subarray(h, h + m.HEAPU32[h + 3]));
+      const words = Array.from(m.HEAPU32.subarray(h, h + m.HEAPU32[h + HeaderWord.totalWords]!));
       m._phago_world_destroy(w);
       return words;
     };
@@ -102,9 +107,8 @@ describe('the wasm build and the native build', () => {
     // checks the same numbers natively): both builds must make the same world from a seed.
     const w = createWorld(m, demoScene, 1);
     const b = m._phago_world_state(w) >>> 2;
-    const soft = b + 16 + 2 * 4;
-    const rec = b + m.HEAPU32[soft]!; // the first soft body: platelet 0
-    const kernel = [m.HEAPF32[rec + 4]!, m.HEAPF32[rec + 5]!];
+    const rec = recordWord(b, Section.SoftBodies, 0); // the first soft body: platelet 0
+    const kernel = [m.HEAPF32[rec + SoftBodyWord.kernelX]!, m.HEAPF32[rec + SoftBodyWord.kernelY]!];
     m._phago_world_destroy(w);
     expect(kernel).toEqual(FIRST_PLATELET_SEED_1);
   });

@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expect, it } from 'vitest';
+import { HeaderWord } from '../../../web/src/core/state_layout';
 import { createWorld, demoScene, loadCore } from './load_core';
 // @ts-expect-error: a plain ES module script without type declarations
 import { replay } from '../../../scripts/replay.mjs';
@@ -14,7 +15,7 @@ it('a recorded session replays to the same hash', async () => {
   const w = createWorld(m, demoScene, 5);
   const entries: unknown[][] = [];
   const header = () => m._phago_world_state(w) >>> 2;
-  const stepNow = () => m.HEAPU32[header() + 4]!;
+  const stepNow = () => m.HEAPU32[header() + HeaderWord.frame]!;
   const f = Math.fround;
   const level = quality.levels[1];
   const setQuality = (l: object) => {
@@ -38,7 +39,7 @@ it('a recorded session replays to the same hash', async () => {
     m._phago_world_step(w, Math.floor(rand() * 4)); // 0..3 steps a frame, as a real frame loop
   }
   m._phago_world_step(w, 0); // as a recorder ends: the hash without the last call's events
-  const final = { step: stepNow(), hash: m.HEAPU32[header() + 51]! };
+  const final = { step: stepNow(), hash: m.HEAPU32[header() + HeaderWord.hash]! };
   m._phago_world_destroy(w);
   expect(final.step).toBeGreaterThan(150);
   const log = { format: 'phago-input-log', version: 1, scene: 'demo', seed: 5, entries, final };

@@ -4,6 +4,7 @@
 // the renderer's game hints. The frame loop runs the frames; the UI only displays and forwards.
 import type { PhagoCore, PhagoWorld } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
+import { AmoebaFlag, EventType, SoftBodyFlag, SoftBodyKind } from '../core/state_layout';
 import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
 import { Camera } from '../render/camera';
@@ -21,9 +22,6 @@ import { sceneFor, type LaunchParams, type Mode } from './url_params';
 
 /** The initial view: this many world units across the canvas's shorter side. */
 const INITIAL_VIEW_SPAN = 55;
-/** Amoeba flags (docs/state-buffer.md). */
-const FLAG_CONSUMING = 4;
-const FLAG_SWALLOWING = 8;
 
 export interface SessionDeps {
   core: PhagoCore;
@@ -445,11 +443,11 @@ export class Session implements UiActions {
     if (p < 0 || !this.round) return;
     const id = s.amoebaId(p);
     for (let i = 0; i < s.eventCount; i++) {
-      if (s.eventType(i) !== F.EVENT_CONSUMED || F.eventCell(s, i) !== id) continue;
-      const points = this.round.consume(F.eventKind(s, i), F.eventSize(s, i));
+      if (s.eventType(i) !== EventType.Consumed || s.eventCell(i) !== id) continue;
+      const points = this.round.consume(s.eventKind(i), s.eventSize(i));
       if (points <= 0) continue;
       this.ui.hud.flashGain(points);
-      this.d.emit?.('consume', { kind: F.eventKind(s, i), size: F.eventSize(s, i), points, score: this.round.score, x: s.eventX(i), y: s.eventY(i) });
+      this.d.emit?.('consume', { kind: s.eventKind(i), size: s.eventSize(i), points, score: this.round.score, x: s.eventX(i), y: s.eventY(i) });
       this.d.emit?.('score', { score: this.round.score, points });
       this.renderer?.showScoreGain(s.eventX(i), s.eventY(i), points);
     }
@@ -467,9 +465,9 @@ export class Session implements UiActions {
     if (p < 0) return '';
     const key = this.touchUsed ? 'EAT' : 'Q';
     const flags = s.amoebaFlags(p);
-    const agar = F.agarInside(s, p), rigid = F.rigidInside(s, p);
-    if (flags & FLAG_CONSUMING && agar + rigid > 0) return `Digesting… keep holding ${key}`;
-    if (flags & FLAG_SWALLOWING) return 'Swallowing the cell…';
+    const agar = s.amoebaAgarInside(p), rigid = s.amoebaRigidInside(p);
+    if (flags & AmoebaFlag.Consuming && agar + rigid > 0) return `Digesting… keep holding ${key}`;
+    if (flags & AmoebaFlag.Frozen) return 'Swallowing the cell…';
     if (agar + rigid > 0) {
       const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
       return `${what} inside: hold ${key} to digest for points`;
@@ -483,7 +481,7 @@ export class Session implements UiActions {
   private absorbableInView(s: StateBuffer): boolean {
     const c = this.camera, hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
     for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
+      if (s.softBodyKind(i) !== SoftBodyKind.RigidCell || !(s.softBodyFlags(i) & SoftBodyFlag.Absorbable)) continue;
       if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
     }
     return false;

@@ -26,7 +26,7 @@ describe('the page and the core agree', () => {
     try {
       w.step(5);
       const s = w.state();
-      const coreHash = s.u32[s.baseWord + 51]!;
+      const coreHash = s.hash;
       if (s.headerWords > 51 && coreHash !== 0) expect(stateHashValue(s)).toBe(coreHash);
       expect(stateHash(s)).toMatch(/^[0-9a-f]{8}$/);
     } finally {

@@ -1,6 +1,7 @@
 // window.phago.snapshot(): the stable inspection API (docs/snapshot.md). Plain JSON in world
 // units; fields are only ever added, never renamed or removed.
-import { SOFT_BODY_PLATELET, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { HeaderWord, SoftBodyFlag, SoftBodyKind, Stage } from '../core/state_layout';
 import type { Camera } from '../render/camera';
 import * as F from './state_fields';
 import { fnv1aWords, hashHex } from './state_hash';
@@ -124,7 +125,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
   }
   const p = F.playerIndex(s);
   let platelets = 0;
-  for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SOFT_BODY_PLATELET) platelets++;
+  for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SoftBodyKind.Platelet) platelets++;
   const px = p >= 0 ? s.amoebaCentroidX(p) : 0, py = p >= 0 ? s.amoebaCentroidY(p) : 0;
   return {
     ...base,
@@ -143,26 +144,23 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
       rigidCells: F.rigidCellCount(s),
     },
     leaked: s.leaked,
-    absorbed: p >= 0 ? { agar: F.agarInside(s, p), rigidCells: F.rigidInside(s, p) } : { agar: 0, rigidCells: 0 },
-    consumed: p >= 0 ? { agar: F.agarConsumed(s, p), rigidCells: F.rigidConsumed(s, p) } : { agar: 0, rigidCells: 0 },
-    improper: F.improperEntries(s),
+    absorbed: p >= 0 ? { agar: s.amoebaAgarInside(p), rigidCells: s.amoebaRigidInside(p) } : { agar: 0, rigidCells: 0 },
+    consumed: p >= 0 ? { agar: s.amoebaAgarConsumed(p), rigidCells: s.amoebaRigidConsumed(p) } : { agar: 0, rigidCells: 0 },
+    improper: s.improperEntries,
     hash: stateHash(s),
-    substeps: F.substeps(s),
+    substeps: s.substeps,
     timeStep: s.timeStep,
-    detail: { fullPlatelets: F.fullDetailPlatelets(s), sleepingRigidCells: F.dormantRigidCells(s) },
+    detail: { fullPlatelets: s.fullDetailPlatelets, sleepingRigidCells: s.dormantRigidCells },
     nearestAgar: p >= 0 ? nearestAgar(s, px, py) : null,
     nearestRigidCell: p >= 0 ? nearestRigidCell(s, px, py) : null,
     absorbableRigidCells: F.absorbableRigidCells(s),
   };
 }
 
-/** Header word where the core writes its own hash of the buffer (docs/state-buffer.md). */
-const HASH_WORD = 51;
-
 /** FNV-1a over every word of the state buffer (the core's hash word taken as 0); equals the
- * core's header word 51 when the core writes it. */
+ * core's own hash in header word `hash`. */
 export function stateHashValue(s: StateBuffer): number {
-  return fnv1aWords(s.u32, s.baseWord, s.totalWords, s.headerWords > HASH_WORD ? s.baseWord + HASH_WORD : -1);
+  return fnv1aWords(s.u32, s.baseWord, s.totalWords, s.baseWord + HeaderWord.hash);
 }
 
 /** The state hash as 8 hex digits. */
@@ -174,7 +172,7 @@ export function stateHash(s: StateBuffer): string {
 export function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar | null {
   let best: NearestAgar | null = null;
   for (let i = 0; i < s.agarCount; i++) {
-    if (F.agarStage(s, i) !== F.STAGE_FREE) continue;
+    if (s.agarStage(i) !== Stage.Free) continue;
     const d = Math.hypot(s.agarX(i) - x, s.agarY(i) - y);
     if (!best || d < best.distance) best = { x: s.agarX(i), y: s.agarY(i), radius: s.agarRadius(i), distance: d };
   }
@@ -185,13 +183,13 @@ export function nearestAgar(s: StateBuffer, x: number, y: number): NearestAgar |
 export function nearestRigidCell(s: StateBuffer, x: number, y: number): NearestRigidCell | null {
   let best: NearestRigidCell | null = null;
   for (let i = 0; i < s.softBodyCount; i++) {
-    if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || F.softBodyStage(s, i) !== F.STAGE_FREE) continue;
+    if (s.softBodyKind(i) !== SoftBodyKind.RigidCell || s.softBodyStage(i) !== Stage.Free) continue;
     const cx = s.softBodyKernelX(i), cy = s.softBodyKernelY(i);
     const c: NearestRigidCell = {
       x: cx, y: cy,
       length: 2 * s.softBodyRestRadius(i),
       distance: Math.hypot(cx - x, cy - y),
-      absorbable: (F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE) !== 0,
+      absorbable: (s.softBodyFlags(i) & SoftBodyFlag.Absorbable) !== 0,
     };
     if (!best || (c.absorbable && !best.absorbable) || (c.absorbable === best.absorbable && c.distance < best.distance)) best = c;
   }

@@ -1,16 +1,22 @@
 // The TypeScript decoder against the C++ writer: these tests load the REAL wasm build (the bytes
-// the page runs), build the demo scene and check what the decoder reads against the scene and
-// against itself. A synthetic buffer covers what the writer cannot be made to produce (a foreign
-// magic or version, strides longer than v1's).
+// the page runs), build the demo scene and check what the decoder reads against the schema
+// (wasm/schema/state_layout.json, field by field by name), the scene and itself. A synthetic
+// buffer covers what the writer cannot be made to produce (a foreign magic or version, strides
+// longer or shorter than this build's).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Buttons, loadPhagoCore, PhagoError, type PhagoCore, type PhagoWorld } from './phago_core';
-import { AMOEBA_FLAG_PLAYER, SOFT_BODY_PLATELET, STATE_MAGIC, STATE_VERSION, Section, StateBuffer, StateBufferError } from './state_buffer';
+import { StateBuffer, StateBufferError } from './state_buffer';
+import { AmoebaFlag, AmoebaWord, HEADER_WORDS, HeaderWord, SECTION_TABLE, STATE_MAGIC, STATE_VERSION, STRIDE, Section, SoftBodyKind, Stage, TABLE_ENTRY_WORDS, TableEntry, VertexWord } from './state_layout';
 
 const wasm = fileURLToPath(new URL('./generated/phago_core.wasm', import.meta.url));
 const demoText = readFileSync(fileURLToPath(new URL('../../../public/scenes/demo.json', import.meta.url)), 'utf8');
 const demo = JSON.parse(demoText);
+const schema = JSON.parse(readFileSync(fileURLToPath(new URL('../../../wasm/schema/state_layout.json', import.meta.url)), 'utf8'));
+
+interface SchemaField { word: number; name: string; type: 'u32' | 'i32' | 'f32' }
+const pascal = (n: string) => n[0]!.toUpperCase() + n.slice(1);
 
 let core: PhagoCore;
 beforeAll(async () => {
@@ -27,12 +33,15 @@ function withWorld<T>(fn: (w: PhagoWorld) => T, scene = demoText, seed = 7): T {
 }
 
 describe('state buffer decoded from the real wasm writer', () => {
-  it('has the right magic, version, header size and a consistent total', () => {
+  it('has the schema\'s magic, version, header size and strides, and a consistent total', () => {
     withWorld((w) => {
       w.step(1);
       const s = w.state();
-      expect(s.headerWords).toBe(56); // 48 in v1, 8 more words after the section table since quality levels
-      expect(s.totalWords).toBeGreaterThan(48);
+      expect(s.magic).toBe(Number(schema.magic));
+      expect(s.version).toBe(schema.version);
+      expect(s.headerWords).toBe(schema.header.words);
+      expect(s.totalWords).toBeGreaterThan(schema.header.words);
+      for (const sec of schema.sections) expect(s.stride(sec.index as Section), sec.name).toBe(sec.stride);
       for (const sec of [Section.Vertices, Section.Amoebas, Section.SoftBodies, Section.Agar, Section.Particles, Section.Events]) {
         if (s.count(sec) === 0) continue;
         const end = s.record(sec, s.count(sec)) - s.baseWord;
@@ -41,21 +50,61 @@ describe('state buffer decoded from the real wasm writer', () => {
     });
   });
 
-  it('counts what the scene lists, with the documented strides', () => {
+  it('reads every schema field by its generated name, the word and type the schema gives', () => {
+    withWorld((w) => {
+      w.step(5);
+      const s = w.state();
+      const read = (type: SchemaField['type'], word: number) => (type === 'f32' ? s.f32 : type === 'i32' ? s.i32 : s.u32)[word];
+      const reader = s as unknown as Record<string, unknown>;
+      for (const f of schema.header.fields as SchemaField[]) {
+        expect(reader[f.name], `header ${f.name}`).toBe(read(f.type, s.baseWord + f.word));
+      }
+      for (const sec of schema.sections) {
+        expect(s.count(sec.index as Section), `${sec.name} written`).toBeGreaterThan(sec.name === 'events' ? -1 : 0);
+        for (let i = 0; i < s.count(sec.index as Section); i++) {
+          for (const f of sec.fields as SchemaField[]) {
+            const method = reader[`${sec.record}${pascal(f.name)}`] as (i: number) => number;
+            expect(method.call(s, i), `${sec.record} ${i} ${f.name}`).toBe(read(f.type, s.record(sec.index as Section, i) + f.word));
+          }
+        }
+      }
+    });
+  });
+
+  it('writes the physical facts readers used to guess: owners, particle radius, generation and cell', () => {
+    withWorld((w) => {
+      w.step(2);
+      const s = w.state();
+      for (let i = 0; i < s.softBodyCount; i++) {
+        if (s.softBodyStage(i) === Stage.Free) expect(s.softBodyOwner(i)).toBe(0);
+        expect(s.softBodyScale(i)).toBeGreaterThan(0);
+      }
+      const ids = new Set<number>();
+      for (let a = 0; a < s.amoebaCount; a++) {
+        const spec = demo.amoebas[a];
+        for (let i = s.amoebaFirstParticle(a); i < s.amoebaFirstParticle(a) + s.amoebaParticleCount(a); i++) {
+          expect(s.particleCell(i)).toBe(s.amoebaId(a));
+          expect(s.particleGeneration(i)).toBe(0); // nothing eaten yet: all initial fill
+          expect(s.particlePhysicalRadius(i)).toBeCloseTo(spec.cytoplasm.particleRadius, 6);
+          const factor = s.particleRadius(i) / s.particlePhysicalRadius(i);
+          expect(factor).toBeGreaterThanOrEqual(0.6 - 1e-6);
+          expect(factor).toBeLessThanOrEqual(1.6 + 1e-6);
+          ids.add(s.particleId(i));
+        }
+      }
+      expect(ids.size, 'particle ids are unique in the world').toBe(s.particleCount);
+    });
+  });
+
+  it('counts what the scene lists', () => {
     withWorld((w) => {
       w.step(1);
       const s = w.state();
       expect(s.amoebaCount).toBe(demo.amoebas.length);
       expect(s.agarCount).toBe(demo.agar[0].count);
       let platelets = 0;
-      for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SOFT_BODY_PLATELET) platelets++;
+      for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SoftBodyKind.Platelet) platelets++;
       expect(platelets).toBe(demo.platelets[0].count);
-      expect(s.stride(Section.Vertices)).toBeGreaterThanOrEqual(2);
-      expect(s.stride(Section.Amoebas)).toBeGreaterThanOrEqual(16);
-      expect(s.stride(Section.SoftBodies)).toBeGreaterThanOrEqual(12);
-      expect(s.stride(Section.Agar)).toBeGreaterThanOrEqual(4);
-      expect(s.stride(Section.Particles)).toBeGreaterThanOrEqual(4);
-      expect(s.stride(Section.Events)).toBeGreaterThanOrEqual(4);
       expect(s.dynamicBodies).toBeGreaterThan(demo.platelets[0].count * demo.platelets[0].satellites);
     });
   });
@@ -74,7 +123,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       }
       for (let i = 0; i < s.softBodyCount; i++) {
         expect(s.softBodyFirstVertex(i) + s.softBodyVertexCount(i)).toBeLessThanOrEqual(s.vertexCount);
-        if (s.softBodyKind(i) === SOFT_BODY_PLATELET) expect(s.softBodyVertexCount(i)).toBe(demo.platelets[0].satellites);
+        if (s.softBodyKind(i) === SoftBodyKind.Platelet) expect(s.softBodyVertexCount(i)).toBe(demo.platelets[0].satellites);
         vertices += s.softBodyVertexCount(i);
       }
       expect(vertices).toBe(s.vertexCount);
@@ -90,7 +139,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       const p = s.playerIndex;
       expect(p).toBeGreaterThanOrEqual(0);
       expect(p).toBeLessThan(s.amoebaCount);
-      for (let a = 0; a < s.amoebaCount; a++) expect(!!(s.amoebaFlags(a) & AMOEBA_FLAG_PLAYER)).toBe(a === p);
+      for (let a = 0; a < s.amoebaCount; a++) expect(!!(s.amoebaFlags(a) & AmoebaFlag.Player)).toBe(a === p);
       const spec = demo.amoebas.find((a: { player?: boolean }) => a.player);
       expect(s.amoebaCentroidX(p)).toBeCloseTo(spec.x, 0);
       expect(s.amoebaCentroidY(p)).toBeCloseTo(spec.y, 0);
@@ -131,7 +180,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       for (let i = 0; i < s.softBodyCount; i++) {
         expect(inside(s.softBodyKernelX(i), s.softBodyKernelY(i))).toBe(true);
         expect(s.softBodyRestRadius(i)).toBeGreaterThan(s.softBodyKernelRadius(i));
-        if (s.softBodyKind(i) !== SOFT_BODY_PLATELET) continue; // rigid cells carry a heading, not an anchor
+        if (s.softBodyKind(i) !== SoftBodyKind.Platelet) continue; // rigid cells carry a heading, not an anchor
         expect(Math.hypot(s.softBodyKernelX(i) - s.softBodyAnchorX(i), s.softBodyKernelY(i) - s.softBodyAnchorY(i)))
           .toBeLessThanOrEqual(demo.platelets[0].anchor.maxDistance + 0.5);
       }
@@ -211,21 +260,40 @@ describe('the core wrapper', () => {
 });
 
 describe('decoder checks on a synthetic buffer', () => {
-  /** A v1 buffer at `address` with one amoeba whose record has a longer, future stride. */
-  function synthetic(magic = STATE_MAGIC, version = STATE_VERSION) {
+  /** A v1 buffer at `address` with three vertices and one amoeba whose records are `extra` words
+   * longer than this build's (a later core appending fields; negative: shorter). */
+  function synthetic(magic = STATE_MAGIC, version = STATE_VERSION, extra = 1) {
     const memory = new ArrayBuffer(4096);
     const u = new Uint32Array(memory), f = new Float32Array(memory);
     const base = 64; // word index of the buffer in "memory"
-    const amoebaStride = 20, vertexStride = 3;
-    const vOff = 48, aOff = vOff + 3 * vertexStride, total = aOff + amoebaStride;
-    u.set([magic, version, 48, total, 9], base);
-    f[base + 6] = 1 / 60;
-    u[base + 7] = 0;
-    u.set([vOff, 3, vertexStride, 0], base + 16);
-    u.set([aOff, 1, amoebaStride, 0], base + 20);
-    for (let i = 0; i < 3; i++) f.set([i, 10 + i, 999], base + vOff + i * vertexStride);
-    u.set([42, 0, 3, 0, 0], base + aOff);
-    f.set([1.5, 2.5, 33], base + aOff + 5);
+    const vertexStride = STRIDE[Section.Vertices]! + extra, amoebaStride = STRIDE[Section.Amoebas]! + extra;
+    const vOff = HEADER_WORDS, aOff = vOff + 3 * vertexStride, total = aOff + amoebaStride;
+    u[base + HeaderWord.magic] = magic;
+    u[base + HeaderWord.version] = version;
+    u[base + HeaderWord.headerWords] = HEADER_WORDS;
+    u[base + HeaderWord.totalWords] = total;
+    u[base + HeaderWord.frame] = 9;
+    f[base + HeaderWord.timeStep] = 1 / 60;
+    const entry = (sec: Section, offset: number, count: number, stride: number) => {
+      const e = base + SECTION_TABLE + sec * TABLE_ENTRY_WORDS;
+      u[e + TableEntry.offset] = offset;
+      u[e + TableEntry.count] = count;
+      u[e + TableEntry.stride] = stride;
+    };
+    entry(Section.Vertices, vOff, 3, vertexStride);
+    entry(Section.Amoebas, aOff, 1, amoebaStride);
+    for (let i = 0; i < 3; i++) {
+      const v = base + vOff + i * vertexStride;
+      f[v + VertexWord.x] = i;
+      f[v + VertexWord.y] = 10 + i;
+      if (extra > 0) f[v + vertexStride - 1] = 999; // the appended word
+    }
+    const r = base + aOff;
+    u[r + AmoebaWord.id] = 42;
+    u[r + AmoebaWord.vertexCount] = 3;
+    f[r + AmoebaWord.centroidX] = 1.5;
+    f[r + AmoebaWord.centroidY] = 2.5;
+    f[r + AmoebaWord.area] = 33;
     return { memory, source: { memory: () => memory, address: () => base * 4 } };
   }
 
@@ -246,9 +314,13 @@ describe('decoder checks on a synthetic buffer', () => {
     expect(() => new StateBuffer(synthetic(STATE_MAGIC, 2).source).sync()).toThrow(StateBufferError);
   });
 
+  it('refuses records shorter than this build knows, rather than reading a neighbour\'s words', () => {
+    expect(() => new StateBuffer(synthetic(STATE_MAGIC, STATE_VERSION, -1).source).sync()).toThrow(/section 0 .*malformed/);
+  });
+
   it('refuses a section that runs past the buffer', () => {
     const { memory, source } = synthetic();
-    new Uint32Array(memory)[64 + 21] = 50; // amoeba count far beyond the total
+    new Uint32Array(memory)[64 + SECTION_TABLE + Section.Amoebas * TABLE_ENTRY_WORDS + TableEntry.count] = 50; // far beyond the total
     expect(() => new StateBuffer(source).sync()).toThrow(/section 1/);
   });
 });

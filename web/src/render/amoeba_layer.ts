@@ -2,19 +2,20 @@
 // smoothed, and drawn as one mesh (multiplied): a band across the outline carrying the soft halo,
 // the dark membrane line and the refractive bright line just inside it (one texture profile), and
 // the body's fill, triangulated by ear clipping inside the band. The interior is drawn from the
-// cell's own particles (sizes and tints from the core) as Gaussian splats multiplied on: their
+// cell's own particles (sizes and tints chosen in cytoplasm.ts from their ids and generations) as Gaussian splats multiplied on: their
 // absorbances add, so they read as one continuous, blurred cytoplasm without a filter pass, and
 // particles of another tint (grown by consumption) keep it. Over them crisp fine granules and a
 // lobed nucleus (visual only). Particles toward the heading fade, so the leading edge stays clear.
 import { Container } from 'pixi.js';
 import earcut from 'earcut';
-import { AMOEBA_FLAG_MOVING, Section, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { AmoebaFlag, ParticleWord, Section, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
 import { boosted, packColor } from './colour';
-import { particleIdAt } from './state_fields';
+import { particleSizeFactor, particleTint } from './cytoplasm';
 import { TransmissionMesh, white } from './transmission_mesh';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
@@ -139,7 +140,7 @@ export class AmoebaLayer {
     const radius = Math.sqrt(Math.max(1, s.amoebaArea(a)) / Math.PI);
 
     // Heading: toward the goal while crawling, eased so the clear front does not flicker.
-    if (s.amoebaFlags(a) & AMOEBA_FLAG_MOVING) {
+    if (s.amoebaFlags(a) & AmoebaFlag.Moving) {
       const gx = s.amoebaGoalX(a) - cx, gy = s.amoebaGoalY(a) - cy;
       const len = Math.hypot(gx, gy);
       if (len > 1e-3) {
@@ -160,8 +161,8 @@ export class AmoebaLayer {
     // Cytoplasm: one splat per particle; then the granules over all of them.
     for (let i = first; i < first + count; i++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
-      const id = particleIdAt(s, i, r);
+      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
+      const pr = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id), tint = particleTint(id, u[r + ParticleWord.generation]!);
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const p = cyto.next(splat);
@@ -175,8 +176,8 @@ export class AmoebaLayer {
     }
     for (let i = first; i < first + count; i++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
-      const id = particleIdAt(s, i, r);
+      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
+      const pr = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id), tint = particleTint(id, u[r + ParticleWord.generation]!);
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
@@ -199,8 +200,8 @@ export class AmoebaLayer {
     if (n < 3) return 0;
     const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
     const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
-    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride]!;
-    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + 1]!;
+    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride + VertexWord.x]!;
+    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + VertexWord.y]!;
     if (this.ring.length < n * 2) this.ring = new Float32Array(n * 2);
     const ring = this.ring;
     for (let i = 0; i < n; i++) {

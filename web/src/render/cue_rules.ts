@@ -1,6 +1,6 @@
 // The rules of the absorption cues (cues.ts draws them): which events make one, how each spreads
 // and fades, and how long it lives. Pure, tested in cues.test.ts.
-import { EventKind, EventType } from './state_fields';
+import { EventType, ObjectKind } from '../core/state_layout';
 
 export type CueKind = 'ripple' | 'puff';
 
@@ -22,8 +22,8 @@ export const MAX_CUES = 64;
 
 /** The cue an event asks for, or null: absorption started → ripple, consumed → puff. */
 export function cueForEvent(type: number, kind: number, size: number, x: number, y: number, time: number): Cue | null {
-  if (kind === EventKind.Particle) return null;
-  const area = size > 0 ? size : kind === EventKind.RigidCell ? 20 : 1;
+  if (kind === ObjectKind.Particle) return null;
+  const area = size > 0 ? size : kind === ObjectKind.RigidCell ? 20 : 1;
   const radius = Math.sqrt(area / Math.PI);
   if (type === EventType.AbsorptionStarted) return { kind: 'ripple', x, y, radius, start: time, duration: RIPPLE_SECONDS };
   if (type === EventType.Consumed) return { kind: 'puff', x, y, radius, start: time, duration: PUFF_SECONDS };

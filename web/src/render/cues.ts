@@ -8,7 +8,7 @@ import type { Atlas } from './atlas';
 import { rgba } from './colour';
 import { cueForEvent, cueShape, CueList } from './cue_rules';
 import type { ParticleBatch } from './particle_batch';
-import { eventKind, eventSize, EventType } from './state_fields';
+import { EventType } from '../core/state_layout';
 
 const RIPPLE_TINT = rgba(0.5, 0.54, 0.6, 1);
 const PUFF_TINT = rgba(0.7, 0.68, 0.64, 1);
@@ -27,7 +27,7 @@ export class CueLayer {
     for (let i = 0; i < s.eventCount; i++) {
       const type = s.eventType(i);
       if (type !== EventType.AbsorptionStarted && type !== EventType.Consumed) continue;
-      const cue = cueForEvent(type, eventKind(s, i), eventSize(s, i), s.eventX(i), s.eventY(i), time);
+      const cue = cueForEvent(type, s.eventKind(i), s.eventSize(i), s.eventX(i), s.eventY(i), time);
       if (cue) this.list.add(cue);
     }
   }

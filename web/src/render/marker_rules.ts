@@ -43,20 +43,6 @@ export function labelPlacement(chevrons: readonly { x: number; y: number }[], co
   return best ? { x: best.x, y: best.y - CHEVRON_PX.h - 4 } : null;
 }
 
-/** Ray casting: is (x, y) inside the polygon of `n` points read by `px`/`py`? */
-export function insidePolygon(x: number, y: number, n: number, px: (i: number) => number, py: (i: number) => number): boolean {
-  let inside = false;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    const yi = py(i), yj = py(j);
-    if (yi > y !== yj > y) {
-      const xi = px(i), xj = px(j);
-      if (x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
-    }
-  }
-  return inside;
-}
-
-
 const smooth = (e0: number, e1: number, x: number): number => {
   const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
   return t * t * (3 - 2 * t);

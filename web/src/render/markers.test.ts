@@ -1,6 +1,6 @@
 // On-world markers: placement in screen space, the score popup's rise and fade, ownership tests.
 import { describe, expect, it } from 'vitest';
-import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_RISE_PX, scorePopup } from './marker_rules';
+import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, labelPlacement, SCORE_RISE_PX, scorePopup } from './marker_rules';
 
 describe('green arrow', () => {
   it('sits above the cell top in screen pixels, bobbing a few pixels (still with reduced motion)', () => {
@@ -39,18 +39,5 @@ describe('consumption marker label', () => {
     expect(DEFAULT_HINTS.absorbableArrows).toBe(false);
     expect(DEFAULT_HINTS.consumeMarker).toBe(false);
     expect(DEFAULT_HINTS.consumeKeyLabel).toMatch(/Q/);
-  });
-});
-
-describe('point in the player outline (ray casting)', () => {
-  // A concave "C": a square with a notch cut in from the right.
-  const poly = [[0, 0], [10, 0], [10, 4], [4, 4], [4, 6], [10, 6], [10, 10], [0, 10]];
-  const inside = (x: number, y: number) => insidePolygon(x, y, poly.length, (i) => poly[i]![0]!, (i) => poly[i]![1]!);
-  it('tells inside from outside on a concave outline', () => {
-    expect(inside(2, 5)).toBe(true);
-    expect(inside(7, 2)).toBe(true);
-    expect(inside(7, 5)).toBe(false); // in the notch
-    expect(inside(12, 5)).toBe(false);
-    expect(inside(-1, -1)).toBe(false);
   });
 });

@@ -5,22 +5,11 @@
 // key to hold written once above them. All off until enabled (`SceneRenderer.setHints`).
 // The placement and timing rules are in marker_rules.ts.
 import { BitmapFont, BitmapText, Container, Sprite } from 'pixi.js';
-import { Section, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { AgarWord, Section, SoftBodyFlag, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import type { Camera } from './camera';
-import {
-  agarOwner,
-  agarStage,
-  amoebaRigidInside,
-  hasSoftOwner,
-  SOFT_BODY_RIGID,
-  SOFT_FLAG_ABSORBABLE,
-  softFlags,
-  softOwner,
-  softStage,
-  Stage,
-} from './state_fields';
-import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_SECONDS, scorePopup, type Hints } from './marker_rules';
+import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, labelPlacement, SCORE_SECONDS, scorePopup, type Hints } from './marker_rules';
 
 const FONT = 'PhagoMarker';
 const MAX_SCORES = 16;
@@ -82,29 +71,30 @@ export class MarkerLayer {
       const pid = player >= 0 ? s.amoebaId(player) : -1;
       const vStride = s.stride(Section.Vertices);
       for (let i = 0; i < s.softBodyCount; i++) {
-        if (s.softBodyKind(i) !== SOFT_BODY_RIGID) continue;
+        if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
         const r = s.record(Section.SoftBodies, i);
-        const stage = softStage(s, i);
-        const kx = f[r + 4]!, ky = f[r + 5]!;
-        if (this.hints.absorbableArrows && stage === Stage.Free && softFlags(s, i) & SOFT_FLAG_ABSORBABLE) {
+        const stage = u[r + SoftBodyWord.stage]!;
+        const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!;
+        if (this.hints.absorbableArrows && stage === Stage.Free && u[r + SoftBodyWord.flags]! & SoftBodyFlag.Absorbable) {
           // The cell's top on screen: its highest outline point.
-          const first = u[r + 2]!, n = u[r + 3]!, satR = f[r + 7]!;
+          const first = u[r + SoftBodyWord.firstVertex]!, n = u[r + SoftBodyWord.vertexCount]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
+          const v0 = s.record(Section.Vertices, first);
           let top = -Infinity;
-          for (let k = 0; k < n; k++) top = Math.max(top, f[s.record(Section.Vertices, first) + k * vStride + 1]!);
+          for (let k = 0; k < n; k++) top = Math.max(top, f[v0 + k * vStride + VertexWord.y]!);
           camera.worldToScreen(kx, top + satR, pt);
           const at = arrowPlacement(pt.x, pt.y, time, reducedMotion);
           if (this.onScreen(camera, at.x, at.y, 40)) this.place(this.arrows, arrows++, 'arrow', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
         }
-        if (this.hints.consumeMarker && player >= 0 && stage >= Stage.Absorbed && this.ownedRigid(s, i, player, pid, kx, ky)) {
-          chevrons = this.addChevron(camera, kx, ky, f[r + 11]! * 0.5, stage, chevrons);
+        if (this.hints.consumeMarker && player >= 0 && stage >= Stage.Absorbed && u[r + SoftBodyWord.owner] === pid) {
+          chevrons = this.addChevron(camera, kx, ky, f[r + SoftBodyWord.restRadius]! * 0.5, stage, chevrons);
         }
       }
       if (this.hints.consumeMarker && player >= 0) {
         for (let i = 0; i < s.agarCount; i++) {
-          const stage = agarStage(s, i);
-          if (stage < Stage.Absorbed || agarOwner(s, i) !== pid) continue;
           const r = s.record(Section.Agar, i);
-          chevrons = this.addChevron(camera, f[r]!, f[r + 1]!, f[r + 2]!, stage, chevrons);
+          const stage = u[r + AgarWord.stage]!;
+          if (stage < Stage.Absorbed || u[r + AgarWord.owner] !== pid) continue;
+          chevrons = this.addChevron(camera, f[r + AgarWord.x]!, f[r + AgarWord.y]!, f[r + AgarWord.radius]!, stage, chevrons);
         }
       }
     }
@@ -135,16 +125,6 @@ export class MarkerLayer {
       g.text.position.set(Math.round(pt.x), Math.round(pt.y - 12 - pop.rise));
       g.text.alpha = pop.alpha;
     }
-  }
-
-  /** An absorbed rigid cell belongs to the player: by its owner word when the core writes one
-   * (proposed soft-body word 16), else by lying inside the player's outline while the player
-   * reports a rigid cell inside. */
-  private ownedRigid(s: StateBuffer, i: number, player: number, pid: number, kx: number, ky: number): boolean {
-    if (hasSoftOwner(s)) return softOwner(s, i) === pid;
-    if (amoebaRigidInside(s, player) === 0) return false;
-    const first = s.amoebaFirstVertex(player), n = s.amoebaVertexCount(player);
-    return insidePolygon(kx, ky, n, (k) => s.vertexX(first + k), (k) => s.vertexY(first + k));
   }
 
   private addChevron(camera: Camera, x: number, y: number, radius: number, stage: number, count: number): number {

@@ -6,7 +6,8 @@
 // The fan's centre is the (mobile) kernel and maps to the texture's pale centre, so the central
 // pallor follows the kernel as it moves.
 import { Container } from 'pixi.js';
-import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { Section, SoftBodyKind, SoftBodyWord, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import { hash01 } from './rng';
 import { TransmissionMesh, white } from './transmission_mesh';
@@ -41,21 +42,21 @@ export class PlateletLayer {
     let p = 0;
     for (let k = 0; k < this.records.length; k++) {
       const r = s.record(Section.SoftBodies, this.records[k]!);
-      const first = u[r + 2]!, n = u[r + 3]!;
-      const kx = f[r + 4]!, ky = f[r + 5]!, satR = f[r + 7]!;
+      const first = u[r + SoftBodyWord.firstVertex]!, n = u[r + SoftBodyWord.vertexCount]!;
+      const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
       const start = p;
       const end = p + 1 + 2 * n;
       // Unmoved: its kernel and two opposite satellites are bit for bit where they were (exact
       // for sleeping bodies; an awake body never keeps all three still).
       const w0 = vOff + first * vStride, wh = vOff + (first + (n >> 1)) * vStride, last = this.last;
-      if (!rebuilt && pos[p * 2] === kx && pos[p * 2 + 1] === ky && last[k * 4] === f[w0] && last[k * 4 + 1] === f[w0 + 1] && last[k * 4 + 2] === f[wh] && last[k * 4 + 3] === f[wh + 1]) {
+      if (!rebuilt && pos[p * 2] === kx && pos[p * 2 + 1] === ky && last[k * 4] === f[w0 + VertexWord.x] && last[k * 4 + 1] === f[w0 + VertexWord.y] && last[k * 4 + 2] === f[wh + VertexWord.x] && last[k * 4 + 3] === f[wh + VertexWord.y]) {
         p = end;
         continue;
       }
-      last[k * 4] = f[w0]!;
-      last[k * 4 + 1] = f[w0 + 1]!;
-      last[k * 4 + 2] = f[wh]!;
-      last[k * 4 + 3] = f[wh + 1]!;
+      last[k * 4] = f[w0 + VertexWord.x]!;
+      last[k * 4 + 1] = f[w0 + VertexWord.y]!;
+      last[k * 4 + 2] = f[wh + VertexWord.x]!;
+      last[k * 4 + 3] = f[wh + VertexWord.y]!;
       if (start < lo) lo = start;
       if (end > hi) hi = end;
       pos[p * 2] = kx;
@@ -63,7 +64,7 @@ export class PlateletLayer {
       const ring = p + 1; // satellites at ring + 2i, midpoints at ring + 2i + 1
       for (let i = 0; i < n; i++) {
         const w = vOff + (first + i) * vStride, q = ring + 2 * i;
-        const x = f[w]!, y = f[w + 1]!;
+        const x = f[w + VertexWord.x]!, y = f[w + VertexWord.y]!;
         const dx = x - kx, dy = y - ky;
         const out = (satR * push[q]!) / (Math.hypot(dx, dy) || 1);
         pos[q * 2] = x + dx * out;
@@ -86,7 +87,7 @@ export class PlateletLayer {
     // A hash of ids and vertex counts, so the per-frame check allocates nothing.
     let sig = 0x811c9dc5, m = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== SOFT_BODY_PLATELET) continue;
+      if (s.softBodyKind(i) !== SoftBodyKind.Platelet) continue;
       this.records[m++] = i;
       sig = Math.imul(sig ^ s.softBodyId(i), 16777619);
       sig = Math.imul(sig ^ s.softBodyVertexCount(i), 16777619);

@@ -16,7 +16,8 @@
 // Absorbed cells (stages 2, 3) keep drawing at their scale inside the amoeba, their cilia slowing
 // and fading, and pale as they are digested.
 import { Container } from 'pixi.js';
-import { Section, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { Section, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas, RegionName } from './atlas';
 import {
   beatPhase,
@@ -33,7 +34,6 @@ import {
   type Orientation,
 } from './paramecium';
 import { hash01 } from './rng';
-import { SOFT_BODY_RIGID, softFrontIndex, softScale, softStage, Stage } from './state_fields';
 import { TransmissionMesh, white } from './transmission_mesh';
 
 /** Cilia per unit of outline length. */
@@ -150,10 +150,10 @@ export class RigidCellLayer {
   private writeCell(s: StateBuffer, b: Block, time: number, dt: number, ciliumWidth: number, ciliaAlpha: number, view: ViewRect, options: RigidCellOptions): void {
     const f = s.f32, u = s.u32, mesh = this.mesh, pos = mesh.positions, col = mesh.colors;
     const r = s.record(Section.SoftBodies, b.record);
-    const first = u[r + 2]!, n = b.n, m = 2 * n;
-    const kx = f[r + 4]!, ky = f[r + 5]!, satR = f[r + 7]!;
-    const halfLength = f[r + 11]!;
-    const stage = softStage(s, b.record), scale = softScale(s, b.record);
+    const first = u[r + SoftBodyWord.firstVertex]!, n = b.n, m = 2 * n;
+    const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
+    const halfLength = f[r + SoftBodyWord.restRadius]!;
+    const stage = u[r + SoftBodyWord.stage]!, scale = f[r + SoftBodyWord.scale]!;
     const look = b.look;
     const setEnd = b.cilia + b.ciliaCount * 6;
 
@@ -176,10 +176,10 @@ export class RigidCellLayer {
     const w0 = vOff + first * vStride;
     for (let i = 0; i < n; i++) {
       const w = w0 + i * vStride, wp = w0 + ((i + n - 1) % n) * vStride, wn = w0 + ((i + 1) % n) * vStride;
-      const tx = f[wn]! - f[wp]!, ty = f[wn + 1]! - f[wp + 1]!;
+      const tx = f[wn + VertexWord.x]! - f[wp + VertexWord.x]!, ty = f[wn + VertexWord.y]! - f[wp + VertexWord.y]!;
       const out = satR / (Math.hypot(tx, ty) || 1);
-      ring[4 * i] = f[w]! + ty * out;
-      ring[4 * i + 1] = f[w + 1]! - tx * out;
+      ring[4 * i] = f[w + VertexWord.x]! + ty * out;
+      ring[4 * i + 1] = f[w + VertexWord.y]! - tx * out;
       cx += ring[4 * i]!;
       cy += ring[4 * i + 1]!;
     }
@@ -206,7 +206,7 @@ export class RigidCellLayer {
     const motion = options.reducedMotion ? 0 : 1;
     const rate = (1.3 + 1.6 * Math.min(1, look.speed / 3)) * activity;
     look.beats += rate * dt * motion;
-    const turnedNow = softFrontIndex(s, b.record) !== 0;
+    const turnedNow = s.softBodyFrontIndex(b.record) !== 0;
     const target = turnedNow ? 1 : 0;
     const step = options.reducedMotion ? 1 : dt / TURN_SECONDS;
     look.turn = look.turn < target ? Math.min(target, look.turn + step) : Math.max(target, look.turn - step);
@@ -340,7 +340,7 @@ export class RigidCellLayer {
     const pass = ++this.pass;
     let sig = 0x811c9dc5, count = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== SOFT_BODY_RIGID) continue;
+      if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
       count++;
       sig = Math.imul(sig ^ s.softBodyId(i), 16777619);
       sig = Math.imul(sig ^ s.softBodyVertexCount(i), 16777619);
@@ -353,7 +353,7 @@ export class RigidCellLayer {
     const blocks: Block[] = [];
     let verts = 0, idx = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== SOFT_BODY_RIGID) continue;
+      if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
       const id = s.softBodyId(i), n = s.softBodyVertexCount(i);
       if (n < 8 || n % 2 !== 0) continue; // the core always gives an even ring of at least 8
       const look = this.look(s, i, id, n, pass);
@@ -426,13 +426,13 @@ export class RigidCellLayer {
     let look = this.looks.get(id);
     if (!look || look.sites[0].length === 0) {
       // The cell's full-size proportions from its outline now: its aspect sets where cilia sit.
-      const halfLength = s.softBodyRestRadius(i) / Math.max(0.05, softScale(s, i));
+      const halfLength = s.softBodyRestRadius(i) / Math.max(0.05, s.softBodyScale(i));
       const aspect = estimateAspect(s, i, n);
       const b = halfLength * aspect;
       const perimeter = Math.PI * (3 * (halfLength + b) - Math.sqrt((3 * halfLength + b) * (halfLength + 3 * b)));
       const count = Math.max(CILIA_MIN, Math.min(CILIA_MAX, Math.round(perimeter * CILIA_PER_UNIT)));
       const mirrored = hash01(id * 5 + 2) < 0.5;
-      const turned = softFrontIndex(s, i) !== 0;
+      const turned = s.softBodyFrontIndex(i) !== 0;
       look = {
         pass,
         variant: hash01(id * 3 + 1) < 0.5 ? 0 : 1,
