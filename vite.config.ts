@@ -18,7 +18,7 @@ export default defineConfig({
   server: { host: '127.0.0.1' },
   test: {
     // Playwright specs live in tests/e2e and must not be picked up by vitest.
-    include: ['web/**/*.test.ts', 'wasm/tests/js/**/*.test.ts'],
+    include: ['web/**/*.test.ts', 'wasm/tests/js/**/*.test.ts', 'scripts/**/*.test.ts'],
     environment: 'node',
   },
 });

@@ -5,7 +5,7 @@
 // `u32[b + 4]`, `HEAPU32[b + 51]`, `r[14] =`, `put(r + 5, …)`, `f[r]` (word 0 implied), and for the
 // old stride guards `stride(…) > 4`. Views are the names the code gives them (below); other arrays
 // (meshes, pixels, logs) are not looked at.
-import { readdirSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -67,7 +67,7 @@ function* files(dir) {
 
 export function scan(root) {
   const out = [];
-  for (const r of ROOTS) {
+  for (const r of ROOTS.filter((d) => existsSync(join(root, d)))) {
     for (const p of files(join(root, r))) {
       const rel = relative(root, p);
       if (ALLOWED.has(rel)) continue;

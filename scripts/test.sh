@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Runs every test suite in order and stops at the first failure:
-#   1. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
-#   2. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
-#   3. vitest: TypeScript unit tests and Node tests that load the real wasm build
-#   4. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
-#   5. the benchmark's --quick mode, whose JSON must have every field (figures go to build/bench)
+#   1. the state layout: files generated from wasm/schema/state_layout.json are current
+#      (scripts/gen-state-layout.mjs --check) and no numeric field offset is used elsewhere
+#      (scripts/check-offsets.mjs)
+#   2. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
+#   3. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
+#   4. vitest: TypeScript unit tests and Node tests that load the real wasm build
+#   5. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
+#   6. the benchmark's --quick mode, whose JSON must have every field (figures go to build/bench)
 # Run `bash scripts/setup.sh --test` first (`npm test` does both).
 # Extra arguments are passed to Playwright, e.g. `bash scripts/test.sh --grep zoom`.
 set -euo pipefail
@@ -14,31 +17,38 @@ cd "$root"
 
 t_all=$SECONDS
 stage_no=0
+stages=6
 stage() {
   stage_no=$((stage_no + 1))
-  printf '\n==================== [test %d/5] %s ====================\n' "$stage_no" "$*"
+  printf '\n==================== [test %d/%d] %s ====================\n' "$stage_no" "$stages" "$*"
   t_stage=$SECONDS
 }
 passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
 trap 'rc=$?; [ $rc -eq 0 ] || printf "\n[test] FAILED in stage %d (exit %d) after %d s\n" "$stage_no" "$rc" "$((SECONDS - t_all))" >&2' EXIT
 
-# --- 1. native ----------------------------------------------------------------------------------
+# --- 1. state layout -----------------------------------------------------------------------------
+stage "state layout: generated files current, no numeric offsets (wasm/schema/state_layout.json)"
+node scripts/gen-state-layout.mjs --check
+node scripts/check-offsets.mjs
+passed "state layout"
+
+# --- 2. native ----------------------------------------------------------------------------------
 stage "native GoogleTest (build/native)"
 [ -x build/native/phago_tests ] || { echo "build/native/phago_tests missing: run 'bash scripts/setup.sh --test'" >&2; exit 1; }
 ctest --test-dir build/native --output-on-failure --no-tests=error -j "$(nproc)" --timeout 600
 passed "native tests"
 
-# --- 2. fuzz corpus -----------------------------------------------------------------------------
+# --- 3. fuzz corpus -----------------------------------------------------------------------------
 stage "fuzz seed corpus under ASan + UBSan (build/fuzz)"
 bash scripts/fuzz.sh --replay
 passed "fuzz corpus"
 
-# --- 3. vitest ----------------------------------------------------------------------------------
-stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts)"
+# --- 4. vitest ----------------------------------------------------------------------------------
+stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts, scripts/**/*.test.ts)"
 node node_modules/vitest/vitest.mjs run
 passed "vitest"
 
-# --- 4. Playwright ------------------------------------------------------------------------------
+# --- 5. Playwright ------------------------------------------------------------------------------
 stage "Playwright e2e in /usr/bin/chromium (tests/e2e)"
 [ -f dist/index.html ] || { echo "dist/index.html missing: run 'bash scripts/setup.sh'" >&2; exit 1; }
 # A free port for the preview server Playwright starts (4173 unless taken, e.g. by another run).
@@ -54,7 +64,7 @@ fi
 node node_modules/@playwright/test/cli.js test "$@"
 passed "Playwright"
 
-# --- 5. bench --quick ----------------------------------------------------------------------------
+# --- 6. bench --quick ----------------------------------------------------------------------------
 stage "npm run bench -- --quick (into build/bench; docs/performance.md comes from a full run)"
 node scripts/bench.mjs --quick --out build/bench
 node scripts/bench/check.mjs build/bench/performance.json

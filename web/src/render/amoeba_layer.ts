@@ -57,6 +57,9 @@ export class AmoebaLayer {
   private ring = new Float32Array(0);
   private flat = new Float64Array(0);
   private coarse = new Float64Array(0);
+  /** One cell's particle tints and drawn radii this frame (scratch). */
+  private tints = new Uint32Array(0);
+  private sizes = new Float32Array(0);
   private pass = 0;
   private blur = true;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
@@ -159,10 +162,17 @@ export class AmoebaLayer {
     const first = s.amoebaFirstParticle(a), count = s.amoebaParticleCount(a);
     const invR = 1 / radius;
     // Cytoplasm: one splat per particle; then the granules over all of them.
-    for (let i = first; i < first + count; i++) {
+    if (this.tints.length < count) {
+      this.tints = new Uint32Array(count * 2);
+      this.sizes = new Float32Array(count * 2);
+    }
+    const tints = this.tints, sizes = this.sizes;
+    for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
       const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
-      const pr = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id), tint = particleTint(id, u[r + ParticleWord.generation]!);
+      // Looks from physical facts, once per particle and frame (the granules reuse them).
+      const pr = (sizes[k] = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id));
+      const tint = (tints[k] = particleTint(id, u[r + ParticleWord.generation]!));
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const p = cyto.next(splat);
@@ -174,10 +184,10 @@ export class AmoebaLayer {
       }
       p.color = boosted(tint, (options.blur ? SPLAT_ALPHA : 0.75) * (1 - 0.85 * front));
     }
-    for (let i = first; i < first + count; i++) {
+    for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
       const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
-      const pr = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id), tint = particleTint(id, u[r + ParticleWord.generation]!);
+      const pr = sizes[k]!, tint = tints[k]!;
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
