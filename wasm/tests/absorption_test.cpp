@@ -36,6 +36,13 @@ bool driveUntil(World& w, b2Vec2 goal, float seconds, Done done, uint32_t button
   return false;
 }
 
+// Word `word` of record `i` of `section` in the world's state buffer.
+uint32_t stateWord(const World& w, layout::Section section, uint32_t i, uint32_t word) {
+  const std::vector<uint32_t>& s = w.state();
+  const uint32_t* e = &s[layout::kSectionTable + uint32_t(section) * layout::kTableEntryWords];
+  return s[e[layout::table::kOffset] + i * e[layout::table::kStride] + word];
+}
+
 int countEvents(const World& w, EventType type) {
   int n = 0;
   for (const Event& e : w.events()) n += e.type == type;
@@ -163,6 +170,8 @@ TEST(Consumption, HoldingConsumeDestroysTheObjectAndGrowsTheCell) {
   const uint32_t id = r->id();
   const float eaten = r->area();
   ASSERT_TRUE(driveUntil(*world, b2Vec2(10, 0), 10, [&] { return r->stage == Stage::Absorbed; }));
+  // The state buffer names the owner of the swallowed cell (readers once guessed it by geometry).
+  EXPECT_EQ(stateWord(*world, layout::Section::SoftBodies, 0, layout::soft_body::kOwner), cell.id());
   const int particles0 = cell.particleCount();
   const size_t links0 = cell.links().size();
   const float area0 = cell.area();
@@ -183,6 +192,14 @@ TEST(Consumption, HoldingConsumeDestroysTheObjectAndGrowsTheCell) {
   EXPECT_GT(cell.links().size(), links0);
   EXPECT_GT(cell.area(), area0);
   EXPECT_EQ(world->particlesOutside(), 0u);
+  // The grown particles are generation 1 (the first meal) in the buffer; the rest are the fill.
+  int grown = 0;
+  for (uint32_t i = 0; i < uint32_t(cell.particleCount()); ++i) {
+    const uint32_t generation = stateWord(*world, layout::Section::Particles, i, layout::particle::kGeneration);
+    EXPECT_LE(generation, 1u);
+    grown += generation == 1;
+  }
+  EXPECT_EQ(grown, cell.particleCount() - particles0);
 }
 
 TEST(Consumption, ConsumingSlowsTheCellMarkedly) {
