@@ -2,8 +2,8 @@
  *
  * One world per handle. Every function validates its arguments and returns a status
  * (PHAGO_OK or a negative PHAGO_E_* code) instead of crashing; phago_last_error() then says why.
- * The state buffer layout is documented in docs/state-buffer.md and mirrored by
- * web/src/core/state_buffer.ts; bump PHAGO_STATE_VERSION on any change to it. */
+ * The state buffer layout is declared in wasm/schema/state_layout.json (docs/state-buffer.md);
+ * fields are only appended; bump PHAGO_STATE_VERSION only if one ever moves. */
 #ifndef PHAGO_H
 #define PHAGO_H
 

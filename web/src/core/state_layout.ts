@@ -218,7 +218,7 @@ export abstract class StateLayoutReader {
   get headerWords(): number { return this.u32[this.base + 2]!; }
   /** total words in the buffer (words) */
   get totalWords(): number { return this.u32[this.base + 3]!; }
-  /** frame: fixed steps taken since the world was created (steps) */
+  /** fixed steps taken since the world was created (steps) */
   get frame(): number { return this.u32[this.base + 4]!; }
   /** simulated time (s) */
   get time(): number { return this.f32[this.base + 5]!; }
