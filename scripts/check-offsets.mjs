@@ -1,6 +1,7 @@
 // Fails when code outside the generated layout files knows a state-buffer word by number
 // (docs/state-buffer.md: fields are read and written by name, from wasm/schema/state_layout.json).
-// `node scripts/check-offsets.mjs` lists every hit as file:line and exits 1 if there is one.
+// `node scripts/check-offsets.mjs [--root DIR]` lists every hit as file:line and exits 1 if there
+// is one (`--root`: another tree, e.g. an old commit's `git archive`).
 // It looks for indexing of a view over the buffer with a literal word, e.g. `f[r + 11]`,
 // `u32[b + 4]`, `HEAPU32[b + 51]`, `r[14] =`, `put(r + 5, …)`, `f[r]` (word 0 implied), and for the
 // old stride guards `stride(…) > 4`. Views are the names the code gives them (below); other arrays
@@ -78,7 +79,8 @@ export function scan(root) {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const root = fileURLToPath(new URL('..', import.meta.url));
+  const at = process.argv.indexOf('--root');
+  const root = at > 0 ? process.argv[at + 1] : fileURLToPath(new URL('..', import.meta.url));
   const hits = scan(root);
   for (const h of hits) console.error(`${h.file}:${h.line}: ${h.why}: ${h.text}`);
   const files = new Set(hits.map((h) => h.file)).size;
