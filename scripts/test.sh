@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test suite in order and stops at the first failure:
-#   1. static checks of the TypeScript: the type checker (tsc --noEmit), typescript-eslint
-#      (eslint.config.js) and the formatter (prettier --check, .prettierrc.json)
+#   1. static checks: the state layout's generated files are current (scripts/gen-state-layout.mjs
+#      --check) and no numeric field offset is used elsewhere (scripts/check-offsets.mjs); the type
+#      checker (tsc --noEmit), typescript-eslint (eslint.config.js) and the formatter (prettier --check)
 #   2. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
 #   3. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
 #   4. vitest: TypeScript unit tests and Node tests that load the real wasm build
@@ -16,16 +17,19 @@ cd "$root"
 
 t_all=$SECONDS
 stage_no=0
+stages=6
 stage() {
   stage_no=$((stage_no + 1))
-  printf '\n==================== [test %d/6] %s ====================\n' "$stage_no" "$*"
+  printf '\n==================== [test %d/%d] %s ====================\n' "$stage_no" "$stages" "$*"
   t_stage=$SECONDS
 }
 passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
 trap 'rc=$?; [ $rc -eq 0 ] || printf "\n[test] FAILED in stage %d (exit %d) after %d s\n" "$stage_no" "$rc" "$((SECONDS - t_all))" >&2' EXIT
 
 # --- 1. static checks ---------------------------------------------------------------------------
-stage "tsc --noEmit, eslint, prettier --check"
+stage "state layout (wasm/schema/state_layout.json), tsc --noEmit, eslint, prettier --check"
+node scripts/gen-state-layout.mjs --check
+node scripts/check-offsets.mjs
 node node_modules/typescript/bin/tsc --noEmit -p .
 node node_modules/eslint/bin/eslint.js .
 node node_modules/prettier/bin/prettier.cjs --check --log-level warn '**/*.{ts,mjs,js}'
@@ -43,7 +47,7 @@ bash scripts/fuzz.sh --replay
 passed "fuzz corpus"
 
 # --- 4. vitest ----------------------------------------------------------------------------------
-stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts)"
+stage "vitest (web/**/*.test.ts, wasm/tests/js/**/*.test.ts, scripts/**/*.test.ts)"
 node node_modules/vitest/vitest.mjs run
 passed "vitest"
 

@@ -2,15 +2,12 @@
 // events, the best score of the scene and time limit, the HUD's score, clock and tip, and the
 // "+points" the renderer shows where something was eaten.
 import type { StateBuffer } from '../core/state_buffer';
+import { AmoebaFlag, EventType, SoftBodyFlag, SoftBodyKind } from '../core/state_layout';
 import type { Camera } from '../render/camera';
 import type { Hud } from '../ui/hud';
 import { GameRound, type RoundSummary } from './game_rules';
 import { loadBest, recordBest, type KeyValueStore } from './settings';
 import * as F from './state_fields';
-
-/** Amoeba flags (docs/state-buffer.md). */
-const FLAG_CONSUMING = 4;
-const FLAG_SWALLOWING = 8;
 
 export interface RoundOutput {
   hud: Hud;
@@ -67,8 +64,8 @@ export class Round {
     if (p < 0) return;
     const id = s.amoebaId(p);
     for (let i = 0; i < s.eventCount; i++) {
-      if (s.eventType(i) !== F.EVENT_CONSUMED || F.eventCell(s, i) !== id) continue;
-      const kind = F.eventKind(s, i), size = F.eventSize(s, i);
+      if (s.eventType(i) !== EventType.Consumed || s.eventCell(i) !== id) continue;
+      const kind = s.eventKind(i), size = s.eventSize(i);
       const points = this.rules.consume(kind, size);
       if (points <= 0) continue;
       this.out.hud.flashGain(points);
@@ -110,9 +107,9 @@ export class Round {
     if (p < 0) return '';
     const key = touch ? 'EAT' : 'Q';
     const flags = s.amoebaFlags(p);
-    const agar = F.agarInside(s, p), rigid = F.rigidInside(s, p);
-    if (flags & FLAG_CONSUMING && agar + rigid > 0) return `Digesting… keep holding ${key}`;
-    if (flags & FLAG_SWALLOWING) return 'Swallowing the cell…';
+    const agar = s.amoebaAgarInside(p), rigid = s.amoebaRigidInside(p);
+    if (flags & AmoebaFlag.Consuming && agar + rigid > 0) return `Digesting… keep holding ${key}`;
+    if (flags & AmoebaFlag.Frozen) return 'Swallowing the cell…';
     if (agar + rigid > 0) {
       const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
       return `${what} inside: hold ${key} to digest for points`;
@@ -127,7 +124,7 @@ export class Round {
 function absorbableInView(s: StateBuffer, c: Camera): boolean {
   const hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
   for (let i = 0; i < s.softBodyCount; i++) {
-    if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
+    if (s.softBodyKind(i) !== SoftBodyKind.RigidCell || !(s.softBodyFlags(i) & SoftBodyFlag.Absorbable)) continue;
     if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
   }
   return false;

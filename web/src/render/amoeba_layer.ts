@@ -2,19 +2,20 @@
 // smoothed, and drawn as one mesh (multiplied): a band across the outline carrying the soft halo,
 // the dark membrane line and the refractive bright line just inside it (one texture profile), and
 // the body's fill, triangulated by ear clipping inside the band. The interior is drawn from the
-// cell's own particles (sizes and tints from the core) as Gaussian splats multiplied on: their
+// cell's own particles (sizes and tints chosen in cytoplasm.ts from their ids and generations) as Gaussian splats multiplied on: their
 // absorbances add, so they read as one continuous, blurred cytoplasm without a filter pass, and
 // particles of another tint (grown by consumption) keep it. Over them crisp fine granules and a
 // lobed nucleus (visual only). Particles toward the heading fade, so the leading edge stays clear.
 import { Container } from 'pixi.js';
 import earcut from 'earcut';
-import { AMOEBA_FLAG_MOVING, Section, type StateBuffer } from '../core/state_buffer';
+import type { StateBuffer } from '../core/state_buffer';
+import { AmoebaFlag, ParticleWord, Section, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
 import { boosted, packColor, white } from './colour';
-import { particleIdAt } from './state_fields';
+import { particleSizeFactor, particleTint } from './cytoplasm';
 import { TransmissionMesh } from './transmission_mesh';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
@@ -56,6 +57,9 @@ export class AmoebaLayer {
   private ring = new Float32Array(0);
   private flat = new Float64Array(0);
   private coarse = new Float64Array(0);
+  /** One cell's particle tints and drawn radii this frame (scratch). */
+  private tints = new Uint32Array(0);
+  private sizes = new Float32Array(0);
   private pass = 0;
   private blur = true;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
@@ -139,7 +143,7 @@ export class AmoebaLayer {
     const radius = Math.sqrt(Math.max(1, s.amoebaArea(a)) / Math.PI);
 
     // Heading: toward the goal while crawling, eased so the clear front does not flicker.
-    if (s.amoebaFlags(a) & AMOEBA_FLAG_MOVING) {
+    if (s.amoebaFlags(a) & AmoebaFlag.Moving) {
       const gx = s.amoebaGoalX(a) - cx, gy = s.amoebaGoalY(a) - cy;
       const len = Math.hypot(gx, gy);
       if (len > 1e-3) {
@@ -158,10 +162,17 @@ export class AmoebaLayer {
     const first = s.amoebaFirstParticle(a), count = s.amoebaParticleCount(a);
     const invR = 1 / radius;
     // Cytoplasm: one splat per particle; then the granules over all of them.
-    for (let i = first; i < first + count; i++) {
+    if (this.tints.length < count) {
+      this.tints = new Uint32Array(count * 2);
+      this.sizes = new Float32Array(count * 2);
+    }
+    const tints = this.tints, sizes = this.sizes;
+    for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
-      const id = particleIdAt(s, i, r);
+      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
+      // Looks from physical facts, once per particle and frame (the granules reuse them).
+      const pr = (sizes[k] = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id));
+      const tint = (tints[k] = particleTint(id, u[r + ParticleWord.generation]!));
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const p = cyto.next(splat);
@@ -173,10 +184,10 @@ export class AmoebaLayer {
       }
       p.color = boosted(tint, (options.blur ? SPLAT_ALPHA : 0.75) * (1 - 0.85 * front));
     }
-    for (let i = first; i < first + count; i++) {
+    for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r]!, y = f[r + 1]!, pr = f[r + 2]!, tint = u[r + 3]!;
-      const id = particleIdAt(s, i, r);
+      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
+      const pr = sizes[k]!, tint = tints[k]!;
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
@@ -199,8 +210,8 @@ export class AmoebaLayer {
     if (n < 3) return 0;
     const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
     const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
-    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride]!;
-    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + 1]!;
+    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride + VertexWord.x]!;
+    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + VertexWord.y]!;
     if (this.ring.length < n * 2) this.ring = new Float32Array(n * 2);
     const ring = this.ring;
     for (let i = 0; i < n; i++) {
