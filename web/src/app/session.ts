@@ -511,6 +511,7 @@ export class Session implements UiActions {
       quality: this.level.name,
       qualityAuto: this.auto !== null,
       hints: this.hintsOn,
+      rims: s && this.renderer ? this.renderer.rimReport(s) : null,
     });
   }
 

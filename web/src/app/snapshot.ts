@@ -1,6 +1,7 @@
 // window.phago.snapshot(): the stable inspection API (docs/snapshot.md). Plain JSON in world
 // units; fields are only ever added, never renamed or removed.
 import { SOFT_BODY_PLATELET, type StateBuffer } from '../core/state_buffer';
+import type { RimReport } from '../render/amoeba_layer';
 import type { Camera } from '../render/camera';
 import * as F from './state_fields';
 import { fnv1aWords, hashHex } from './state_hash';
@@ -62,6 +63,8 @@ export interface Snapshot {
   /** The game's on-world hints (green arrows, consumption marker) are on: game mode only. */
   hints: boolean;
   notice: string | null;
+  /** What the last frame drew of the amoeba rims (issue 11): crossings 0 = every rim simple. */
+  rims: RimReport | null;
 }
 
 /** What the page knows besides the state buffer. */
@@ -82,6 +85,7 @@ export interface SnapshotContext {
   quality: string | null;
   qualityAuto: boolean;
   hints: boolean;
+  rims?: RimReport | null;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -103,6 +107,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     qualityAuto: c.qualityAuto,
     hints: c.hints,
     notice: c.notice,
+    rims: c.rims ?? null,
   };
   if (!s) {
     return {

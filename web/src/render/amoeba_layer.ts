@@ -1,7 +1,8 @@
-// Amoeboid cells (neutrophils, thesis 3.2.2): the chain outline pushed out by the link radius,
-// smoothed, and drawn as one mesh (multiplied): a band across the outline carrying the soft halo,
-// the dark membrane line and the refractive bright line just inside it (one texture profile), and
-// the body's fill, triangulated by ear clipping inside the band. The interior is drawn from the
+// Amoeboid cells (neutrophils, thesis 3.2.2): the chain centres smoothed, offset outward by the
+// link radius with every fold cut (rim.ts, so the rim stays simple at any bend), and drawn as one
+// mesh (multiplied): a band across the outline carrying the soft halo, the dark membrane line and
+// the refractive bright line just inside it (one texture profile), and the body's fill,
+// triangulated by ear clipping inside the band. The interior is drawn from the
 // cell's own particles (sizes and tints from the core) as Gaussian splats multiplied on: their
 // absorbances add, so they read as one continuous, blurred cytoplasm without a filter pass, and
 // particles of another tint (grown by consumption) keep it. Over them crisp fine granules and a
@@ -14,6 +15,7 @@ import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
 import { boosted, packColor } from './colour';
+import { normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
 import { particleIdAt } from './state_fields';
 import { TransmissionMesh, white } from './transmission_mesh';
 
@@ -48,19 +50,35 @@ export interface AmoebaOptions {
   reducedMotion: boolean;
 }
 
+/** What the last frame drew of the amoeba rims (window.phago.snapshot().rims). */
+export interface RimReport {
+  cells: number;
+  points: number;
+  /** Crossings within the drawn curves (the band's outer edge, the membrane line, the fill's
+   * edge), summed over cells: 0 when every rim is a simple curve. */
+  crossings: number;
+  /** The sharpest turn of any cell's chain of link centres, degrees. */
+  sharpestChainTurn: number;
+}
+
 export class AmoebaLayer {
   readonly view = new Container();
   private readonly mesh: TransmissionMesh;
   private readonly looks = new Map<number, CellLook>();
-  private outline = new Float64Array(0);
-  private ring = new Float32Array(0);
+  private ring = new Float64Array(0);
+  private curve = new Float64Array(0);
+  private normals = new Float64Array(0);
+  private edge = new Float64Array(0);
   private flat = new Float64Array(0);
+  /** Per cell drawn last frame: its first band vertex and point count. */
+  private readonly drawn: number[] = [];
   private coarse = new Float64Array(0);
   private pass = 0;
   private blur = true;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
   private readonly bandU0: number;
   private readonly bandU1: number;
+  private readonly bandULine: number;
   private readonly bandV: number;
 
   constructor(private readonly atlas: Atlas) {
@@ -70,6 +88,7 @@ export class AmoebaLayer {
     this.bandU0 = r.u + texel * 0.5;
     this.bandU1 = r.u + r.w - texel * 0.5;
     this.bandV = r.v + r.h / 2;
+    this.bandULine = this.bandU0 + ((this.bandU1 - this.bandU0) * BAND_OUTSIDE) / (BAND_OUTSIDE + BAND_INSIDE);
   }
 
   /** `cytoplasm`: a stable batch for splats and granules; `batch`: the dynamic one (nucleus). */
@@ -89,31 +108,32 @@ export class AmoebaLayer {
       }
     }
     const mesh = this.mesh;
-    // Per point an outer and an inner band vertex, per cell a centre. Indices: the band (2
-    // triangles per point) and the fill (a fan of one triangle per point, or fewer ear-clipped
-    // ones padded with degenerate triangles).
-    if (mesh.allocate(points * 2 + cells, points * 9)) {
+    // Per point three band vertices (the band's outer edge, the membrane line, the inner edge),
+    // then per cell a centre, after all points. Indices: the band (4 triangles per point) and the
+    // fill (a fan of one triangle per point, or fewer ear-clipped ones padded with degenerate
+    // triangles).
+    if (mesh.allocate(points * 3 + cells, points * 15)) {
       mesh.colors.fill(white(1));
+      const us = [this.bandU0, this.bandULine, this.bandU1];
       for (let v = 0; v < mesh.vertexCount; v++) {
-        mesh.uvs[v * 2] = this.bandU1;
+        mesh.uvs[v * 2] = v < points * 3 ? us[v % 3]! : this.bandU1;
         mesh.uvs[v * 2 + 1] = this.bandV;
-      }
-      for (let a = 0, v = 0; a < s.amoebaCount; a++) {
-        const n = s.amoebaVertexCount(a);
-        if (n < 3) continue;
-        for (let i = 0; i < n * SUBDIVISIONS; i++, v += 2) mesh.uvs[v * 2] = this.bandU0;
-        v++; // the centre
       }
       mesh.uploadUVs();
       mesh.uploadColors();
     }
-    let vertex = 0, index = 0;
+    let vertex = 0, centre = points * 3, index = 0;
+    this.drawn.length = 0;
     for (let a = 0; a < s.amoebaCount; a++) {
       const look = this.look(s.amoebaId(a), s, a);
       look.pass = pass;
-      const m = this.drawOutline(s, a, look, vertex, index);
-      vertex += m > 0 ? m * 2 + 1 : 0;
-      index += m * 9;
+      const m = this.drawOutline(s, a, look, vertex, centre, index);
+      if (m > 0) {
+        this.drawn.push(vertex, m);
+        vertex += m * 3;
+        centre++;
+      }
+      index += m * 15;
       this.drawInterior(s, a, look, cytoplasm, batch, time, dt, options);
     }
     mesh.indices.fill(0, index);
@@ -122,6 +142,37 @@ export class AmoebaLayer {
       mesh.uploadIndices();
     }
     for (const [id, look] of this.looks) if (look.pass !== pass) this.looks.delete(id); // eaten, destroyed
+  }
+
+  /** The rims the last frame drew, checked for crossings (O(points²): for inspection only), and
+   * the sharpest bend of the chains they were drawn from (`s`: the state that frame drew). */
+  rimReport(s: StateBuffer): RimReport {
+    const pos = this.mesh.positions, d = this.drawn;
+    let points = 0, crossings = 0, sharpestChainTurn = 0;
+    for (let c = 0; c < d.length; c += 2) {
+      const vertex = d[c]!, m = d[c + 1]!;
+      points += m;
+      const curve = new Float64Array(m * 2);
+      for (let role = 0; role < 3; role++) {
+        for (let i = 0; i < m; i++) {
+          curve[i * 2] = pos[(vertex + i * 3 + role) * 2]!;
+          curve[i * 2 + 1] = pos[(vertex + i * 3 + role) * 2 + 1]!;
+        }
+        crossings += selfCrossings(curve, m);
+      }
+    }
+    for (let a = 0; a < s.amoebaCount; a++) {
+      const n = s.amoebaVertexCount(a);
+      if (n < 3) continue;
+      const vOff = s.record(Section.Vertices, s.amoebaFirstVertex(a)), vStride = s.stride(Section.Vertices);
+      const chain = new Float64Array(n * 2);
+      for (let i = 0; i < n; i++) {
+        chain[i * 2] = s.f32[vOff + i * vStride]!;
+        chain[i * 2 + 1] = s.f32[vOff + i * vStride + 1]!;
+      }
+      sharpestChainTurn = Math.max(sharpestChainTurn, sharpestTurn(chain, n));
+    }
+    return { cells: d.length / 2, points, crossings, sharpestChainTurn };
   }
 
   private look(id: number, s: StateBuffer, a: number): CellLook {
@@ -190,53 +241,56 @@ export class AmoebaLayer {
     this.drawNucleus(look, batch, cx, cy, dx, dy, radius, options.reducedMotion ? 0 : time, dt);
   }
 
-  /** Band and fill of one cell's outline into the mesh at `vertex`/`index`; returns its point
-   * count. The outline is the chain centres pushed out along the local normal by the link
-   * radius, then smoothed. */
-  private drawOutline(s: StateBuffer, a: number, look: CellLook, vertex: number, index: number): number {
+  /** Band and fill of one cell's outline into the mesh at `vertex`/`index` (its centre vertex at
+   * `centre`); returns its point count. The chain centres are smoothed, then offset outward three
+   * times (band edge, membrane line at the link radius, inner edge), each with its folds cut. */
+  private drawOutline(s: StateBuffer, a: number, look: CellLook, vertex: number, centre: number, index: number): number {
     const f = s.f32;
     const n = s.amoebaVertexCount(a);
     if (n < 3) return 0;
     const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
     const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
-    const vx = (i: number) => f[vOff + ((i + n) % n) * vStride]!;
-    const vy = (i: number) => f[vOff + ((i + n) % n) * vStride + 1]!;
-    if (this.ring.length < n * 2) this.ring = new Float32Array(n * 2);
+    if (this.ring.length < n * 2) this.ring = new Float64Array(n * 2);
     const ring = this.ring;
     for (let i = 0; i < n; i++) {
-      // Counter-clockwise chain: the outward normal is the tangent turned clockwise.
-      const tx = vx(i + 1) - vx(i - 1), ty = vy(i + 1) - vy(i - 1);
-      const tl = Math.hypot(tx, ty) || 1;
-      ring[i * 2] = vx(i) + (ty / tl) * lr;
-      ring[i * 2 + 1] = vy(i) + (-tx / tl) * lr;
+      ring[i * 2] = f[vOff + i * vStride]!;
+      ring[i * 2 + 1] = f[vOff + i * vStride + 1]!;
     }
-    if (this.outline.length < n * SUBDIVISIONS * 2) this.outline = new Float64Array(n * SUBDIVISIONS * 2);
-    const pts = this.outline;
-    catmullRom(ring, n, SUBDIVISIONS, pts);
     const m = n * SUBDIVISIONS;
-    if (this.flat.length < m * 2) this.flat = new Float64Array(m * 2);
-    const pos = this.mesh.positions, ind = this.mesh.indices, flat = this.flat;
-    const out = BAND_OUTSIDE * lr, inn = BAND_INSIDE * lr;
+    if (this.curve.length < m * 2) {
+      this.curve = new Float64Array(m * 2);
+      this.normals = new Float64Array(m * 2);
+      this.edge = new Float64Array(m * 2);
+      this.flat = new Float64Array(m * 2);
+    }
+    const curve = this.curve, nrm = this.normals, edge = this.edge, flat = this.flat;
+    smoothClosed(ring, n, SUBDIVISIONS, curve);
+    normalsClosed(curve, m, nrm);
+    const pos = this.mesh.positions, ind = this.mesh.indices;
+    for (let role = 0; role < 2; role++) {
+      offsetClosed(curve, nrm, m, role === 0 ? (1 + BAND_OUTSIDE) * lr : lr, edge);
+      for (let i = 0; i < m; i++) {
+        const v = vertex + i * 3 + role;
+        pos[v * 2] = edge[i * 2]!;
+        pos[v * 2 + 1] = edge[i * 2 + 1]!;
+      }
+    }
+    offsetClosed(curve, nrm, m, (1 - BAND_INSIDE) * lr, flat);
     for (let i = 0; i < m; i++) {
-      const i0 = ((i - 1 + m) % m) * 2, i1 = ((i + 1) % m) * 2;
-      const tx = pts[i1]! - pts[i0]!, ty = pts[i1 + 1]! - pts[i0 + 1]!;
-      const tl = Math.hypot(tx, ty) || 1;
-      const nx = ty / tl, ny = -tx / tl;
-      const x = pts[i * 2]!, y = pts[i * 2 + 1]!;
-      const v = vertex + i * 2;
-      pos[v * 2] = x + nx * out;
-      pos[v * 2 + 1] = y + ny * out;
-      pos[v * 2 + 2] = flat[i * 2] = x - nx * inn;
-      pos[v * 2 + 3] = flat[i * 2 + 1] = y - ny * inn;
+      const v = vertex + i * 3 + 2;
+      pos[v * 2] = flat[i * 2]!;
+      pos[v * 2 + 1] = flat[i * 2 + 1]!;
     }
     for (let i = 0; i < m; i++) {
-      const o0 = vertex + i * 2, o1 = vertex + ((i + 1) % m) * 2;
-      ind[index++] = o0;
-      ind[index++] = o1;
-      ind[index++] = o0 + 1;
-      ind[index++] = o0 + 1;
-      ind[index++] = o1;
-      ind[index++] = o1 + 1;
+      const o0 = vertex + i * 3, o1 = vertex + ((i + 1) % m) * 3;
+      for (let k = 0; k < 2; k++) {
+        ind[index++] = o0 + k;
+        ind[index++] = o1 + k;
+        ind[index++] = o0 + k + 1;
+        ind[index++] = o0 + k + 1;
+        ind[index++] = o1 + k;
+        ind[index++] = o1 + k + 1;
+      }
     }
     // The fill: the band's inner edge; its vertices sample the profile's inner end, which is the
     // body colour. When the outline is star-shaped about its mean point, a fan from there covers
@@ -257,15 +311,14 @@ export class AmoebaLayer {
       const j = (i + 1) % m;
       star = (flat[i * 2]! - mx) * (flat[j * 2 + 1]! - my) - (flat[i * 2 + 1]! - my) * (flat[j * 2]! - mx) > 1e-6;
     }
-    const centre = vertex + m * 2;
     pos[centre * 2] = mx;
     pos[centre * 2 + 1] = my;
     const end = index + cap;
     if (star) {
       for (let i = 0; i < m; i++) {
         ind[index++] = centre;
-        ind[index++] = vertex + i * 2 + 1;
-        ind[index++] = vertex + ((i + 1) % m) * 2 + 1;
+        ind[index++] = vertex + i * 3 + 2;
+        ind[index++] = vertex + ((i + 1) % m) * 3 + 2;
       }
     } else {
       const S = SUBDIVISIONS;
@@ -282,13 +335,13 @@ export class AmoebaLayer {
         for (let k = 0; k < look.triCount; k++) look.tris[k] = tris[k]!;
         orient(coarse, look.tris, look.triCount);
       }
-      for (let k = 0; k < look.triCount; k++) ind[index++] = vertex + look.tris[k]! * S * 2 + 1;
+      for (let k = 0; k < look.triCount; k++) ind[index++] = vertex + look.tris[k]! * S * 3 + 2;
       for (let k = 0; k < n; k++) {
         const a0 = k * S;
         for (let q = 1; q < S; q++) {
-          ind[index++] = vertex + a0 * 2 + 1;
-          ind[index++] = vertex + (a0 + q) * 2 + 1;
-          ind[index++] = vertex + ((a0 + q + 1) % m) * 2 + 1;
+          ind[index++] = vertex + a0 * 3 + 2;
+          ind[index++] = vertex + (a0 + q) * 3 + 2;
+          ind[index++] = vertex + ((a0 + q + 1) % m) * 3 + 2;
         }
       }
     }
@@ -361,20 +414,3 @@ const smooth = (e0: number, e1: number, x: number): number => {
   const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
   return t * t * (3 - 2 * t);
 };
-
-
-/** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`
- * (n * sub points). */
-function catmullRom(ring: Float32Array, n: number, sub: number, out: Float64Array): void {
-  let o = 0;
-  for (let i = 0; i < n; i++) {
-    const i0 = ((i - 1 + n) % n) * 2, i1 = i * 2, i2 = ((i + 1) % n) * 2, i3 = ((i + 2) % n) * 2;
-    for (let s = 0; s < sub; s++) {
-      const t = s / sub, t2 = t * t, t3 = t2 * t;
-      for (let c = 0; c < 2; c++) {
-        const p0 = ring[i0 + c]!, p1 = ring[i1 + c]!, p2 = ring[i2 + c]!, p3 = ring[i3 + c]!;
-        out[o++] = 0.5 * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t2 + (-p0 + 3 * p1 - 3 * p2 + p3) * t3);
-      }
-    }
-  }
-}

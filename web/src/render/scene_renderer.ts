@@ -7,7 +7,7 @@
 import { Application, Container, isWebGLSupported, Particle, type Renderer } from 'pixi.js';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
-import { AmoebaLayer } from './amoeba_layer';
+import { AmoebaLayer, type RimReport } from './amoeba_layer';
 import { buildAtlas, type Atlas } from './atlas';
 import type { Camera } from './camera';
 import { CueLayer } from './cues';
@@ -207,6 +207,11 @@ export class SceneRenderer {
     this.app.render();
     this.updateMs = t1 - t0;
     this.renderMs = performance.now() - t1;
+  }
+
+  /** What the last frame drew of the amoeba rims (`s`: the state it drew), for the inspection API. */
+  rimReport(s: StateBuffer): RimReport {
+    return this.amoebas.rimReport(s);
   }
 
   /** Renders once before the first frame with a particle of every kind, so shaders compile and

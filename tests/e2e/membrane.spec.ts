@@ -1,0 +1,46 @@
+// The drawn membrane stays a simple curve where the chain bends sharply (issue 11): a crawling
+// cell's trailing edge bends its chain, and the rim the renderer drew (snapshot().rims, computed
+// from the mesh the last frame uploaded) must not cross itself.
+import { expect, test } from '@playwright/test';
+import { screenOf, snapshot, waitForRunning, waitSimSeconds } from './helpers';
+
+interface Rims {
+  cells: number;
+  points: number;
+  crossings: number;
+  sharpestChainTurn: number;
+}
+
+test('a crawling cell sharply bent at its trailing edge draws a rim with no self-intersection', async ({ page }, info) => {
+  await page.goto('/?mode=simulation');
+  await waitForRunning(page, 10);
+  const start = await snapshot(page);
+  const at = await screenOf(page, start.player!.x, start.player!.y);
+  await page.mouse.move(Math.min(at.box.x + at.box.width - 10, at.x + 300), at.y);
+  await page.mouse.down();
+  let sharpest = 0, samples = 0;
+  const t0 = start.time;
+  for (;;) {
+    const s = await snapshot(page);
+    const rims = (s as unknown as { rims: Rims | null }).rims;
+    expect(rims, 'snapshot().rims').not.toBeNull();
+    expect(rims!.cells).toBeGreaterThan(0);
+    expect(rims!.crossings, `rim crossings at t=${s.time.toFixed(2)} (chain turn ${rims!.sharpestChainTurn.toFixed(0)}°)`).toBe(0);
+    sharpest = Math.max(sharpest, rims!.sharpestChainTurn);
+    samples++;
+    if (s.time > t0 + 6) break;
+    await page.waitForTimeout(150);
+  }
+  // The physics bends the chain sharply while it crawls: the case the rim used to fold in.
+  expect(sharpest, `sharpest chain turn over ${samples} samples`).toBeGreaterThan(45);
+  // Zoomed in 2× on the trailing edge, for a look.
+  const z0 = (await snapshot(page)).camera.zoom;
+  await page.mouse.move(at.x, at.y);
+  for (let i = 0; i < 3; i++) await page.mouse.wheel(0, -155);
+  await expect.poll(async () => (await snapshot(page)).camera.zoom).toBeGreaterThan(z0 * 1.9);
+  await waitSimSeconds(page, 0.3);
+  const rims = (await snapshot(page)) as unknown as { rims: Rims };
+  expect(rims.rims.crossings).toBe(0);
+  await page.mouse.up();
+  await page.screenshot({ path: info.outputPath('membrane-2x.png') });
+});

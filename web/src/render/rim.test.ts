@@ -1,0 +1,122 @@
+import { describe, expect, it } from 'vitest';
+import { normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
+
+const LINK_RADIUS = 0.78;
+/** The offsets the amoeba layer draws, in link radii: band edge, membrane line, inner edge. */
+const OFFSETS = [2.3, 1, 0.2];
+
+/** A counter-clockwise chain of link centres 2 link radii apart: a circle of radius `r` whose
+ * points between angles a0 and a1 are pulled toward the centre by `dent(t)` (t 0 … 1 across). */
+function dentedChain(r: number, a0: number, a1: number, dent: (t: number) => number): Float64Array {
+  const n = Math.round((2 * Math.PI * r) / (2 * LINK_RADIUS));
+  const p = new Float64Array(n * 2);
+  for (let i = 0; i < n; i++) {
+    const a = (i / n) * Math.PI * 2;
+    const t = (a - a0) / (a1 - a0);
+    const rr = t > 0 && t < 1 ? r - dent(t) : r;
+    p[i * 2] = Math.cos(a) * rr;
+    p[i * 2 + 1] = Math.sin(a) * rr;
+  }
+  return p;
+}
+
+/** The smoothed chain and its normals, as the layer computes them. */
+function smoothed(chain: Float64Array, sub = 3) {
+  const n = chain.length / 2, m = n * sub;
+  const curve = new Float64Array(m * 2), nrm = new Float64Array(m * 2);
+  smoothClosed(chain, n, sub, curve);
+  normalsClosed(curve, m, nrm);
+  return { curve, nrm, m };
+}
+
+function rawOffset(curve: Float64Array, nrm: Float64Array, m: number, d: number): Float64Array {
+  const out = new Float64Array(m * 2);
+  for (let i = 0; i < m * 2; i++) out[i] = curve[i]! + nrm[i]! * d;
+  return out;
+}
+
+/** Seeded LCG in [0, 1). */
+function lcg(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+}
+
+const SHAPES: [string, Float64Array][] = [
+  ['a V-shaped dent where a pellet enters', dentedChain(12, 1, 1.5, (t) => 5 * (1 - Math.abs(2 * t - 1)))],
+  ['a narrow, deep notch', dentedChain(10, 2, 2.25, (t) => 6 * Math.sin(Math.PI * t))],
+  ['a sawtooth trailing edge', dentedChain(11, 2.6, 3.8, (t) => 1.6 * Math.abs(Math.sin(t * Math.PI * 5)))],
+];
+
+describe('offsetClosed', () => {
+  for (const [name, chain] of SHAPES) {
+    it(`keeps every rim offset of ${name} a simple curve, where the raw offset folds`, () => {
+      expect(selfCrossings(chain, chain.length / 2), 'the chain itself is simple').toBe(0);
+      expect(sharpestTurn(chain, chain.length / 2), 'the chain bends sharply').toBeGreaterThan(40);
+      const { curve, nrm, m } = smoothed(chain);
+      const band = OFFSETS[0]! * LINK_RADIUS;
+      expect(selfCrossings(rawOffset(curve, nrm, m, band), m), 'the raw band edge folds').toBeGreaterThan(0);
+      for (const k of OFFSETS) {
+        const out = new Float64Array(m * 2);
+        offsetClosed(curve, nrm, m, k * LINK_RADIUS, out);
+        expect(selfCrossings(out, m), `offset ${k} link radii`).toBe(0);
+      }
+    });
+  }
+
+  it('turns no band triangle over: the band edge never runs backwards against the membrane line', () => {
+    for (const [, chain] of SHAPES) {
+      const { curve, nrm, m } = smoothed(chain);
+      const line = new Float64Array(m * 2), edge = new Float64Array(m * 2);
+      offsetClosed(curve, nrm, m, LINK_RADIUS, line);
+      offsetClosed(curve, nrm, m, OFFSETS[0]! * LINK_RADIUS, edge);
+      for (let i = 0; i < m; i++) {
+        const j = (i + 1) % m;
+        // Segment direction of the edge against the line's: a turned-over quad points backwards.
+        const lx = line[j * 2]! - line[i * 2]!, ly = line[j * 2 + 1]! - line[i * 2 + 1]!;
+        const ex = edge[j * 2]! - edge[i * 2]!, ey = edge[j * 2 + 1]! - edge[i * 2 + 1]!;
+        expect(lx * ex + ly * ey, `segment ${i}`).toBeGreaterThan(-1e-9);
+      }
+    }
+  });
+
+  it('keeps crumpled random chains simple at every offset (200 seeded outlines)', () => {
+    let folded = 0, tried = 0;
+    for (let seed = 1; tried < 200; seed++) {
+      const rnd = lcg(seed);
+      const r = 8 + rnd() * 6, n = Math.round((2 * Math.PI * r) / (2 * LINK_RADIUS));
+      const chain = new Float64Array(n * 2);
+      let wobble = 0;
+      for (let i = 0; i < n; i++) {
+        wobble = wobble * 0.5 + (rnd() - 0.5) * 3.2;
+        const a = (i / n) * Math.PI * 2, rr = r + wobble;
+        chain[i * 2] = Math.cos(a) * rr;
+        chain[i * 2 + 1] = Math.sin(a) * rr;
+      }
+      if (selfCrossings(chain, n) > 0) continue; // the physics never crosses its own chain
+      tried++;
+      const { curve, nrm, m } = smoothed(chain);
+      if (selfCrossings(rawOffset(curve, nrm, m, OFFSETS[0]! * LINK_RADIUS), m) > 0) folded++;
+      for (const k of OFFSETS) {
+        const out = new Float64Array(m * 2);
+        offsetClosed(curve, nrm, m, k * LINK_RADIUS, out);
+        expect(selfCrossings(out, m), `seed ${seed}, offset ${k}`).toBe(0);
+      }
+    }
+    expect(folded, 'outlines whose raw band edge folds').toBeGreaterThan(50);
+  });
+
+  it('leaves a smooth convex outline exactly offset', () => {
+    const chain = dentedChain(10, 0, 0, () => 0);
+    const { curve, nrm, m } = smoothed(chain);
+    const out = new Float64Array(m * 2);
+    offsetClosed(curve, nrm, m, 2, out);
+    expect(Array.from(out)).toEqual(Array.from(rawOffset(curve, nrm, m, 2)));
+  });
+});
+
+describe('selfCrossings', () => {
+  it('counts the crossing of a bow tie and none in a square', () => {
+    expect(selfCrossings([0, 0, 1, 0, 1, 1, 0, 1], 4)).toBe(0);
+    expect(selfCrossings([0, 0, 1, 1, 1, 0, 0, 1], 4)).toBe(1);
+  });
+});
