@@ -28,11 +28,14 @@ export function normalsClosed(p: ArrayLike<number>, m: number, nrm: Float64Array
   for (let i = 0; i < m; i++) {
     const a = ((i - 1 + m) % m) * 2, b = ((i + 1) % m) * 2;
     const tx = p[b]! - p[a]!, ty = p[b + 1]! - p[a + 1]!;
-    const l = Math.hypot(tx, ty) || 1;
+    const l = Math.sqrt(tx * tx + ty * ty) || 1;
     nrm[i * 2] = ty / l;
     nrm[i * 2 + 1] = -tx / l;
   }
 }
+
+/** Scratch of offsetClosed: per scan position, whether a shrunk segment lies within reach. */
+let near = new Int32Array(0);
 
 /** How many segments ahead a fold's crossing is looked for, per offset distance over the mean
  * segment length (a fold of a curve bent back on itself spans about 2 offsets each way). */
@@ -48,20 +51,35 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
     out[i * 2] = p[i * 2]! + nrm[i * 2]! * d;
     out[i * 2 + 1] = p[i * 2 + 1]! + nrm[i * 2 + 1]! * d;
     const j = ((i + 1) % m) * 2;
-    perimeter += Math.hypot(p[j]! - p[i * 2]!, p[j + 1]! - p[i * 2 + 1]!);
+    const ex = p[j]! - p[i * 2]!, ey = p[j + 1]! - p[i * 2 + 1]!;
+    perimeter += Math.sqrt(ex * ex + ey * ey);
     if (p[i * 2]! > p[start * 2]!) start = i;
   }
   if (m < 4 || d <= 0) return;
   // The scan starts at the rightmost point: on the convex hull, so never inside a fold.
   const reach = Math.min(m - 3, Math.ceil((FOLD_REACH * d * m) / Math.max(perimeter, 1e-9)) + 2);
+  // A fold needs the offset to shrink segments to nothing (d × curvature ≥ 1): only segments
+  // within reach before one shrunk below half its length (in scan order) are searched.
+  if (near.length < m) near = new Int32Array(m);
+  let next = Infinity;
+  for (let k = m - 1; k >= 0; k--) {
+    const i = (start + k) % m, i1 = (i + 1) % m;
+    const px = p[i1 * 2]! - p[i * 2]!, py = p[i1 * 2 + 1]! - p[i * 2 + 1]!;
+    const ox = out[i1 * 2]! - out[i * 2]!, oy = out[i1 * 2 + 1]! - out[i * 2 + 1]!;
+    if (ox * px + oy * py < 0.5 * (px * px + py * py)) next = k;
+    near[k] = next - k <= reach + 1 ? 1 : 0;
+  }
   for (let k = 0; k < m; k++) {
+    if (!near[k]) continue;
     const i = (start + k) % m, i1 = (i + 1) % m;
     const ax = out[i * 2]!, ay = out[i * 2 + 1]!, bx = out[i1 * 2]!, by = out[i1 * 2 + 1]!;
+    const x0 = Math.min(ax, bx), x1 = Math.max(ax, bx), y0 = Math.min(ay, by), y1 = Math.max(ay, by);
     // The farthest crossing within reach: it swallows any smaller loops nested before it.
     let hit = -1, hx = 0, hy = 0;
     for (let s = 2; s <= reach && k + s < m; s++) {
       const j = (i + s) % m, j1 = (j + 1) % m;
       const cx = out[j * 2]!, cy = out[j * 2 + 1]!, dx = out[j1 * 2]!, dy = out[j1 * 2 + 1]!;
+      if ((cx < x0 && dx < x0) || (cx > x1 && dx > x1) || (cy < y0 && dy < y0) || (cy > y1 && dy > y1)) continue;
       const t = segmentCrossing(ax, ay, bx, by, cx, cy, dx, dy);
       if (t >= 0) {
         hit = s;
