@@ -1,6 +1,6 @@
-// Mouse and keyboard reach the simulation: the cell crawls toward a held cursor, A/D and the
-// wheel zoom the camera.
-import { expect, test } from '@playwright/test';
+// Mouse and keyboard reach the simulation: the cell crawls toward a held cursor or with the
+// arrow keys and WASD, - / + and the wheel zoom the camera.
+import { expect, test, type Page } from '@playwright/test';
 import { mainCanvas, screenOf, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
 test.beforeEach(async ({ page }) => {
@@ -32,19 +32,46 @@ test('without input the player cell stays put', async ({ page }) => {
   expect(Math.hypot(after.player!.x - before.player!.x, after.player!.y - before.player!.y)).toBeLessThan(1.5);
 });
 
-test('pressing A zooms out and D zooms in (camera.zoom goes down, then up)', async ({ page }) => {
+test('pressing - zooms out and + zooms in (camera.zoom goes down, then up)', async ({ page }) => {
   await (await mainCanvas(page)).hover();
   const z0 = (await snapshot(page)).camera.zoom;
-  await page.keyboard.down('a');
+  await page.keyboard.down('Minus');
   await page.waitForTimeout(600);
-  await page.keyboard.up('a');
-  await expect.poll(async () => (await snapshot(page)).camera.zoom, { message: 'zoom after A' }).toBeLessThan(z0 * 0.97);
+  await page.keyboard.up('Minus');
+  await expect.poll(async () => (await snapshot(page)).camera.zoom, { message: 'zoom after -' }).toBeLessThan(z0 * 0.97);
   await page.waitForTimeout(500); // let any smoothing settle
   const z1 = (await snapshot(page)).camera.zoom;
-  await page.keyboard.down('d');
+  await page.keyboard.down('Equal');
   await page.waitForTimeout(600);
-  await page.keyboard.up('d');
-  await expect.poll(async () => (await snapshot(page)).camera.zoom, { message: 'zoom after D' }).toBeGreaterThan(z1 * 1.03);
+  await page.keyboard.up('Equal');
+  await expect.poll(async () => (await snapshot(page)).camera.zoom, { message: 'zoom after +' }).toBeGreaterThan(z1 * 1.03);
+});
+
+/** Holds `keys` for `seconds` of simulated time; returns how far the player moved. */
+async function crawlWithKeys(page: Page, keys: string[], seconds: number) {
+  const before = await snapshot(page);
+  for (const k of keys) await page.keyboard.down(k);
+  await waitSimSeconds(page, seconds);
+  for (const k of keys) await page.keyboard.up(k);
+  const after = await snapshot(page);
+  return { dx: after.player!.x - before.player!.x, dy: after.player!.y - before.player!.y, zoom: after.camera.zoom / before.camera.zoom };
+}
+
+test('holding the right arrow makes the cell crawl right; D does the same and no longer zooms', async ({ page }) => {
+  let m = await crawlWithKeys(page, ['ArrowRight'], 2.5);
+  expect(m.dx, `moved by (${m.dx.toFixed(2)}, ${m.dy.toFixed(2)})`).toBeGreaterThan(3);
+  expect(Math.abs(m.dy)).toBeLessThan(m.dx);
+  m = await crawlWithKeys(page, ['d'], 2);
+  expect(m.dx, `D moved by (${m.dx.toFixed(2)}, ${m.dy.toFixed(2)})`).toBeGreaterThan(2);
+  expect(m.zoom).toBeCloseTo(1, 2);
+});
+
+test('W and A together crawl diagonally up-left; the cell stops when the keys are let go', async ({ page }) => {
+  const m = await crawlWithKeys(page, ['w', 'a'], 3);
+  expect(m.dx, `moved by (${m.dx.toFixed(2)}, ${m.dy.toFixed(2)})`).toBeLessThan(-1.5);
+  expect(m.dy).toBeGreaterThan(1.5);
+  const rest = await crawlWithKeys(page, [], 1.5);
+  expect(Math.hypot(rest.dx, rest.dy), 'drift after letting go').toBeLessThan(1.5);
 });
 
 test('the mouse wheel zooms: scrolling down zooms out, scrolling up zooms in', async ({ page }) => {

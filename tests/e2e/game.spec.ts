@@ -195,9 +195,9 @@ test('Simulation from the start screen: no score, no clock, no hints', async ({ 
 
 test('green arrows mark the paramecia small enough to swallow in the game; the simulation shows none (screenshot)', async ({ page }, testInfo) => {
   const zoomedOut = async () => {
-    await page.keyboard.down('a');
+    await page.keyboard.down('Minus');
     await until(page, (s) => s.camera.zoom < 6, null, 20_000, 'zoomed out');
-    await page.keyboard.up('a');
+    await page.keyboard.up('Minus');
     await page.waitForTimeout(600);
   };
   // The view of the HUD and the tips: the dish, without the dark UI boxes (no green there either).

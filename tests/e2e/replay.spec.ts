@@ -67,3 +67,29 @@ test('a session played in the page replays in Node to the same state hash', asyn
   expect(await replay(log)).toEqual({ step: log.final.step, hash: log.final.hash });
   expect((await snap(page)).error).toBeNull();
 });
+
+test('a session steered with the arrow keys logs its goals and replays in Node to the same state hash', async ({ page }) => {
+  await openAt(page, '/?mode=simulation&scene=test-feed&seed=5&quality=medium');
+  const before = await snap(page);
+  await page.keyboard.down('ArrowRight');
+  await page.keyboard.down('ArrowUp');
+  await until(page, (s) => s.time > 1.5, null, 60_000, 'crawling up-right');
+  await page.keyboard.up('ArrowUp');
+  await page.keyboard.up('ArrowRight');
+  await page.keyboard.press('Escape');
+  await until(page, (s) => s.state === 'paused', null, 10_000, 'paused');
+  const { log, s } = await page.evaluate(() => {
+    const w = window as unknown as { phago: { inputLog(): unknown; snapshot(): { frame: number; hash: string; player: { x: number; y: number } } } };
+    return { log: w.phago.inputLog() as Log, s: w.phago.snapshot() };
+  });
+  expect(s.player.x - before.player!.x, 'crawled right').toBeGreaterThan(1);
+  expect(s.player.y - before.player!.y, 'crawled up').toBeGreaterThan(1);
+  // The keys' goals went through set_input with MOVE held, up and to the right of the cell.
+  const moves = log.entries.filter((e) => e[0] === 'i' && ((e[4] as number) & 1) === 1);
+  expect(moves.length).toBeGreaterThan(0);
+  for (const [, , gx, gy] of moves) {
+    expect(gx as number).toBeGreaterThan(before.player!.x);
+    expect(gy as number).toBeGreaterThan(before.player!.y);
+  }
+  expect(await replay(log)).toEqual({ step: log.final.step, hash: log.final.hash });
+});

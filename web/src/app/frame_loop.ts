@@ -5,6 +5,7 @@ import type { PhagoWorld } from '../core/phago_core';
 import { MAX_STEPS_PER_CALL } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
 import type { InputController } from '../input/input_controller';
+import { goalAhead } from '../input/key_steer';
 import type { Camera, Point } from '../render/camera';
 import type { SceneRenderer } from '../render/scene_renderer';
 import { FixedStepClock } from './fixed_step';
@@ -143,7 +144,10 @@ export class FrameLoop {
     if (running) {
       // Input in: the cursor is converted every frame, since the camera moves under a still mouse.
       camera.zoomBy(zoom);
-      camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
+      // Direction keys without a held pointer: a goal ahead of the cell, from the last state.
+      const steer = this.input.pointerHeld ? null : this.input.steer, p = this.state.playerIndex;
+      if (steer && p >= 0 && p < this.state.amoebaCount) goalAhead(this.state.amoebaCentroidX(p), this.state.amoebaCentroidY(p), this.state.amoebaArea(p), steer, this.goal);
+      else camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
       world.setInput(this.goal.x, this.goal.y, this.input.buttons);
       // The view rectangle drives the core's level of detail. Snapped outwards to a coarse grid,
       // it changes only when the camera really moves, not with frame timing (the eased follow and

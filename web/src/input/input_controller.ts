@@ -1,13 +1,26 @@
 // Collects DOM input into plain state the frame loop reads once per frame: the held pointer's
 // screen position (converted to world units every frame, since the camera moves under a still
-// cursor), held buttons and a pending zoom factor. Mouse, touch and pen all go through pointer
+// cursor), the held direction keys (a goal ahead of the cell, key_steer.ts), held buttons and a
+// pending zoom factor. Mouse, touch and pen all go through pointer
 // events: one held pointer crawls, two touching fingers pinch to zoom (and stop the crawl until
 // every finger is lifted). One-shot keys (pause, overlays) are passed to `onCommand`.
 import { buttonBits, type HeldControls } from './buttons';
 import { keyAction, keyCommand, KEY_ZOOM_RATE, KEY_ZOOM_STEP, pinchZoomFactor, wheelZoomFactor, type KeyCommand } from './key_map';
+import { steerDirection, type SteerKeys } from './key_steer';
 
 export class InputController implements HeldControls {
-  move = false;
+  /** A pointer held on the view, or direction keys held. */
+  get move(): boolean {
+    return this.pointerHeld || this.steer !== null;
+  }
+  /** The held direction keys' direction (world y up), or null; a held pointer wins over it. */
+  get steer(): { x: number; y: number } | null {
+    return steerDirection(this.steerKeys);
+  }
+  /** Whether the goal comes from the pointer (else from the keys, when `steer` is set). */
+  get pointerHeld(): boolean {
+    return this.heldPointer !== null;
+  }
   /** Q held or the on-screen consume button held. */
   get consume(): boolean {
     return this.consumeKey || this.consumeButton;
@@ -24,6 +37,7 @@ export class InputController implements HeldControls {
   private consumeKey = false;
   private consumeButton = false;
   private heldPointer: number | null = null;
+  private readonly steerKeys: SteerKeys = { up: false, down: false, left: false, right: false };
   private readonly touches = new Map<number, { x: number; y: number }>();
   private pinchDistance = 0;
   /** After a pinch the crawl stays off until every finger has been lifted. */
@@ -75,7 +89,9 @@ export class InputController implements HeldControls {
     this.heldPointer = null;
     this.touches.clear();
     this.pinched = false;
-    this.move = this.consumeKey = this.consumeButton = this.zoomIn = this.zoomOut = false;
+    this.consumeKey = this.consumeButton = this.zoomIn = this.zoomOut = false;
+    const k = this.steerKeys;
+    k.up = k.down = k.left = k.right = false;
   }
 
   dispose(): void {
@@ -98,7 +114,6 @@ export class InputController implements HeldControls {
       if (this.touches.size >= 2) {
         // Second finger: a pinch, not a crawl.
         this.heldPointer = null;
-        this.move = false;
         this.pinched = true;
         this.pinchDistance = this.touchSpread();
         return;
@@ -108,7 +123,6 @@ export class InputController implements HeldControls {
     // Left mouse button, or the primary contact of touch and pen (both report button 0).
     if (e.button !== 0 || this.heldPointer !== null) return;
     this.heldPointer = e.pointerId;
-    this.move = true;
     this.setPosition(e);
     this.target.setPointerCapture?.(e.pointerId);
     e.preventDefault();
@@ -136,7 +150,6 @@ export class InputController implements HeldControls {
     }
     if (e.pointerId !== this.heldPointer) return;
     this.heldPointer = null;
-    this.move = false;
   }
 
   /** Distance between the first two touching fingers, CSS px. */
@@ -166,6 +179,7 @@ export class InputController implements HeldControls {
     if (!action || (inField && down)) return;
     e.preventDefault();
     if (action === 'consume') this.consumeKey = down;
+    else if (action === 'up' || action === 'down' || action === 'left' || action === 'right') this.steerKeys[action] = down;
     else {
       if (down && !e.repeat) this.pendingZoom *= action === 'zoomIn' ? KEY_ZOOM_STEP : 1 / KEY_ZOOM_STEP;
       if (action === 'zoomIn') this.zoomIn = down;

@@ -4,6 +4,7 @@ import { Buttons } from '../core/phago_core';
 import { Camera, DEFAULT_LIMITS } from '../render/camera';
 import { buttonBits } from './buttons';
 import { keyAction, keyCommand, KEY_ZOOM_STEP, pinchZoomFactor, wheelZoomFactor } from './key_map';
+import { goalAhead, KEY_GOAL_AHEAD, steerDirection } from './key_steer';
 
 describe('screen to world through the camera', () => {
   const cam = () => {
@@ -74,11 +75,12 @@ describe('buttons and keys', () => {
     expect([Buttons.MOVE, Buttons.CONSUME]).toEqual([1, 2]);
   });
 
-  it('binds A to zoom out, D to zoom in and Q to consume, by physical key', () => {
-    expect(keyAction('KeyA')).toBe('zoomOut');
-    expect(keyAction('KeyD')).toBe('zoomIn');
-    expect(keyAction('KeyQ')).toBe('consume');
-    expect(keyAction('KeyW')).toBeNull();
+  it('binds arrows and WASD to steer, - and + to zoom and Q to consume, by physical key', () => {
+    for (const [codes, action] of [
+      [['ArrowUp', 'KeyW'], 'up'], [['ArrowDown', 'KeyS'], 'down'], [['ArrowLeft', 'KeyA'], 'left'], [['ArrowRight', 'KeyD'], 'right'],
+      [['Minus', 'NumpadSubtract'], 'zoomOut'], [['Equal', 'NumpadAdd'], 'zoomIn'], [['KeyQ'], 'consume'],
+    ] as const) for (const code of codes) expect(keyAction(code), code).toBe(action);
+    expect(keyAction('KeyE')).toBeNull();
     expect(KEY_ZOOM_STEP).toBeGreaterThan(1);
   });
 
@@ -90,8 +92,38 @@ describe('buttons and keys', () => {
   });
 });
 
+describe('keyboard steering', () => {
+  const keys = (held: string) => ({ up: held.includes('u'), down: held.includes('d'), left: held.includes('l'), right: held.includes('r') });
+
+  it('gives a unit direction per key, world y up, and combines two keys into a diagonal', () => {
+    expect(steerDirection(keys('r'))).toEqual({ x: 1, y: 0 });
+    expect(steerDirection(keys('u'))).toEqual({ x: 0, y: 1 });
+    expect(steerDirection(keys('d'))).toEqual({ x: 0, y: -1 });
+    const d = steerDirection(keys('ul'))!;
+    expect(d.x).toBeCloseTo(-Math.SQRT1_2, 12);
+    expect(d.y).toBeCloseTo(Math.SQRT1_2, 12);
+  });
+
+  it('gives no direction with no key or with opposite keys only', () => {
+    expect(steerDirection(keys(''))).toBeNull();
+    expect(steerDirection(keys('lr'))).toBeNull();
+    expect(steerDirection(keys('udlr'))).toBeNull();
+    expect(steerDirection(keys('lru'))).toEqual({ x: 0, y: 1 });
+  });
+
+  it('puts the goal ahead of the cell, beyond its radius, the same every time', () => {
+    const area = Math.PI * 8 * 8, out = { x: 0, y: 0 };
+    goalAhead(10, -4, area, { x: 0, y: 1 }, out);
+    expect(out.x).toBe(10);
+    expect(out.y).toBeCloseTo(-4 + 8 + KEY_GOAL_AHEAD, 12);
+    const again = { x: 0, y: 0 };
+    goalAhead(10, -4, area, { x: 0, y: 1 }, again);
+    expect(again).toEqual(out);
+  });
+});
+
 describe('page commands and touch', () => {
-  it('binds Esc and P to pause, F to the FPS overlay, H to help; Q/A/D stay controls', () => {
+  it('binds Esc and P to pause, F to the FPS overlay, H to help; Q and WASD stay controls', () => {
     expect(keyCommand('Escape')).toBe('pause');
     expect(keyCommand('KeyP')).toBe('pause');
     expect(keyCommand('KeyF')).toBe('fps');

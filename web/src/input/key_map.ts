@@ -1,13 +1,24 @@
 // Keyboard bindings, by physical key (KeyboardEvent.code) so they hold on any layout.
 
 /** Held controls of the cell and the camera. */
-export type KeyAction = 'zoomIn' | 'zoomOut' | 'consume';
+export type KeyAction = 'zoomIn' | 'zoomOut' | 'consume' | 'up' | 'down' | 'left' | 'right';
 /** One-shot commands of the page (pause menu, overlays). */
 export type KeyCommand = 'pause' | 'fps' | 'help';
 
+// Arrows and WASD steer, as players expect; zoom is on + and - (and the wheel, pinch).
 const BINDINGS: Readonly<Record<string, KeyAction>> = {
-  KeyA: 'zoomOut',
-  KeyD: 'zoomIn',
+  ArrowUp: 'up',
+  KeyW: 'up',
+  ArrowDown: 'down',
+  KeyS: 'down',
+  ArrowLeft: 'left',
+  KeyA: 'left',
+  ArrowRight: 'right',
+  KeyD: 'right',
+  Minus: 'zoomOut',
+  NumpadSubtract: 'zoomOut',
+  Equal: 'zoomIn',
+  NumpadAdd: 'zoomIn',
   KeyQ: 'consume',
 };
 
@@ -29,9 +40,10 @@ export function keyCommand(code: string): KeyCommand | null {
 /** The keys as the help panel lists them (one source for the panel and the docs). */
 export const KEY_HELP: readonly { keys: string[]; action: string }[] = [
   { keys: ['Hold left mouse', 'Touch and hold'], action: 'Crawl toward the pointer (same speed however far it is)' },
+  { keys: ['Arrow keys', 'WASD'], action: 'Crawl up, left, down, right; two keys crawl diagonally' },
   { keys: ['Q', 'EAT button'], action: 'Hold to consume what is inside the cell (the cell slows while it eats)' },
-  { keys: ['A', 'Wheel down', 'Pinch in'], action: 'Zoom out' },
-  { keys: ['D', 'Wheel up', 'Pinch out'], action: 'Zoom in' },
+  { keys: ['-', 'Wheel down', 'Pinch in'], action: 'Zoom out' },
+  { keys: ['+', 'Wheel up', 'Pinch out'], action: 'Zoom in' },
   { keys: ['Esc', 'P'], action: 'Pause and resume' },
   { keys: ['F'], action: 'Show or hide the FPS and physics-time overlay' },
   { keys: ['H'], action: 'Show this help' },
