@@ -72,6 +72,7 @@ test('consuming agar raises the score by the documented amount; at zero the roun
   const scored = await until(page, (s) => s.score > 0 || s.state === 'over', null, 10_000, 'score');
   expect(scored.score).toBe(AGAR_POINTS * scored.consumed.agar);
   await expect(page.locator('#hud-score')).toHaveText(String(scored.score));
+  await expect(page.locator('#hud-announce'), 'the score is announced politely').toHaveText(`Score ${scored.score}`);
 
   // Let the clock run out.
   const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');

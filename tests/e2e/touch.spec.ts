@@ -27,6 +27,7 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   await expect(page.locator('#touch-eat'), 'touch controls appear once a finger touches the view').toBeVisible();
   // Keep holding until the agar in front is swallowed.
   await until(page, (s) => s.absorbed.agar >= 1, null, 60_000, 'agar absorbed by a touch crawl');
+  await expect(page.locator('#touch-eat'), 'EAT lights up once something is inside').not.toHaveClass(/idle/);
   await t.send('touchEnd', []);
   await page.screenshot({ path: testInfo.outputPath('phone-hud.png') });
 

@@ -1,6 +1,6 @@
 // The rules of a round: the scoring table of docs/game.md, the clock, the record of what was eaten.
 import { describe, expect, it } from 'vitest';
-import { formatTimeLeft, GameRound, KIND_AGAR, KIND_RIGID_CELL, pointsFor, rigidCellArea, SCORING } from './game_rules';
+import { formatArea, formatTimeLeft, GameRound, KIND_AGAR, KIND_RIGID_CELL, pointsFor, rigidCellArea, SCORING } from './game_rules';
 
 describe('scoring (docs/game.md)', () => {
   it('gives a few points for agar, whatever its size', () => {
@@ -55,6 +55,22 @@ describe('a round', () => {
     expect(s.rigidCells.count).toBe(1);
     expect(s.rigidCells.points).toBe(65);
     expect(s.rigidCells.areas[0]).toBeCloseTo(rigidCellArea(10), 9);
+  });
+
+  it('records what was left inside, undigested, at the end: it scores nothing', () => {
+    const r = new GameRound(90);
+    r.consume(KIND_AGAR, 1);
+    expect(r.summary().leftInside).toEqual({ agar: 0, rigidCells: 0 });
+    r.finish(1, 1);
+    const s = r.summary();
+    expect(s.leftInside).toEqual({ agar: 1, rigidCells: 1 });
+    expect(s.score).toBe(5);
+  });
+
+  it('writes an area one way everywhere: whole units²', () => {
+    expect(formatArea(rigidCellArea(8))).toBe('21 units²');
+    expect(formatArea(41.4)).toBe('41 units²');
+    expect(formatArea(Number.NaN)).toBe('0 units²');
   });
 
   it('refuses a non-positive time limit', () => {

@@ -48,6 +48,8 @@ export interface RoundSummary {
   timeLimit: number;
   agar: EatenTally;
   rigidCells: EatenTally & { areas: number[] };
+  /** Absorbed but not digested when the clock ran out: it scores nothing (docs/game.md). */
+  leftInside: { agar: number; rigidCells: number };
 }
 
 /** One round: a time limit in simulated seconds, the score and what was eaten. The clock is the
@@ -57,6 +59,7 @@ export class GameRound {
   score = 0;
   readonly agar: EatenTally = { count: 0, points: 0 };
   readonly rigidCells: EatenTally & { areas: number[] } = { count: 0, points: 0, areas: [] };
+  readonly leftInside = { agar: 0, rigidCells: 0 };
 
   constructor(readonly timeLimit: number) {
     if (!(timeLimit > 0)) throw new RangeError(`a round needs a positive time limit, not ${timeLimit}`);
@@ -91,14 +94,26 @@ export class GameRound {
     return points;
   }
 
+  /** Records what was still inside, undigested, when the clock ran out. */
+  finish(agarInside: number, rigidInside: number): void {
+    this.leftInside.agar = agarInside;
+    this.leftInside.rigidCells = rigidInside;
+  }
+
   summary(): RoundSummary {
     return {
       score: this.score,
       timeLimit: this.timeLimit,
       agar: { ...this.agar },
       rigidCells: { ...this.rigidCells, areas: [...this.rigidCells.areas] },
+      leftInside: { ...this.leftInside },
     };
   }
+}
+
+/** An area as every screen writes it: whole square world units, "41 units²". */
+export function formatArea(area: number): string {
+  return `${Math.round(Number.isFinite(area) ? area : 0)} units²`;
 }
 
 /** Time left as the HUD shows it: "1:30", "0:42", and tenths in the last ten seconds ("9.4"). */

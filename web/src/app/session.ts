@@ -8,6 +8,7 @@ import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
 import { Camera } from '../render/camera';
 import { SceneRenderer } from '../render/scene_renderer';
+import { TipAdvisor } from '../ui/tips';
 import type { Ui, UiActions } from '../ui/ui';
 import type { PauseReason } from '../ui/pause_menu';
 import { FrameLoop, type FrameHooks, type FrameTimings } from './frame_loop';
@@ -66,6 +67,7 @@ export class Session implements UiActions {
   private sceneText = '';
   private seed: number;
   private round: GameRound | null = null;
+  private readonly tips = new TipAdvisor();
   private best = 0;
   private hashAtStart: string | null = null;
   private settings: Settings;
@@ -182,6 +184,7 @@ export class Session implements UiActions {
     this.round = null;
     this.input?.releaseAll();
     this.ui.start.setTimeLimit(this.d.params.timeLimit);
+    this.ui.start.setTouch(this.touchUsed);
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;
@@ -215,10 +218,11 @@ export class Session implements UiActions {
     this.round = mode === 'game' ? new GameRound(this.d.params.timeLimit) : null;
     this.best = mode === 'game' ? loadBest(this.d.store, this.sceneName ?? '', this.d.params.timeLimit) : 0;
     this.moved = false;
+    this.tips.reset();
     const hud = this.ui.hud;
     hud.setMode(mode);
     hud.update(0, this.round?.timeLimit ?? 0, this.best);
-    hud.setTip(mode === 'game' ? this.tip(this.loop!.latest) : '');
+    hud.setTip(mode === 'game' ? this.tip(this.loop!.latest, 0) : '');
     hud.visible = true;
     this.ui.touch.visible = this.touchUsed;
     this.ui.simulationHelp = mode === 'simulation' && !this.touchUsed;
@@ -296,6 +300,11 @@ export class Session implements UiActions {
     if (!round || this.state === 'over') return;
     this.state = 'over';
     this.input?.releaseAll();
+    // What is still inside scores nothing: the results panel says so (docs/game.md), and the
+    // on-world markers ("hold Q") go with the round.
+    const s = this.loop?.latest, p = s ? F.playerIndex(s) : -1;
+    if (s && p >= 0) round.finish(F.agarInside(s, p), F.rigidInside(s, p));
+    this.applyHints();
     const before = this.best;
     this.best = recordBest(this.d.store, this.sceneName ?? '', round.timeLimit, round.score);
     this.ui.hud.update(round.score, 0, this.best);
@@ -341,6 +350,7 @@ export class Session implements UiActions {
     this.touchUsed = true;
     if (this.state === 'playing' || this.state === 'paused') this.ui.touch.visible = true;
     this.ui.simulationHelp = false;
+    this.ui.start.setTouch(true);
     this.applyHints();
   }
 
@@ -417,10 +427,12 @@ export class Session implements UiActions {
         if (next !== null) this.applyLevel(this.d.qualityDoc.levels[next]!);
       }
     }
+    const p = F.playerIndex(s);
+    this.ui.touch.ready = p >= 0 && F.agarInside(s, p) + F.rigidInside(s, p) > 0;
     const round = this.round;
     if (round) {
       this.ui.hud.update(round.score, round.timeLeft(s.time), this.best);
-      this.ui.hud.setTip(this.tip(s));
+      this.ui.hud.setTip(this.tip(s, steps * s.timeStep));
       if (round.isOver(s.time)) this.endRound();
     }
   }
@@ -457,36 +469,26 @@ export class Session implements UiActions {
 
   private applyHints(): void {
     // Thesis B.1: the simulation mode has "no hints".
-    const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu');
+    const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu' && this.state !== 'over');
     this.renderer?.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q' });
   }
 
-  /** One short line of advice for a newcomer, from what is happening now. */
-  private tip(s: StateBuffer): string {
+  /** One short line of advice for a newcomer, from what is on screen now (ui/tips.ts). */
+  private tip(s: StateBuffer, dt: number): string {
     const p = F.playerIndex(s);
     if (p < 0) return '';
-    const key = this.touchUsed ? 'EAT' : 'Q';
     const flags = s.amoebaFlags(p);
-    const agar = F.agarInside(s, p), rigid = F.rigidInside(s, p);
-    if (flags & FLAG_CONSUMING && agar + rigid > 0) return `Digesting… keep holding ${key}`;
-    if (flags & FLAG_SWALLOWING) return 'Swallowing the cell…';
-    if (agar + rigid > 0) {
-      const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
-      return `${what} inside: hold ${key} to digest for points`;
-    }
-    if (!this.moved) return this.touchUsed ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl';
-    if (this.absorbableInView(s)) return 'Green arrow: small enough to swallow. Push into it';
-    return 'Push into the dark dots (agar) to swallow them';
-  }
-
-  /** Whether a rigid cell the player could absorb now is on screen (with its green arrow). */
-  private absorbableInView(s: StateBuffer): boolean {
-    const c = this.camera, hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
-    for (let i = 0; i < s.softBodyCount; i++) {
-      if (s.softBodyKind(i) !== F.SOFT_BODY_RIGID_CELL || !(F.softBodyFlags(s, i) & F.SOFT_FLAG_ABSORBABLE)) continue;
-      if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
-    }
-    return false;
+    return this.tips.tip({
+      touch: this.touchUsed,
+      moved: this.moved,
+      consuming: (flags & FLAG_CONSUMING) !== 0,
+      swallowing: (flags & FLAG_SWALLOWING) !== 0,
+      agarInside: F.agarInside(s, p),
+      rigidInside: F.rigidInside(s, p),
+      eatHeld: this.input?.consume ?? false,
+      arrowsOnScreen: this.renderer?.arrowsShown ?? 0,
+      scored: (this.round?.score ?? 0) > 0,
+    }, dt);
   }
 
   // ---- inspection --------------------------------------------------------------------------------

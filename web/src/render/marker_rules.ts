@@ -43,6 +43,16 @@ export function labelPlacement(chevrons: readonly { x: number; y: number }[], co
   return best ? { x: best.x, y: best.y - CHEVRON_PX.h - 4 } : null;
 }
 
+/** The y (bottom edge, px) of a score popup `w` × `h` px centred at x whose bottom would be at y,
+ * moved up so it clears the key label (a `label.w` × `label.h` box, bottom centre at label.x,
+ * label.y) when the two would overlap. */
+export function clearOfLabel(x: number, y: number, w: number, h: number, label: { x: number; y: number; w: number; h: number } | null): number {
+  if (!label) return y;
+  const gap = 4;
+  const apart = Math.abs(x - label.x) >= (w + label.w) / 2 || y <= label.y - label.h - gap || y - h >= label.y + gap;
+  return apart ? y : label.y - label.h - gap;
+}
+
 /** Ray casting: is (x, y) inside the polygon of `n` points read by `px`/`py`? */
 export function insidePolygon(x: number, y: number, n: number, px: (i: number) => number, py: (i: number) => number): boolean {
   let inside = false;

@@ -1,6 +1,6 @@
 // On-world markers: placement in screen space, the score popup's rise and fade, ownership tests.
 import { describe, expect, it } from 'vitest';
-import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_RISE_PX, scorePopup } from './marker_rules';
+import { ARROW_PX, arrowPlacement, CHEVRON_PX, clearOfLabel, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_RISE_PX, scorePopup } from './marker_rules';
 
 describe('green arrow', () => {
   it('sits above the cell top in screen pixels, bobbing a few pixels (still with reduced motion)', () => {
@@ -39,6 +39,25 @@ describe('consumption marker label', () => {
     expect(DEFAULT_HINTS.absorbableArrows).toBe(false);
     expect(DEFAULT_HINTS.consumeMarker).toBe(false);
     expect(DEFAULT_HINTS.consumeKeyLabel).toMatch(/Q/);
+  });
+});
+
+describe('score gain and key label', () => {
+  const label = { x: 200, y: 100, w: 60, h: 20 }; // spans x 170 … 230, y 80 … 100
+  const overlaps = (x: number, y: number, w: number, h: number) =>
+    Math.abs(x - label.x) < (w + label.w) / 2 && y > label.y - label.h && y - h < label.y;
+
+  it('moves a rising "+5" above the "hold Q" label wherever it would run through it', () => {
+    for (let y = 160; y >= 40; y -= 2) {
+      const at = clearOfLabel(205, y, 30, 22, label);
+      expect(overlaps(205, at, 30, 22), `popup bottom at ${y} drawn at ${at}`).toBe(false);
+      expect(at).toBeLessThanOrEqual(y);
+    }
+  });
+
+  it('leaves a popup alone when there is no label or it is beside it', () => {
+    expect(clearOfLabel(205, 95, 30, 22, null)).toBe(95);
+    expect(clearOfLabel(300, 95, 30, 22, label)).toBe(95);
   });
 });
 

@@ -20,7 +20,7 @@ import {
   softStage,
   Stage,
 } from './state_fields';
-import { ARROW_PX, arrowPlacement, CHEVRON_PX, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_SECONDS, scorePopup, type Hints } from './marker_rules';
+import { ARROW_PX, arrowPlacement, CHEVRON_PX, clearOfLabel, DEFAULT_HINTS, insidePolygon, labelPlacement, SCORE_SECONDS, scorePopup, type Hints } from './marker_rules';
 
 const FONT = 'PhagoMarker';
 const MAX_SCORES = 16;
@@ -44,6 +44,9 @@ export class MarkerLayer {
   private fontReady = false;
   private clock = 0;
   private readonly pt = { x: 0, y: 0 };
+  private readonly labelBox = { x: 0, y: 0, w: 0, h: 0 };
+  /** Green arrows drawn by the last update (the HUD's tip mentions them only then). */
+  arrowsShown = 0;
 
   constructor(private readonly atlas: Atlas) {}
 
@@ -109,6 +112,7 @@ export class MarkerLayer {
       }
     }
     hideFrom(this.arrows, arrows);
+    this.arrowsShown = arrows;
     hideFrom(this.chevrons, chevrons);
     const at = chevrons > 0 ? labelPlacement(this.chevronXY, chevrons) : null;
     if (at) {
@@ -121,6 +125,13 @@ export class MarkerLayer {
       this.label.visible = true;
       this.label.position.set(Math.round(at.x), Math.round(at.y));
     } else if (this.label) this.label.visible = false;
+    const lb = this.labelBox, label = at && this.label ? this.label : null;
+    if (label) {
+      lb.x = label.x;
+      lb.y = label.y;
+      lb.w = label.width;
+      lb.h = label.height;
+    }
 
     for (let i = 0; i < this.scores.length; i++) {
       const g = this.scores[i]!;
@@ -132,7 +143,9 @@ export class MarkerLayer {
       }
       const pop = scorePopup(progress, reducedMotion);
       camera.worldToScreen(g.x, g.y, pt);
-      g.text.position.set(Math.round(pt.x), Math.round(pt.y - 12 - pop.rise));
+      // A rising "+N" keeps clear of the key label ("hold Q") rather than run through it.
+      const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, g.text.width, g.text.height, label ? lb : null);
+      g.text.position.set(Math.round(pt.x), Math.round(y));
       g.text.alpha = pop.alpha;
     }
   }

@@ -120,6 +120,9 @@ export class SceneRenderer {
       eventMode: 'none',
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
+    // A name for assistive technology: the view is one picture (the HUD and panels carry the text).
+    app.canvas.setAttribute('role', 'img');
+    app.canvas.setAttribute('aria-label', 'Microscope view: your amoeboid cell among red blood cells, agar and paramecia');
     options.host.appendChild(app.canvas);
     return new SceneRenderer(app, options);
   }
@@ -158,6 +161,11 @@ export class SceneRenderer {
 
   /** Shows "+points" rising and fading from the world point (x, y) (e.g. where something was
    * consumed: event 4's x, y). Works whether or not the other hints are on. */
+  /** Green arrows the last frame drew. */
+  get arrowsShown(): number {
+    return this.markers.arrowsShown;
+  }
+
   showScoreGain(x: number, y: number, points: number): void {
     this.markers.showScoreGain(x, y, points);
   }

@@ -81,6 +81,7 @@ export class Dialogs {
     const top = this.top;
     for (const el of Array.from(this.overlay.children) as HTMLElement[]) el.hidden = !top || el !== top.el;
     this.overlay.hidden = !top;
+    this.overlay.parentElement?.classList.toggle('modal-open', !!top);
     if (top) {
       top.onShow?.();
       if (focus) this.focusFirst();

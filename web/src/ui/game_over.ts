@@ -1,5 +1,5 @@
 // The end of a round: final score, best score, what was eaten, play again without reloading.
-import type { RoundSummary } from '../app/game_rules';
+import { formatArea, type RoundSummary } from '../app/game_rules';
 import type { Panel } from './dialogs';
 import { h, setChildren, setText } from './dom';
 
@@ -49,10 +49,15 @@ export class GameOverPanel implements Panel {
     const items: HTMLElement[] = [];
     if (a.count > 0) items.push(h('li', {}, h('span', {}, `${a.count} agar pellet${a.count === 1 ? '' : 's'}`), h('span', { class: 'pts' }, `+${a.points}`)));
     if (r.count > 0) {
-      const sizes = r.areas.map((x) => Math.round(x)).join(', ');
-      items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (size ${sizes})`), h('span', { class: 'pts' }, `+${r.points}`)));
+      const areas = r.areas.map((x) => formatArea(x)).join(', ');
+      items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (area ${areas})`), h('span', { class: 'pts' }, `+${r.points}`)));
     }
     if (items.length === 0) items.push(h('li', { class: 'none' }, `Nothing digested this time. Swallow agar (the dark dots), then hold ${consumeKey} to digest it.`));
+    const left = summary.leftInside, undigested = [
+      left.agar > 0 ? `${left.agar} agar pellet${left.agar === 1 ? '' : 's'}` : '',
+      left.rigidCells > 0 ? `${left.rigidCells} paramecium${left.rigidCells === 1 ? '' : 's'}` : '',
+    ].filter(Boolean).join(' and ');
+    if (undigested) items.push(h('li', { class: 'left-inside', id: 'final-left-inside' }, h('span', {}, `${undigested} still inside, not digested when time ran out`), h('span', { class: 'pts' }, '+0')));
     setChildren(this.eaten, ...items);
     setText(this.dish, `Dish #${seed} · Play again keeps the same dish; New dish shuffles it.`);
   }

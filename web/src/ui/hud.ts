@@ -2,6 +2,7 @@
 // advice for newcomers (game mode), and a pause button (touch users have no Esc key).
 import { formatTimeLeft } from '../app/game_rules';
 import type { Mode } from '../app/url_params';
+import { ScoreAnnouncer } from './announcer';
 import { h, setText } from './dom';
 
 export class Hud {
@@ -14,6 +15,9 @@ export class Hud {
   private readonly best: HTMLElement;
   private readonly tip: HTMLElement;
   private readonly simLabel: HTMLElement;
+  /** A polite live region: the score, at most every few seconds (announcer.ts). */
+  private readonly announce: HTMLElement;
+  private readonly announcer = new ScoreAnnouncer();
   private lastScore = -1;
   private gainTimer = 0;
 
@@ -31,9 +35,10 @@ export class Hud {
     );
     this.tip = h('div', { class: 'hud-tip', id: 'hud-tip', role: 'status' });
     this.simLabel = h('div', { class: 'hud-sim', id: 'hud-sim' }, 'Simulation');
+    this.announce = h('div', { class: 'sr-only', id: 'hud-announce', role: 'status', 'aria-live': 'polite' });
     const pauseButton = h('button', { class: 'hud-pause', id: 'hud-pause', title: 'Pause (Esc)', 'aria-label': 'Pause (Esc or P)', onclick: () => pause() },
       h('span', { class: 'pause-icon', 'aria-hidden': 'true' }));
-    this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, pauseButton);
+    this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, pauseButton, this.announce);
   }
 
   set visible(v: boolean) {
@@ -46,6 +51,8 @@ export class Hud {
     this.simLabel.hidden = mode !== 'simulation';
     this.lastScore = -1;
     setText(this.gain, '');
+    this.announcer.reset();
+    setText(this.announce, '');
   }
 
   update(score: number, timeLeft: number, best: number): void {
@@ -53,6 +60,8 @@ export class Hud {
       setText(this.score, String(score));
       this.lastScore = score;
     }
+    const said = this.announcer.next(score, performance.now() / 1000);
+    if (said) setText(this.announce, said);
     setText(this.time, formatTimeLeft(timeLeft));
     this.timeBox.classList.toggle('low', timeLeft < 10);
     setText(this.best, best > 0 ? `best ${best}` : '');

@@ -1,7 +1,7 @@
 // The start screen: choose Game or Simulation (thesis B.1), with the controls explained.
 import type { Mode } from '../app/url_params';
 import type { Panel } from './dialogs';
-import { h, kbd } from './dom';
+import { h, kbd, setChildren } from './dom';
 
 export interface StartScreenActions {
   choose(mode: Mode): void;
@@ -13,6 +13,7 @@ export class StartScreen implements Panel {
   readonly el: HTMLElement;
   readonly sub = false;
   private readonly gameText: HTMLElement;
+  private readonly brief: HTMLElement;
 
   constructor(actions: StartScreenActions) {
     this.gameText = h('span', { class: 'mode-text' });
@@ -34,14 +35,7 @@ export class StartScreen implements Panel {
       h('h1', { id: 'start-title', class: 'title' }, 'Phago'),
       h('p', { class: 'subtitle' }, 'A single cell under a light microscope, on real physics.'),
       h('div', { class: 'modes' }, game, sim),
-      h(
-        'ul',
-        { class: 'brief', 'aria-label': 'Controls' },
-        h('li', {}, h('b', {}, 'Hold the mouse'), ' or ', h('b', {}, 'touch and hold'), ': your cell crawls toward the pointer.'),
-        h('li', {}, 'Push into a dark dot (agar) or a smaller cell to ', h('b', {}, 'swallow'), ' it.'),
-        h('li', {}, 'Hold ', kbd('Q'), ' (or the ', h('b', {}, 'EAT'), ' button) to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
-        h('li', {}, kbd('A'), ' ', kbd('D'), ', wheel or pinch: zoom · ', kbd('Esc'), ' pause · ', kbd('H'), ' help'),
-      ),
+      (this.brief = h('ul', { class: 'brief', id: 'start-brief', 'aria-label': 'Controls' })),
       h(
         'div',
         { class: 'row' },
@@ -50,6 +44,28 @@ export class StartScreen implements Panel {
       ),
     );
     this.setTimeLimit(90);
+    this.setTouch(false);
+  }
+
+  /** The controls in the words of the device: key caps for a keyboard, the finger and the on-screen
+   * buttons for a touch screen. */
+  setTouch(touch: boolean): void {
+    const swallow = h('li', {}, 'Push into a dark dot (agar) or a smaller cell to ', h('b', {}, 'swallow'), ' it.');
+    if (touch) {
+      setChildren(this.brief,
+        h('li', {}, h('b', {}, 'Touch and hold'), ': your cell crawls toward your finger.'),
+        swallow,
+        h('li', {}, 'Hold the ', h('b', {}, 'EAT'), ' button to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
+        h('li', {}, h('b', {}, 'Pinch'), ' to zoom · the ', h('b', {}, 'pause'), ' button, top right, pauses'),
+      );
+      return;
+    }
+    setChildren(this.brief,
+      h('li', {}, h('b', {}, 'Hold the mouse'), ' or the ', h('b', {}, 'arrow keys'), ' (', kbd('W'), kbd('A'), kbd('S'), kbd('D'), '): your cell crawls toward the pointer or that way.'),
+      swallow,
+      h('li', {}, 'Hold ', kbd('Q'), ' to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
+      h('li', {}, kbd('-'), ' ', kbd('+'), ' or wheel: zoom · ', kbd('Esc'), ' pause · ', kbd('H'), ' help'),
+    );
   }
 
   setTimeLimit(seconds: number): void {

@@ -41,6 +41,13 @@ export class TouchControls {
     this.el.hidden = !v;
   }
 
+  /** Whether there is something inside to digest: the button is dimmed when there is not. */
+  set ready(v: boolean) {
+    if (this.eat.classList.contains('idle') !== v) return;
+    this.eat.classList.toggle('idle', !v);
+    this.eat.setAttribute('aria-disabled', String(!v));
+  }
+
   get visible(): boolean {
     return !this.el.hidden;
   }
