@@ -41,7 +41,7 @@ export class HelpPanel implements Panel {
         h(
           'ol',
           { class: 'rules' },
-          h('li', {}, 'Hold the mouse button (or your finger) where you want to go: the cell crawls toward it. Or steer with the arrow keys or ', kbd('W'), kbd('A'), kbd('S'), kbd('D'), '.'),
+          h('li', {}, 'Hold the mouse button (or your finger) where you want to go: the cell crawls toward it. Or steer with the arrow keys or ', kbd('WASD'), '.'),
           h('li', {}, 'Push the front of the cell into agar (dark dots) to ', h('b', {}, 'swallow'), ' it. A ', h('b', { class: 'green' }, 'green arrow'), ' marks a cell that is small enough to swallow now; only one fits inside at a time.'),
           h('li', {}, 'Hold ', kbd('Q'), ' (EAT on touch screens) to ', h('b', {}, 'digest'), ' what is inside. Only digesting scores, and it makes you grow, so bigger cells become swallowable. You move slowly while digesting.'),
           h('li', {}, 'In the game you have a time limit; the clock stops while paused.'),

@@ -61,7 +61,7 @@ export class StartScreen implements Panel {
       return;
     }
     setChildren(this.brief,
-      h('li', {}, h('b', {}, 'Hold the mouse'), ' or the ', h('b', {}, 'arrow keys'), ' (', kbd('W'), kbd('A'), kbd('S'), kbd('D'), '): your cell crawls toward the pointer or that way.'),
+      h('li', {}, h('b', {}, 'Hold the mouse'), ' or the ', h('b', {}, 'arrow keys'), ' (', kbd('WASD'), '): your cell crawls toward the pointer or that way.'),
       swallow,
       h('li', {}, 'Hold ', kbd('Q'), ' to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
       h('li', {}, kbd('-'), ' ', kbd('+'), ' or wheel: zoom · ', kbd('Esc'), ' pause · ', kbd('H'), ' help'),
