@@ -34,7 +34,7 @@ const DOT_SCALE = 1.05;
 
 interface CellLook {
   pass: number;
-  /** The fill's last coarse triangulation (chain point indices), kept while it stays valid. */
+  /** The fill's last triangulation (edge point indices), kept while it stays valid. */
   tris: Uint32Array;
   triCount: number;
   dirX: number;
@@ -72,7 +72,6 @@ export class AmoebaLayer {
   private flat = new Float64Array(0);
   /** Per cell drawn last frame: its first band vertex and point count. */
   private readonly drawn: number[] = [];
-  private coarse = new Float64Array(0);
   private pass = 0;
   private blur = true;
   private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
@@ -294,11 +293,12 @@ export class AmoebaLayer {
     }
     // The fill: the band's inner edge; its vertices sample the profile's inner end, which is the
     // body colour. When the outline is star-shaped about its mean point, a fan from there covers
-    // it exactly once. Otherwise the coarse polygon of every SUBDIVISIONS-th point (the chain's
-    // own points) is ear-clipped, and each span's two in-between points add a cap of two small
-    // triangles. The coarse triangulation is kept while all its triangles keep their orientation
-    // (then it still covers the polygon exactly once), so ear clipping runs only when one flips.
-    const cap = m * 3; // a fan: m triangles; coarse ear clipping n - 2 plus caps 2n
+    // it exactly once. Otherwise the edge itself is ear-clipped: all its points, since a coarser
+    // polygon's chords leave the edge at concave spans and the fill then overlaps the band (a
+    // faint dark line there, multiplied twice). The triangulation is kept while all its triangles
+    // keep their orientation (then it still covers the polygon exactly once), so ear clipping runs
+    // only when one flips.
+    const cap = m * 3; // a fan: m triangles; ear clipping m - 2
     let mx = 0, my = 0;
     for (let i = 0; i < m; i++) {
       mx += flat[i * 2]!;
@@ -321,29 +321,15 @@ export class AmoebaLayer {
         ind[index++] = vertex + ((i + 1) % m) * 3 + 2;
       }
     } else {
-      const S = SUBDIVISIONS;
-      if (this.coarse.length < n * 2) this.coarse = new Float64Array(n * 2);
-      const coarse = this.coarse;
-      for (let k = 0; k < n; k++) {
-        coarse[k * 2] = flat[k * S * 2]!;
-        coarse[k * 2 + 1] = flat[k * S * 2 + 1]!;
-      }
-      if (look.tris.length !== (n - 2) * 3 || look.triCount === 0 || !stillValid(coarse, look.tris, look.triCount)) {
-        const tris = earcut(coarse.length === n * 2 ? coarse : coarse.subarray(0, n * 2));
-        if (look.tris.length !== (n - 2) * 3) look.tris = new Uint32Array((n - 2) * 3);
+      const poly = flat.length === m * 2 ? flat : flat.subarray(0, m * 2);
+      if (look.tris.length !== (m - 2) * 3 || look.triCount === 0 || !stillValid(poly, look.tris, look.triCount)) {
+        const tris = earcut(poly);
+        if (look.tris.length !== (m - 2) * 3) look.tris = new Uint32Array((m - 2) * 3);
         look.triCount = Math.min(tris.length, look.tris.length);
         for (let k = 0; k < look.triCount; k++) look.tris[k] = tris[k]!;
-        orient(coarse, look.tris, look.triCount);
+        orient(poly, look.tris, look.triCount);
       }
-      for (let k = 0; k < look.triCount; k++) ind[index++] = vertex + look.tris[k]! * S * 3 + 2;
-      for (let k = 0; k < n; k++) {
-        const a0 = k * S;
-        for (let q = 1; q < S; q++) {
-          ind[index++] = vertex + a0 * 3 + 2;
-          ind[index++] = vertex + (a0 + q) * 3 + 2;
-          ind[index++] = vertex + ((a0 + q + 1) % m) * 3 + 2;
-        }
-      }
+      for (let k = 0; k < look.triCount; k++) ind[index++] = vertex + look.tris[k]! * 3 + 2;
     }
     while (index < end) ind[index++] = vertex;
     return m;
