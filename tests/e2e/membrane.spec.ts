@@ -1,6 +1,7 @@
 // The drawn membrane stays a simple curve where the chain bends sharply (issue 11): a crawling
 // cell's trailing edge bends its chain, and the rim the renderer drew (snapshot().rims, computed
-// from the mesh the last frame uploaded) must not cross itself.
+// from the mesh the last frame uploaded) must not cross itself; nor must the red cells' outlines
+// it squeezes.
 import { expect, test } from '@playwright/test';
 import { screenOf, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
@@ -9,6 +10,9 @@ interface Rims {
   points: number;
   crossings: number;
   sharpestChainTurn: number;
+  platelets: number;
+  plateletFolds: number;
+  plateletSharpestTurn: number;
 }
 
 test('a crawling cell sharply bent at its trailing edge draws a rim with no self-intersection', async ({ page }, info) => {
@@ -26,6 +30,10 @@ test('a crawling cell sharply bent at its trailing edge draws a rim with no self
     expect(rims, 'snapshot().rims').not.toBeNull();
     expect(rims!.cells).toBeGreaterThan(0);
     expect(rims!.crossings, `rim crossings at t=${s.time.toFixed(2)} (chain turn ${rims!.sharpestChainTurn.toFixed(0)}°)`).toBe(0);
+    expect(rims!.platelets).toBeGreaterThan(0);
+    expect(rims!.plateletFolds, `red cells drawn folded at t=${s.time.toFixed(2)}`).toBe(0);
+    // A round red cell's outline turns 9° a point; a pointed corner (a squeezed cell) much more.
+    expect(rims!.plateletSharpestTurn, `sharpest red cell corner at t=${s.time.toFixed(2)}`).toBeLessThan(35);
     sharpest = Math.max(sharpest, rims!.sharpestChainTurn);
     samples++;
     if (s.time > t0 + 6) break;

@@ -59,6 +59,12 @@ export interface RimReport {
   crossings: number;
   /** The sharpest turn of any cell's chain of link centres, degrees. */
   sharpestChainTurn: number;
+  /** Red cells (platelet layer) drawn, and how many of them are drawn folded: an outline that
+   * crosses itself or a fan from the kernel that turns over. */
+  platelets: number;
+  plateletFolds: number;
+  /** The sharpest turn of any red cell's drawn outline, degrees (a pointed corner turns sharply). */
+  plateletSharpestTurn: number;
 }
 
 export class AmoebaLayer {
@@ -145,7 +151,7 @@ export class AmoebaLayer {
 
   /** The rims the last frame drew, checked for crossings (O(points²): for inspection only), and
    * the sharpest bend of the chains they were drawn from (`s`: the state that frame drew). */
-  rimReport(s: StateBuffer): RimReport {
+  rimReport(s: StateBuffer): Omit<RimReport, 'platelets' | 'plateletFolds' | 'plateletSharpestTurn'> {
     const pos = this.mesh.positions, d = this.drawn;
     let points = 0, crossings = 0, sharpestChainTurn = 0;
     for (let c = 0; c < d.length; c += 2) {

@@ -2,18 +2,24 @@
 // kernel, one vertex per outer satellite pushed outward by the satellite radius (Fig. 3.8), mapped
 // onto the inscribed circle of a square texture. Between two satellites one more vertex sits on a
 // Catmull-Rom curve through them, so a squeezed platelet bends smoothly instead of showing a
-// zigzag of chords. All platelets share one geometry and the atlas, so they cost one draw call.
+// zigzag of chords; where a squeezed platelet's satellites still make a pointed corner, the corner
+// is rounded (rim.ts `roundCorners`; a round platelet is left exactly as it is). All platelets share one geometry and the atlas, so they cost one draw call.
 // The fan's centre is the (mobile) kernel and maps to the texture's pale centre, so the central
 // pallor follows the kernel as it moves.
 import { Container } from 'pixi.js';
 import { SOFT_BODY_PLATELET, Section, type StateBuffer } from '../core/state_buffer';
 import type { Atlas } from './atlas';
+import { roundCorners, selfCrossings, sharpestTurn as sharpestTurnOf } from './rim';
 import { hash01 } from './rng';
 import { TransmissionMesh, white } from './transmission_mesh';
 
 /** How far the outline's push-out varies around a platelet, as a fraction of the satellite radius:
  * the thesis (4.1.1) found perfectly round platelets too regular. */
 const IRREGULARITY = 0.45;
+/** A drawn outline point turning more than this (degrees) is a pointed corner (a squeezed cell's
+ * satellites can make one) and is rounded; a round platelet's points turn 360 / (2 × satellites). */
+const CORNER_LIMIT = 20;
+const CORNER_PASSES = 3;
 
 export class PlateletLayer {
   readonly view = new Container();
@@ -25,6 +31,9 @@ export class PlateletLayer {
   private signature: number | null = null;
   /** Per platelet: satellites 0 and n/2 as last drawn (raw), to skip unmoved platelets. */
   private last = new Float32Array(0);
+  private scratch = new Float64Array(0);
+  /** Outline vertices of each drawn platelet (after its centre vertex), in mesh order. */
+  private outlineSizes: number[] = [];
 
   constructor(private readonly atlas: Atlas) {
     this.mesh = new TransmissionMesh(atlas.texture);
@@ -75,9 +84,38 @@ export class PlateletLayer {
         pos[m * 2] = (9 * (pos[b * 2]! + pos[c * 2]!) - pos[a * 2]! - pos[d * 2]!) / 16;
         pos[m * 2 + 1] = (9 * (pos[b * 2 + 1]! + pos[c * 2 + 1]!) - pos[a * 2 + 1]! - pos[d * 2 + 1]!) / 16;
       }
+      this.roundOutline(pos, ring, 2 * n);
       p = end;
     }
     if (hi > lo) this.mesh.uploadPositions(lo, hi);
+  }
+
+  /** Rounds the pointed corners of the `m` outline vertices from `first` (rim.ts). */
+  private roundOutline(pos: Float32Array, first: number, m: number): void {
+    if (this.scratch.length < m * 2) this.scratch = new Float64Array(m * 2);
+    roundCorners(pos.subarray(first * 2, (first + m) * 2), m, CORNER_LIMIT, CORNER_PASSES, this.scratch);
+  }
+
+  /** Platelets the last upload drew whose outline crosses itself or whose fan from the kernel
+   * turns over (a triangle wound clockwise: the outline is not star-shaped about the kernel, and
+   * the fan overlaps itself, drawn darker as a tab), and how many it drew. O(outline²) each: for
+   * the inspection API. */
+  rimReport(): { platelets: number; folded: number; sharpestTurn: number } {
+    const pos = this.mesh.positions;
+    let p = 0, folded = 0, sharpestTurn = 0;
+    for (const m of this.outlineSizes) {
+      const kx = pos[p * 2]!, ky = pos[p * 2 + 1]!;
+      let turned = false;
+      for (let k = 0; k < m && !turned; k++) {
+        const a = (p + 1 + k) * 2, b = (p + 1 + ((k + 1) % m)) * 2;
+        turned = (pos[a]! - kx) * (pos[b + 1]! - ky) - (pos[a + 1]! - ky) * (pos[b]! - kx) < 0;
+      }
+      const outline = pos.subarray((p + 1) * 2, (p + 1 + m) * 2);
+      if (turned || selfCrossings(outline, m) > 0) folded++;
+      sharpestTurn = Math.max(sharpestTurn, sharpestTurnOf(outline, m));
+      p += 1 + m;
+    }
+    return { platelets: this.outlineSizes.length, folded, sharpestTurn };
   }
 
   /** (Re)builds the shared geometry when platelets or their satellite counts change; returns
@@ -96,6 +134,7 @@ export class PlateletLayer {
     if (sig === this.signature) return false;
     this.signature = sig;
     this.last = new Float32Array(this.records.length * 4);
+    this.outlineSizes = this.records.map((i) => 2 * s.softBodyVertexCount(i));
 
     let verts = 0, tris = 0;
     for (const i of this.records) {

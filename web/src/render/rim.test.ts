@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
+import { normalsClosed, offsetClosed, roundCorners, selfCrossings, sharpestTurn, smoothClosed } from './rim';
 
 const LINK_RADIUS = 0.78;
 /** The offsets the amoeba layer draws, in link radii: band edge, membrane line, inner edge. */
@@ -118,5 +118,38 @@ describe('selfCrossings', () => {
   it('counts the crossing of a bow tie and none in a square', () => {
     expect(selfCrossings([0, 0, 1, 0, 1, 1, 0, 1], 4)).toBe(0);
     expect(selfCrossings([0, 0, 1, 1, 1, 0, 0, 1], 4)).toBe(1);
+  });
+});
+
+describe('roundCorners', () => {
+  /** A red cell's drawn outline: 40 points on a circle, the satellites squeezed so one juts out
+   * as a pointed corner (as seen where a cell is pressed between the amoeba and another). */
+  function squeezed(): Float64Array {
+    const m = 40, p = new Float64Array(m * 2);
+    for (let i = 0; i < m; i++) {
+      const a = (i / m) * Math.PI * 2, r = i === 30 ? 6.2 : i === 29 || i === 31 ? 4.6 : 5;
+      p[i * 2] = Math.cos(a) * r;
+      p[i * 2 + 1] = Math.sin(a) * r;
+    }
+    return p;
+  }
+
+  it('rounds a pointed corner of a squeezed red cell', () => {
+    const p = squeezed();
+    expect(sharpestTurn(p, 40), 'the corner before').toBeGreaterThan(50);
+    roundCorners(p, 40, 20, 3, new Float64Array(80));
+    expect(sharpestTurn(p, 40)).toBeLessThan(32);
+    expect(selfCrossings(p, 40)).toBe(0);
+  });
+
+  it('leaves a round outline exactly as it is', () => {
+    const m = 40, p = new Float64Array(m * 2);
+    for (let i = 0; i < m; i++) {
+      p[i * 2] = Math.cos((i / m) * Math.PI * 2) * 5;
+      p[i * 2 + 1] = Math.sin((i / m) * Math.PI * 2) * 5;
+    }
+    const before = Array.from(p);
+    roundCorners(p, m, 20, 3, new Float64Array(m * 2));
+    expect(Array.from(p)).toEqual(before);
   });
 });

@@ -157,3 +157,27 @@ export function sharpestTurn(p: ArrayLike<number>, m: number): number {
   }
   return worst;
 }
+
+/** Rounds the pointed corners of the closed polygon `p` (m points) in place: `passes` times,
+ * every point whose turn exceeds `limitDeg` moves to (previous + 2 × itself + next) / 4, which
+ * spreads its turn over its neighbours. Points that turn less stay exactly where they are, so a
+ * smooth outline is untouched. `scratch` holds at least 2m numbers. */
+export function roundCorners(p: Float32Array | Float64Array, m: number, limitDeg: number, passes: number, scratch: Float64Array): void {
+  const cosLimit = Math.cos((limitDeg * Math.PI) / 180);
+  for (let pass = 0; pass < passes; pass++) {
+    let moved = false;
+    for (let i = 0; i < m * 2; i++) scratch[i] = p[i]!;
+    for (let i = 0; i < m; i++) {
+      const a = ((i - 1 + m) % m) * 2, b = i * 2, c = ((i + 1) % m) * 2;
+      const ux = scratch[b]! - scratch[a]!, uy = scratch[b + 1]! - scratch[a + 1]!;
+      const vx = scratch[c]! - scratch[b]!, vy = scratch[c + 1]! - scratch[b + 1]!;
+      const lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+      if (lu < 1e-18 || lv < 1e-18) continue;
+      if (ux * vx + uy * vy >= cosLimit * Math.sqrt(lu * lv)) continue;
+      p[b] = (scratch[a]! + 2 * scratch[b]! + scratch[c]!) / 4;
+      p[b + 1] = (scratch[a + 1]! + 2 * scratch[b + 1]! + scratch[c + 1]!) / 4;
+      moved = true;
+    }
+    if (!moved) return;
+  }
+}

@@ -219,7 +219,8 @@ export class SceneRenderer {
 
   /** What the last frame drew of the amoeba rims (`s`: the state it drew), for the inspection API. */
   rimReport(s: StateBuffer): RimReport {
-    return this.amoebas.rimReport(s);
+    const p = this.platelets.rimReport();
+    return { ...this.amoebas.rimReport(s), platelets: p.platelets, plateletFolds: p.folded, plateletSharpestTurn: p.sharpestTurn };
   }
 
   /** Renders once before the first frame with a particle of every kind, so shaders compile and
