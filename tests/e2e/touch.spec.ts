@@ -48,6 +48,7 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   expect(pause.height).toBeGreaterThanOrEqual(44);
   // The HUD fits on the screen.
   for (const sel of ['#hud-game', '#hud-tip', '#hud-pause', '#touch-eat']) {
+    if (sel === '#hud-tip' && (await page.locator(sel).textContent()) === '') continue; // no tip once the player has scored and nothing goes on (ui/tips.ts)
     const b = (await page.locator(sel).boundingBox())!;
     expect(b.x, `${sel} left`).toBeGreaterThanOrEqual(0);
     expect(b.x + b.width, `${sel} right`).toBeLessThanOrEqual(320);

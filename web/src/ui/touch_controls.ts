@@ -35,6 +35,7 @@ export class TouchControls {
       if (e.key === ' ' || e.key === 'Enter') up();
     });
     this.el = h('div', { class: 'touch-controls', id: 'touch-controls', hidden: true }, this.eat);
+    this.ready = false; // a fresh cell has nothing inside
   }
 
   set visible(v: boolean) {
