@@ -3,8 +3,9 @@
 // inward more tightly than the offset distance (the trailing edge of a crawl, a dent where a
 // pellet enters): the raw offset crosses itself in a small loop, and a band drawn on it shows
 // shards and needles. `offsetClosed` cuts every such loop at its crossing, so the rim stays a
-// simple curve at any bend (the offset of a sharp dent becomes a rounded fillet). Pure, tested in
-// rim.test.ts.
+// simple curve at any bend (the offset of a sharp dent becomes a rounded fillet). The red cells'
+// outlines (platelet_layer.ts) get their pointed corners rounded by `roundCorners`. Pure, tested
+// in rim.test.ts.
 
 /** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`
  * (n * sub points). */
