@@ -73,6 +73,7 @@ test('consuming agar raises the score by the documented amount; at zero the roun
   const scored = await until(page, (s) => s.score > 0 || s.state === 'over', null, 10_000, 'score');
   expect(scored.score).toBe(AGAR_POINTS * scored.consumed.agar);
   await expect(page.locator('#hud-score')).toHaveText(String(scored.score));
+  await expect(page.locator('#hud-announce'), 'the score is announced politely').toHaveText(`Score ${scored.score}`);
 
   // Let the clock run out.
   const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');
@@ -197,9 +198,9 @@ test('Simulation from the start screen: no score, no clock, no hints', async ({ 
 
 test('green arrows mark the paramecia small enough to swallow in the game; the simulation shows none (screenshot)', async ({ page }, testInfo) => {
   const zoomedOut = async () => {
-    await page.keyboard.down('a');
+    await page.keyboard.down('Minus');
     await until(page, (s) => s.camera.zoom < 6, null, 20_000, 'zoomed out');
-    await page.keyboard.up('a');
+    await page.keyboard.up('Minus');
     await page.waitForTimeout(600);
   };
   // The view of the HUD and the tips: the dish, without the dark UI boxes (no green there either).

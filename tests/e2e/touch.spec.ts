@@ -27,6 +27,7 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   await expect(page.locator('#touch-eat'), 'touch controls appear once a finger touches the view').toBeVisible();
   // Keep holding until the agar in front is swallowed.
   await until(page, (s) => s.absorbed.agar >= 1, null, 60_000, 'agar absorbed by a touch crawl');
+  await expect(page.locator('#touch-eat'), 'EAT lights up once something is inside').not.toHaveClass(/idle/);
   await t.send('touchEnd', []);
   await page.screenshot({ path: testInfo.outputPath('phone-hud.png') });
 
@@ -47,6 +48,7 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   expect(pause.height).toBeGreaterThanOrEqual(44);
   // The HUD fits on the screen.
   for (const sel of ['#hud-game', '#hud-tip', '#hud-pause', '#touch-eat']) {
+    if (sel === '#hud-tip' && (await page.locator(sel).textContent()) === '') continue; // no tip once the player has scored and nothing goes on (ui/tips.ts)
     const b = (await page.locator(sel).boundingBox())!;
     expect(b.x, `${sel} left`).toBeGreaterThanOrEqual(0);
     expect(b.x + b.width, `${sel} right`).toBeLessThanOrEqual(320);

@@ -2,9 +2,9 @@
 // events, the best score of the scene and time limit, the HUD's score, clock and tip, and the
 // "+points" the renderer shows where something was eaten.
 import type { StateBuffer } from '../core/state_buffer';
-import { AmoebaFlag, EventType, SoftBodyFlag, SoftBodyKind } from '../core/state_layout';
-import type { Camera } from '../render/camera';
+import { AmoebaFlag, EventType } from '../core/state_layout';
 import type { Hud } from '../ui/hud';
+import { TipAdvisor } from '../ui/tips';
 import { GameRound, type RoundSummary } from './game_rules';
 import { loadBest, recordBest, type KeyValueStore } from './settings';
 import * as F from './state_fields';
@@ -22,11 +22,22 @@ export interface RoundResult extends RoundSummary {
   newBest: boolean;
 }
 
+/** What the round's tip needs to know beyond the state buffer. */
+export interface TipInputs {
+  /** A touch screen is in use: EAT, not Q. */
+  touch: boolean;
+  /** Q or the EAT button held. */
+  eatHeld: boolean;
+  /** Green arrows the renderer drew in the last frame. */
+  arrowsOnScreen: number;
+}
+
 export class Round {
   readonly rules: GameRound;
   private bestScore: number;
   /** Whether the player has steered yet (the first tip says how). */
   private moved = false;
+  private readonly tips = new TipAdvisor();
 
   constructor(
     timeLimit: number,
@@ -75,24 +86,27 @@ export class Round {
     }
   }
 
-  /** Score, clock and tip on the HUD for the state `s`. */
-  show(s: StateBuffer, camera: Camera, touch: boolean): void {
+  /** Score, clock and tip on the HUD for the state `s`, `dt` simulated seconds after the last. */
+  show(s: StateBuffer, view: TipInputs, dt: number): void {
     this.out.hud.update(this.rules.score, this.rules.timeLeft(s.time), this.bestScore);
-    this.out.hud.setTip(this.tip(s, camera, touch));
+    this.out.hud.setTip(this.tip(s, view, dt));
   }
 
   /** The HUD at the round's start (no time has run). */
-  showStart(s: StateBuffer, camera: Camera, touch: boolean): void {
+  showStart(s: StateBuffer, view: TipInputs): void {
     this.out.hud.update(0, this.rules.timeLimit, this.bestScore);
-    this.out.hud.setTip(this.tip(s, camera, touch));
+    this.out.hud.setTip(this.tip(s, view, 0));
   }
 
   isOver(s: StateBuffer): boolean {
     return this.rules.isOver(s.time);
   }
 
-  /** Records the score as the best if it is, and clears the HUD's clock and tip. */
-  finish(): RoundResult {
+  /** Records what is still inside (undigested, it scores nothing: docs/game.md) and the score as
+   * the best if it is, and clears the HUD's clock and tip. */
+  finish(s: StateBuffer): RoundResult {
+    const p = F.playerIndex(s);
+    if (p >= 0) this.rules.finish(s.amoebaAgarInside(p), s.amoebaRigidInside(p));
     const before = this.bestScore;
     const score = this.rules.score;
     this.bestScore = recordBest(this.store, this.scene, this.rules.timeLimit, score);
@@ -101,31 +115,24 @@ export class Round {
     return { ...this.rules.summary(), best: this.bestScore, newBest: score > before };
   }
 
-  /** One short line of advice for a newcomer, from what is happening now. */
-  private tip(s: StateBuffer, camera: Camera, touch: boolean): string {
+  /** One short line of advice for a newcomer, from what is on screen now (ui/tips.ts). */
+  private tip(s: StateBuffer, view: TipInputs, dt: number): string {
     const p = F.playerIndex(s);
     if (p < 0) return '';
-    const key = touch ? 'EAT' : 'Q';
     const flags = s.amoebaFlags(p);
-    const agar = s.amoebaAgarInside(p), rigid = s.amoebaRigidInside(p);
-    if (flags & AmoebaFlag.Consuming && agar + rigid > 0) return `Digesting… keep holding ${key}`;
-    if (flags & AmoebaFlag.Frozen) return 'Swallowing the cell…';
-    if (agar + rigid > 0) {
-      const what = [agar > 0 ? `${agar} agar` : '', rigid > 0 ? `${rigid} cell` : ''].filter(Boolean).join(' + ');
-      return `${what} inside: hold ${key} to digest for points`;
-    }
-    if (!this.moved) return touch ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl';
-    if (absorbableInView(s, camera)) return 'Green arrow: small enough to swallow. Push into it';
-    return 'Push into the dark dots (agar) to swallow them';
+    return this.tips.tip(
+      {
+        touch: view.touch,
+        moved: this.moved,
+        consuming: (flags & AmoebaFlag.Consuming) !== 0,
+        swallowing: (flags & AmoebaFlag.Frozen) !== 0,
+        agarInside: s.amoebaAgarInside(p),
+        rigidInside: s.amoebaRigidInside(p),
+        eatHeld: view.eatHeld,
+        arrowsOnScreen: view.arrowsOnScreen,
+        scored: this.rules.score > 0,
+      },
+      dt,
+    );
   }
-}
-
-/** Whether a rigid cell the player could absorb now is on screen (with its green arrow). */
-function absorbableInView(s: StateBuffer, c: Camera): boolean {
-  const hw = c.width / 2 / c.zoom, hh = c.height / 2 / c.zoom;
-  for (let i = 0; i < s.softBodyCount; i++) {
-    if (s.softBodyKind(i) !== SoftBodyKind.RigidCell || !(s.softBodyFlags(i) & SoftBodyFlag.Absorbable)) continue;
-    if (Math.abs(s.softBodyKernelX(i) - c.x) < hw && Math.abs(s.softBodyKernelY(i) - c.y) < hh) return true;
-  }
-  return false;
 }

@@ -15,7 +15,7 @@ import { FrameLoop, type FrameHooks, type FrameTimings } from './frame_loop';
 import type { InputLogDoc } from './input_log';
 import type { QualityDoc, QualityLevel } from './quality';
 import { QualityControl } from './quality_control';
-import { Round } from './round';
+import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type Snapshot } from './snapshot';
 import * as F from './state_fields';
@@ -159,6 +159,7 @@ export class Session implements UiActions {
     this.round = null;
     this.input?.releaseAll();
     this.ui.start.setTimeLimit(this.d.params.timeLimit);
+    this.ui.start.setTouch(this.touchUsed);
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;
@@ -200,7 +201,7 @@ export class Session implements UiActions {
         showGain: (x, y, points) => renderer?.showScoreGain(x, y, points),
         emit: (type, detail) => this.d.emit?.(type, detail),
       });
-      this.round.showStart(this.loop!.latest, this.camera, this.touchUsed);
+      this.round.showStart(this.loop!.latest, this.tipInputs());
     } else {
       hud.update(0, 0, 0);
       hud.setTip('');
@@ -282,7 +283,10 @@ export class Session implements UiActions {
     if (this.state === 'over') return;
     this.state = 'over';
     this.input?.releaseAll();
-    const result = round.finish();
+    // What is still inside scores nothing: the results panel says so (docs/game.md), and the
+    // on-world markers ("hold Q") go with the round.
+    const result = round.finish(this.loop!.latest);
+    this.applyHints();
     const seed = this.life.seed;
     this.ui.over.show(result, result.best, result.newBest, seed, this.touchUsed ? 'EAT' : 'Q');
     this.ui.dialogs.replace(this.ui.over);
@@ -311,6 +315,7 @@ export class Session implements UiActions {
     this.touchUsed = true;
     if (this.state === 'playing' || this.state === 'paused') this.ui.touch.visible = true;
     this.ui.simulationHelp = false;
+    this.ui.start.setTouch(true);
     this.applyHints();
   }
 
@@ -356,6 +361,8 @@ export class Session implements UiActions {
   }
 
   private afterStep(s: StateBuffer, steps: number, stepMs: number, wallMs: number): void {
+    const p = F.playerIndex(s);
+    this.ui.touch.ready = p >= 0 && s.amoebaAgarInside(p) + s.amoebaRigidInside(p) > 0;
     const round = this.round;
     if (round && this.input?.move) round.noteMove();
     if (steps > 0) {
@@ -363,7 +370,7 @@ export class Session implements UiActions {
       this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
     }
     if (round) {
-      round.show(s, this.camera, this.touchUsed);
+      round.show(s, this.tipInputs(), steps * s.timeStep);
       if (round.isOver(s)) this.endRound(round);
     }
   }
@@ -384,8 +391,12 @@ export class Session implements UiActions {
 
   private applyHints(): void {
     // Thesis B.1: the simulation mode has "no hints".
-    const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu');
+    const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu' && this.state !== 'over');
     this.renderer?.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q' });
+  }
+
+  private tipInputs(): TipInputs {
+    return { touch: this.touchUsed, eatHeld: this.input?.consume ?? false, arrowsOnScreen: this.renderer?.arrowsShown ?? 0 };
   }
 
   // ---- inspection --------------------------------------------------------------------------------
@@ -411,6 +422,7 @@ export class Session implements UiActions {
       quality: this.quality.level.name,
       qualityAuto: this.quality.isAuto,
       hints: this.hintsOn,
+      rims: s && this.renderer ? this.renderer.rimReport(s) : null,
     });
   }
 

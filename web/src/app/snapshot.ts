@@ -2,6 +2,7 @@
 // units; fields are only ever added, never renamed or removed.
 import type { StateBuffer } from '../core/state_buffer';
 import { HeaderWord, SoftBodyFlag, SoftBodyKind, Stage } from '../core/state_layout';
+import type { RimReport } from '../render/amoeba_layer';
 import type { Camera } from '../render/camera';
 import * as F from './state_fields';
 import { fnv1aWords, hashHex } from './state_hash';
@@ -63,6 +64,8 @@ export interface Snapshot {
   /** The game's on-world hints (green arrows, consumption marker) are on: game mode only. */
   hints: boolean;
   notice: string | null;
+  /** What the last frame drew of the amoeba rims (issue 11): crossings 0 = every rim simple. */
+  rims: RimReport | null;
 }
 
 /** What the page knows besides the state buffer. */
@@ -83,6 +86,7 @@ export interface SnapshotContext {
   quality: string | null;
   qualityAuto: boolean;
   hints: boolean;
+  rims?: RimReport | null;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -104,6 +108,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     qualityAuto: c.qualityAuto,
     hints: c.hints,
     notice: c.notice,
+    rims: c.rims ?? null,
   };
   if (!s) {
     return {

@@ -7,7 +7,7 @@
 import { Application, Container, isWebGLSupported, Particle, type Renderer } from 'pixi.js';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
-import { AmoebaLayer } from './amoeba_layer';
+import { AmoebaLayer, type RimReport } from './amoeba_layer';
 import { buildAtlas, type Atlas } from './atlas';
 import type { Camera } from './camera';
 import { CueLayer } from './cues';
@@ -120,6 +120,9 @@ export class SceneRenderer {
       eventMode: 'none',
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
+    // A name for assistive technology: the view is one picture (the HUD and panels carry the text).
+    app.canvas.setAttribute('role', 'img');
+    app.canvas.setAttribute('aria-label', 'Microscope view: your amoeboid cell among red blood cells, agar and paramecia');
     options.host.appendChild(app.canvas);
     return new SceneRenderer(app, options);
   }
@@ -158,6 +161,11 @@ export class SceneRenderer {
 
   /** Shows "+points" rising and fading from the world point (x, y) (e.g. where something was
    * consumed: event 4's x, y). Works whether or not the other hints are on. */
+  /** Green arrows the last frame drew. */
+  get arrowsShown(): number {
+    return this.markers.arrowsShown;
+  }
+
   showScoreGain(x: number, y: number, points: number): void {
     this.markers.showScoreGain(x, y, points);
   }
@@ -231,6 +239,12 @@ export class SceneRenderer {
     this.app.render();
     this.updateMs = t1 - t0;
     this.renderMs = performance.now() - t1;
+  }
+
+  /** What the last frame drew of the amoeba rims (`s`: the state it drew), for the inspection API. */
+  rimReport(s: StateBuffer): RimReport {
+    const p = this.platelets.rimReport();
+    return { ...this.amoebas.rimReport(s), platelets: p.platelets, plateletFolds: p.folded, plateletSharpestTurn: p.sharpestTurn };
   }
 
   /** Renders once before the first frame with a particle of every kind, so shaders compile and

@@ -35,10 +35,18 @@ export class TouchControls {
       if (e.key === ' ' || e.key === 'Enter') up();
     });
     this.el = h('div', { class: 'touch-controls', id: 'touch-controls', hidden: true }, this.eat);
+    this.ready = false; // a fresh cell has nothing inside
   }
 
   set visible(v: boolean) {
     this.el.hidden = !v;
+  }
+
+  /** Whether there is something inside to digest: the button is dimmed when there is not. */
+  set ready(v: boolean) {
+    if (this.eat.classList.contains('idle') !== v) return;
+    this.eat.classList.toggle('idle', !v);
+    this.eat.setAttribute('aria-disabled', String(!v));
   }
 
   get visible(): boolean {
