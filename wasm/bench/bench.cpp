@@ -5,11 +5,15 @@
 //   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
 //   phago_bench soak <scene.json> <level.json> <minutes>      seeded AI play, invariants every step
 //   phago_bench replay <log.json> <scenes dir>                 an input log (docs/replay.md) natively
+//   phago_bench budget <scene.json> [level.json] [steps]      the scene's estimate (budget.h) against
+//                                                             what it really builds: heap bytes, create,
+//                                                             set_quality, first steps and destroy times
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -18,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "budget.h"
 #include "invariants.h"
 #include "phago.h"
 #include "polygon.h"
@@ -275,6 +280,67 @@ int replay(int argc, char** argv) {
   return 0;
 }
 
+// Box2D's heap, counted through its allocator hook: live and peak bytes.
+struct HeapCount {
+  double live = 0, peak = 0;
+};
+HeapCount g_heap;
+void* countedAlloc(int32 size, void*) {
+  auto* p = static_cast<double*>(std::malloc(size_t(size) + 16));
+  if (!p) std::abort();
+  p[0] = size;
+  g_heap.live += size;
+  g_heap.peak = std::max(g_heap.peak, g_heap.live);
+  return p + 2;
+}
+void countedFree(void* mem, void*) {
+  double* p = static_cast<double*>(mem) - 2;
+  g_heap.live -= p[0];
+  std::free(p);
+}
+
+int budget(int argc, char** argv) {
+  if (argc < 3) return 2;
+  b2SetAllocFreeCallbacks(countedAlloc, countedFree, nullptr);
+  const std::string text = readFile(argv[2]);
+  const std::string quality = argc > 3 ? readFile(argv[3]) : std::string();
+  const int steps = argc > 4 ? std::atoi(argv[4]) : 1;
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a) { return std::chrono::duration<double, std::milli>(clock::now() - a).count(); };
+  SceneResult parsed = parseScene(text.data(), uint32_t(text.size()));
+  const BudgetCheck estimate = checkBudget(parsed.scene, QualitySpec{});
+  const Estimate& e = estimate.total;
+  auto t = clock::now();
+  const int32_t world = phago_world_create(text.data(), uint32_t(text.size()), 1);
+  const double createMs = ms(t);
+  if (world < 0) {
+    std::printf("{\"status\":%d,\"error\":\"%s\",\"createMs\":%.1f,\"estimatedMB\":%.1f,\"estimatedWork\":%.0f}\n",
+                world, phago_last_error(), createMs, e.bytes / (1 << 20), e.work);
+    return 0;
+  }
+  const double createdMB = g_heap.live / (1 << 20);
+  t = clock::now();
+  int32_t status = quality.empty() ? 0 : phago_world_set_quality(world, quality.data(), uint32_t(quality.size()));
+  const double qualityMs = ms(t);
+  t = clock::now();
+  phago_world_step(world, 1);
+  const double firstStepMs = ms(t);
+  t = clock::now();
+  for (int i = 1; i < steps; ++i) phago_world_step(world, 1);
+  const double laterStepMs = steps > 1 ? ms(t) / (steps - 1) : 0;
+  const double peakMB = g_heap.peak / (1 << 20);
+  t = clock::now();
+  phago_world_destroy(world);
+  const double destroyMs = ms(t);
+  std::printf("{\"estimatedBodies\":%.0f,\"estimatedJoints\":%.0f,\"estimatedParticles\":%.0f,"
+              "\"estimatedContacts\":%.0f,\"estimatedMB\":%.1f,\"estimatedWork\":%.0f,\"createMs\":%.1f,"
+              "\"createdMB\":%.1f,\"qualityStatus\":%d,\"qualityMs\":%.1f,\"firstStepMs\":%.1f,"
+              "\"laterStepMs\":%.1f,\"peakMB\":%.1f,\"destroyMs\":%.1f}\n",
+              e.bodies, e.joints, e.particles, e.contacts, e.bytes / (1 << 20), e.work, createMs, createdMB, status,
+              qualityMs, firstStepMs, laterStepMs, peakMB, destroyMs);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -285,6 +351,7 @@ int main(int argc, char** argv) {
   else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
   else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
   else if (!std::strcmp(cmd, "replay")) rc = replay(argc, argv);
+  else if (!std::strcmp(cmd, "budget")) rc = budget(argc, argv);
   if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
   return rc;
 }

@@ -64,7 +64,9 @@ Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physic
   particles_ = world.CreateParticleSystem(&def);
   fill(rng);
   initialLinks_ = int(links_.size());
+  initialRestLength_ = restLength_;
   initialParticles_ = particles_->GetParticleCount();
+  cytoplasm_ = initialParticles_;
   updateOutline();
 }
 
@@ -152,63 +154,107 @@ void Amoeba::applyGrowth() {
     particles_->CreateParticle(def);
   }
   pendingParticles_ -= batch;
-  // Chain length grows with the square root of the cytoplasm, as a circle's perimeter with its area.
-  const float target = initialLinks_ * std::sqrt(float(particles_->GetParticleCount()) / float(initialParticles_));
-  if (float(links_.size()) < target) insertLink();
+  cytoplasm_ += double(batch) * particleScale_ * particleScale_;
+  if (int(links_.size()) < linkTarget(linkScale_)) insertLink();
 }
 
-void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
+int Amoeba::linkTarget(float linkScale) const {
+  // Chain length grows with the square root of the cytoplasm, as a circle's perimeter with its area.
+  const double links = initialLinks_ * std::sqrt(cytoplasm_ / initialParticles_) / linkScale;
+  return std::max(8, int(std::lround(links)));
+}
+
+int32_t Amoeba::particleTarget0(double base) const {
+  return int32_t(std::lround(base / (double(particleScale_) * particleScale_)));
+}
+
+int32_t Amoeba::particleTarget(float particleScale) const {
+  return int32_t(std::lround(cytoplasm_ / (double(particleScale) * particleScale)));
+}
+
+void Amoeba::reparameterize(float linkScale, float particleScale) {
+  // The chain's rest perimeter belongs to the cytoplasm, not to the level: only how finely it is cut.
+  const int links = linkTarget(linkScale);
+  const double perimeter = double(initialLinks_) * initialRestLength_ * std::sqrt(cytoplasm_ / initialParticles_);
+  const float rest = float(perimeter / links);
+  if (links != int(links_.size()) || rest != restLength_) rebuildChain(links, rest);
+  linkScale_ = linkScale;
+
+  const float radius = spec_.cytoplasm.particleRadius * particleScale;
+  const int32_t target = particleTarget(particleScale);
+  pendingParticles_ = int(std::lround(pendingParticles_ * double(particleScale_) * particleScale_ /
+                                      (double(particleScale) * particleScale)));
+  particleScale_ = particleScale;
+  if (radius != particles_->GetRadius() || target != particles_->GetParticleCount()) rebuildParticles(radius, target);
+  updateOutline();
+}
+
+void Amoeba::rebuildChain(int links, float restLength) {
   const size_t n = outline_.size();
   std::vector<float> along(n + 1, 0);
   for (size_t i = 0; i < n; ++i) along[i + 1] = along[i] + (outline_[(i + 1) % n] - outline_[i]).Length();
   const float perimeter = along[n];
-  const int links = std::max(8, int(std::lround(perimeter / linkSpacing)));
-  if (links != int(n)) {
-    std::vector<b2Vec2> points;
-    for (int k = 0, i = 0; k < links; ++k) {
-      const float s = perimeter * float(k) / float(links);
-      while (along[size_t(i) + 1] < s) ++i;
-      const float t = (s - along[size_t(i)]) / std::fmax(1e-6f, along[size_t(i) + 1] - along[size_t(i)]);
-      points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
-    }
-    for (b2Body* b : links_) world_.DestroyBody(b);
-    links_.clear();
-    restLength_ = perimeter / float(links);
-    for (const b2Vec2& p : points) links_.push_back(createLink(p));
-    for (int i = 0; i < links; ++i) joinLinks(links_[size_t(i)], links_[size_t(i + 1) % size_t(links)]);
-    parts_.assign(size_t(links), Part::Wing);
-    initialLinks_ = int(std::lround(initialLinks_ * float(links) / float(n)));
+  std::vector<b2Vec2> points;
+  for (int k = 0, i = 0; k < links; ++k) {
+    const float s = perimeter * float(k) / float(links);
+    while (i + 1 < int(n) && along[size_t(i) + 1] < s) ++i;
+    const float t = (s - along[size_t(i)]) / std::fmax(1e-6f, along[size_t(i) + 1] - along[size_t(i)]);
+    points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
   }
-
-  const float old = particles_->GetRadius();
-  if (particleRadius != old) {
-    const int32 count = particles_->GetParticleCount();
-    const int32 target = int32(std::lround(count * (old * old) / (particleRadius * particleRadius)));
-    if (target < count) {
-      // Keep an even, seeded selection so the tints (grown or not) keep their proportions.
-      std::vector<int32> order(static_cast<size_t>(count));
-      for (int32 i = 0; i < count; ++i) order[size_t(i)] = i;
-      for (int32 i = count - 1; i > 0; --i) std::swap(order[size_t(i)], order[rng_.next() % uint32_t(i + 1)]);
-      for (int32 i = target; i < count; ++i) particles_->DestroyParticle(order[size_t(i)]);
-    } else {
-      const b2Vec2* pos = particles_->GetPositionBuffer();
-      for (int32 i = count; i < target; ++i) {
-        const int32 source = int32(rng_.next() % uint32_t(count));
-        b2ParticleDef def;
-        def.flags = b2_waterParticle | b2_viscousParticle;
-        const float dx = rng_.uniform(-0.5f, 0.5f), dy = rng_.uniform(-0.5f, 0.5f);
-        def.position = pos[source] + particleRadius * b2Vec2(dx, dy);
-        def.color = particles_->GetColorBuffer()[source];
-        def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
-        particles_->CreateParticle(def);
-        pos = particles_->GetPositionBuffer(); // creation may reallocate
-      }
-    }
-    particles_->SetRadius(particleRadius);
-    initialParticles_ = int(std::lround(initialParticles_ * (old * old) / (particleRadius * particleRadius)));
-    pendingParticles_ = int(std::lround(pendingParticles_ * (old * old) / (particleRadius * particleRadius)));
-  }
+  for (b2Body* b : links_) world_.DestroyBody(b);
+  links_.clear();
+  restLength_ = restLength;
+  for (const b2Vec2& p : points) links_.push_back(createLink(p));
+  for (int i = 0; i < links; ++i) joinLinks(links_[size_t(i)], links_[size_t(i + 1) % size_t(links)]);
+  parts_.assign(size_t(links), Part::Wing);
   updateOutline();
+}
+
+void Amoeba::rebuildParticles(float radius, int32_t target) {
+  // A new particle system rather than DestroyParticle: LiquidFun destroys particles lazily, at
+  // the next step, so a second change before a step would count (and copy) the dead ones.
+  const int32 count = particles_->GetParticleCount();
+  const b2Vec2* pos = particles_->GetPositionBuffer();
+  const b2Vec2* vel = particles_->GetVelocityBuffer();
+  const b2ParticleColor* color = particles_->GetColorBuffer();
+  void* const* user = particles_->GetUserDataBuffer();
+  std::vector<b2ParticleDef> keep;
+  keep.reserve(size_t(std::max(count, target)));
+  auto copy = [&](int32 i) {
+    b2ParticleDef def;
+    def.flags = b2_waterParticle | b2_viscousParticle;
+    def.position = pos[i];
+    def.velocity = vel[i];
+    def.color = color[i];
+    def.userData = user[i];
+    return def;
+  };
+  if (target < count) {
+    // An even, seeded selection, so the tints (grown or not) keep their proportions.
+    std::vector<int32> order(static_cast<size_t>(count));
+    for (int32 i = 0; i < count; ++i) order[size_t(i)] = i;
+    for (int32 i = count - 1; i > 0; --i) std::swap(order[size_t(i)], order[rng_.next() % uint32_t(i + 1)]);
+    order.resize(size_t(target));
+    std::sort(order.begin(), order.end());
+    for (int32 i : order) keep.push_back(copy(i));
+  } else {
+    for (int32 i = 0; i < count; ++i) keep.push_back(copy(i));
+    for (int32 i = count; i < target && count > 0; ++i) {
+      b2ParticleDef def = copy(int32(rng_.next() % uint32_t(count)));
+      const float dx = rng_.uniform(-0.5f, 0.5f), dy = rng_.uniform(-0.5f, 0.5f);
+      def.position += radius * b2Vec2(dx, dy);
+      def.userData = reinterpret_cast<void*>(uintptr_t((id_ << 20) | nextParticleId_++));
+      keep.push_back(def);
+    }
+  }
+  world_.DestroyParticleSystem(particles_);
+  b2ParticleSystemDef def;
+  def.radius = radius;
+  def.dampingStrength = spec_.cytoplasm.damping;
+  def.viscousStrength = spec_.cytoplasm.viscosity;
+  def.gravityScale = 0;
+  particles_ = world_.CreateParticleSystem(&def);
+  for (const b2ParticleDef& p : keep) particles_->CreateParticle(p);
 }
 
 void Amoeba::insertLink() {

@@ -31,10 +31,17 @@ public:
   void grow(float area);
   void applyGrowth();
   bool growing() const { return pendingParticles_ > 0; }
-  // A quality change in place: the chain is resampled along its current outline at the new link
-  // spacing, and the cytoplasm keeps its area with particles of the new radius (fewer or more,
-  // placed where the old ones were, keeping their tints). Call between steps.
-  void reparameterize(float linkSpacing, float particleRadius);
+  // A quality change in place, with the link spacing and particle radius as multiples of the
+  // spec's. The targets come from the cell's canonical size (its cytoplasm counted in particles
+  // of the spec's radius, and the chain that goes with it), never from the current counts, so any
+  // sequence of changes ends where one change to the last level does: the chain is resampled
+  // along its outline to the target link count and rest length, and the cytoplasm is rebuilt
+  // with the target count of particles of the new radius (placed where the old ones were,
+  // keeping their tints). Call between steps.
+  void reparameterize(float linkScale, float particleScale);
+  // What reparameterize(linkScale, particleScale) would build.
+  int linkTarget(float linkScale) const;
+  int32_t particleTarget(float particleScale) const;
   // After the physics step: outline, centroid, link stretch and particles outside the chain.
   void measure(EventList& events);
 
@@ -54,7 +61,7 @@ public:
   float area() const;
   b2ParticleSystem& particles() const { return *particles_; }
   int32_t particleCount() const { return particles_->GetParticleCount(); }
-  int32_t initialParticles() const { return initialParticles_; }
+  int32_t initialParticles() const { return particleTarget0(initialParticles_); } // at the current quality
   // While it swallows a rigid cell the amoeba ignores input (thesis 3.1.3).
   bool frozen = false;
   uint32_t consumedAgar = 0, consumedRigid = 0;
@@ -62,6 +69,9 @@ public:
 
 private:
   void buildChain();
+  void rebuildChain(int links, float restLength);
+  void rebuildParticles(float radius, int32_t target);
+  int32_t particleTarget0(double base) const;
   void fill(Rng& rng);
   void partition(b2Vec2 goal);
   void updateOutline();
@@ -75,7 +85,12 @@ private:
   b2World& world_;
   Rng rng_;
   float timeStep_, linearDamping_;
+  // Canonical size, at the spec's link spacing and particle radius: the chain as built, and the
+  // cytoplasm in particles of the spec's radius (grown by consumption).
   int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
+  float initialRestLength_ = 0;
+  double cytoplasm_ = 0;
+  float linkScale_ = 1, particleScale_ = 1;
   uint32_t nextParticleId_ = 0;
   b2ParticleSystem* particles_ = nullptr;
   std::vector<b2Body*> links_;

@@ -4,6 +4,11 @@
 
 namespace phago {
 
+Dish dishBounds(const DishSpec& spec) {
+  const b2Vec2 c(spec.x, spec.y), half(spec.width / 2, spec.height / 2);
+  return {nullptr, c - half, c + half};
+}
+
 Dish createDish(b2World& world, const DishSpec& spec) {
   b2BodyDef def;
   b2Body* walls = world.CreateBody(&def);

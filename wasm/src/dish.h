@@ -11,6 +11,8 @@ struct Dish {
   b2Vec2 min, max; // inner faces
 };
 
+// The inner faces only (walls null), for placing objects before the walls are built.
+Dish dishBounds(const DishSpec& spec);
 Dish createDish(b2World& world, const DishSpec& spec);
 
 } // namespace phago

@@ -1,8 +1,13 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+
+#include "budget.h"
+#include "positions.h"
 
 namespace phago {
 namespace {
@@ -56,9 +61,12 @@ public:
     const json& x = j[key];
     const std::string p = join(path, key);
     if (!x.is_number()) return fail(p, "must be a number");
-    double d = x.get<double>();
-    if (!std::isfinite(d) || d < lo || d > hi) return fail(p, "must be between " + fmt(lo) + " and " + fmt(hi));
-    v = float(d);
+    // Compared in the precision the value is kept in, so a documented bound (0.05) is accepted.
+    const double d = x.get<double>();
+    const float f = float(d);
+    if (!std::isfinite(d) || !std::isfinite(f) || f < lo || f > hi)
+      return fail(p, "must be between " + fmt(lo) + " and " + fmt(hi));
+    v = f;
   }
 
   void integer(const json& j, const char* key, const std::string& path, int& v, int lo, int hi,
@@ -93,10 +101,11 @@ public:
     }
     if (!x.is_array() || x.size() != 2 || !x[0].is_number() || !x[1].is_number())
       return fail(p, "must be a number or [min, max]");
-    double a = x[0].get<double>(), b = x[1].get<double>();
-    if (!std::isfinite(a) || !std::isfinite(b) || a < lo || b > hi || a > b)
+    const double a = x[0].get<double>(), b = x[1].get<double>();
+    const float fa = float(a), fb = float(b);
+    if (!std::isfinite(a) || !std::isfinite(b) || fa < lo || fb > hi || fa > fb)
       return fail(p, "must be [min, max] with " + fmt(lo) + " <= min <= max <= " + fmt(hi));
-    r = {float(a), float(b)};
+    r = {fa, fb};
   }
 
   void points(const json& j, const char* key, const std::string& path, std::vector<std::pair<float, float>>& v,
@@ -187,9 +196,6 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   if (links > 2000) return r.fail(p + ".radius", "needs more than 2000 chain links at this linkSpacing", true);
   float inner = a.radius - a.chain.linkRadius;
   if (inner < 4 * a.cytoplasm.particleRadius) return r.fail(p + ".radius", "too small for its chain and particles");
-  float particles = a.cytoplasm.fill * 3.14159265f * inner * inner /
-                    (4 * 0.5625f * a.cytoplasm.particleRadius * a.cytoplasm.particleRadius);
-  if (particles > 60000) return r.fail(p + ".cytoplasm.particleRadius", "would create more than 60000 particles", true);
 }
 
 void readSpring(Reader& r, const json& j, const std::string& p, SpringSpec& s) {
@@ -289,6 +295,26 @@ void readList(Reader& r, const json& root, const char* key, std::vector<Spec>& o
   }
 }
 
+// The deepest nesting of arrays and objects, counted outside strings.
+int nestingDepth(const char* text, uint32_t length) {
+  int depth = 0, deepest = 0;
+  bool inString = false;
+  for (uint32_t i = 0; i < length; ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 } // namespace
 
 SceneResult parseScene(const char* text, uint32_t length) {
@@ -300,6 +326,18 @@ SceneResult parseScene(const char* text, uint32_t length) {
   }
   if (length > SceneLimits::maxBytes) {
     r.fail("(document)", "larger than " + std::to_string(SceneLimits::maxBytes) + " bytes", true);
+    return out;
+  }
+  // nlohmann's lexer reads a NUL as the end of the text: what follows would be ignored silently.
+  if (const void* nul = std::memchr(text, 0, length)) {
+    r.fail("(document)", "contains a NUL byte at offset " +
+                             std::to_string(static_cast<const char*>(nul) - text));
+    return out;
+  }
+  // Deep nesting is refused before parsing: a parser builds every level (4 MiB of "[" cost
+  // 220 MB of heap that stayed with the module).
+  if (nestingDepth(text, length) > SceneLimits::maxDepth) {
+    r.fail("(document)", "nested deeper than " + std::to_string(SceneLimits::maxDepth) + " levels", true);
     return out;
   }
   json root = json::parse(text, text + length, nullptr, false);
@@ -321,6 +359,8 @@ SceneResult parseScene(const char* text, uint32_t length) {
   SceneSpec& s = out.scene;
   if (root.contains("name")) {
     if (!root["name"].is_string()) r.fail("name", "must be a string");
+    else if (root["name"].get_ref<const std::string&>().size() > SceneLimits::maxNameBytes)
+      r.fail("name", "longer than " + std::to_string(SceneLimits::maxNameBytes) + " bytes", true);
     else s.name = root["name"].get<std::string>();
   }
   if (root.contains("dish")) readDish(r, root["dish"], s.dish);
@@ -351,12 +391,19 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("rigidCells", "more than " + std::to_string(SceneLimits::maxRigidCells) + " in all", true);
   else if (players > 1)
     r.fail("amoebas", "at most one amoeba may be the player");
-  for (size_t i = 0; i < s.amoebas.size() && !r.failed(); ++i) {
-    const AmoebaSpec& a = s.amoebas[i];
-    if (std::fabs(a.x - s.dish.x) + a.radius > s.dish.width / 2 || std::fabs(a.y - s.dish.y) + a.radius > s.dish.height / 2)
-      r.fail("amoebas[" + std::to_string(i) + "]", "lies outside the dish");
+  if (r.failed()) return out;
+  const std::string misplaced = checkPositions(s);
+  if (!misplaced.empty()) {
+    out.error = "scene: " + misplaced;
+    return out;
   }
-  out.ok = !r.failed();
+  const BudgetCheck budget = checkBudget(s, QualitySpec{});
+  if (!budget.ok) {
+    out.error = "scene: " + budget.error;
+    out.limit = true;
+    return out;
+  }
+  out.ok = true;
   return out;
 }
 

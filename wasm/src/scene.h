@@ -132,6 +132,8 @@ struct SceneLimits {
   static constexpr int maxRigidCells = 500;
   static constexpr int maxGroups = 64;
   static constexpr uint32_t maxBytes = 4u << 20;
+  static constexpr int maxDepth = 32;          // nesting of arrays and objects
+  static constexpr size_t maxNameBytes = 200;  // UTF-8 bytes of "name"
 };
 
 struct SceneResult {

@@ -33,7 +33,9 @@ std::unique_ptr<World> World::create(const SceneSpec& scene, uint32_t seed, std:
 bool World::populate(uint32_t seed, std::string& error) {
   Rng rng(seed);
   const PhysicsSpec& physics = scene_.physics;
-  dish_ = createDish(world_, scene_.dish);
+  // The walls are built last: four long boxes inserted first into Box2D's dynamic tree skew
+  // every later insertion (tree quality 509 -> 2070 with 1,000 platelets, 7x the build time).
+  dish_ = dishBounds(scene_.dish);
 
   float largest = 1;
   for (const auto& g : scene_.platelets) largest = std::max(largest, g.radius.max + g.clearance);
@@ -49,6 +51,14 @@ bool World::populate(uint32_t seed, std::string& error) {
     placer.reserve(b2Vec2(spec.x, spec.y), keepClear);
   }
   if (player_) goal_ = player_->centroid();
+  // Objects given by position are reserved first, at their largest size (as positions.cpp
+  // checks them), so no object placed by count lands on one of any kind.
+  for (const auto& g : scene_.rigidCells)
+    for (const auto& at : g.at) placer.reserve(b2Vec2(at.first, at.second), 0.5f * g.length.max);
+  for (const auto& g : scene_.platelets)
+    for (const auto& at : g.at) placer.reserve(b2Vec2(at.first, at.second), g.radius.max);
+  for (const auto& g : scene_.agar)
+    for (const auto& at : g.at) placer.reserve(b2Vec2(at.first, at.second), g.radius.max);
 
   // The largest objects are placed first, while there is room.
   for (size_t gi = 0; gi < scene_.rigidCells.size(); ++gi) {
@@ -60,9 +70,7 @@ bool World::populate(uint32_t seed, std::string& error) {
                              Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max));
     };
     for (const auto& at : g.at) {
-      const float length = rng.uniform(g.length.min, g.length.max);
-      placer.reserve(b2Vec2(at.first, at.second), 0.5f * length);
-      add(b2Vec2(at.first, at.second), length);
+      add(b2Vec2(at.first, at.second), rng.uniform(g.length.min, g.length.max));
     }
     for (int i = 0; i < g.count; ++i) {
       const float length = rng.uniform(g.length.min, g.length.max);
@@ -79,7 +87,6 @@ bool World::populate(uint32_t seed, std::string& error) {
     const PlateletGroupSpec& g = scene_.platelets[gi];
     for (const auto& at : g.at) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
-      placer.reserve(b2Vec2(at.first, at.second), r);
       pop_.platelets.push_back(
           std::make_unique<Platelet>(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++, rng));
     }
@@ -112,7 +119,12 @@ bool World::populate(uint32_t seed, std::string& error) {
       pop_.agar.push_back(createAgar(world_, g, physics, c, r, nextId_++));
     }
   }
+  dish_ = createDish(world_, scene_.dish);
 
+  // Pair the new proxies now, as the first step would: Box2D's move buffer then holds nothing,
+  // so destroying bodies before the first step (a quality change, a destroy) is not quadratic
+  // (each destroyed proxy scans the buffer). The same pairs, in the same order, as the first step.
+  const_cast<b2ContactManager&>(world_.GetContactManager()).FindNewContacts();
   return true;
 }
 
@@ -134,10 +146,7 @@ bool World::setQuality(const QualitySpec& q, std::string& error) {
       return false;
     }
   }
-  for (size_t i = 0; i < pop_.amoebas.size(); ++i) {
-    const AmoebaSpec& a = pop_.amoebas[i]->spec();
-    pop_.amoebas[i]->reparameterize(a.chain.linkSpacing * q.linkScale, a.cytoplasm.particleRadius * q.particleScale);
-  }
+  for (auto& a : pop_.amoebas) a->reparameterize(q.linkScale, q.particleScale);
   quality_ = q;
   absorption_.setTimeStep(timeStep());
   updateDetail();

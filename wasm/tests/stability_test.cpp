@@ -161,7 +161,7 @@ TEST(Stability, FarFromTheOriginBehavesLikeTheOriginal) {
     return R"({"format":"phago-scene","version":1,"dish":{"x":)" + std::to_string(ox) + R"(,"y":)" + std::to_string(oy) +
            R"(,"width":100,"height":80},"amoebas":[{"x":)" + std::to_string(-20 + ox) + R"(,"y":)" + std::to_string(oy) +
            R"(,"radius":9,"player":true}],"platelets":[{"at":[)" + s(0, 0) + "," + s(12, 6) + "," + s(8, -10) +
-           R"(]}],"agar":[{"at":[)" + s(-5, 2) + "]}]}";
+           R"(]}],"agar":[{"at":[)" + s(-8, 2) + "]}]}";
   };
   auto near = makeWorld(scene(0, 0)), far = makeWorld(scene(10000, 10000));
   runChecked(*far, 10, [&](int, b2Vec2& g, uint32_t& b) {

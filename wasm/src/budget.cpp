@@ -1,0 +1,173 @@
+#include "budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace phago {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979;
+
+// Heap bytes per item, measured with `phago_bench budget` (Box2D's block allocator, the dynamic
+// tree's node array and LiquidFun's doubling buffers, rounded up).
+constexpr double kBodyBytes = 190, kFixtureBytes = 200, kJointBytes = 230, kParticleBytes = 260,
+                 kContactBytes = 330;
+// Step cost weights, measured the same way (a particle costs about three bodies).
+constexpr double kBodyWork = 1, kJointWork = 1, kContactWork = 1, kParticleWork = 3;
+
+// Circles of `radius` on a closed ring of `count` spaced `perimeter / count` apart: how many
+// neighbours each overlaps (Box2D makes a contact per overlapping pair of one body's circles).
+double ringContacts(double count, double perimeter, double radius) {
+  if (count <= 1) return 0;
+  const double spacing = perimeter / count;
+  const double each = std::min(count - 1, 2 * std::floor(2 * radius / std::max(1e-9, spacing)));
+  return count * each / 2;
+}
+
+Estimate finish(Estimate e) {
+  e.bytes = e.bodies * kBodyBytes + e.fixtures * kFixtureBytes + e.joints * kJointBytes +
+            e.particles * kParticleBytes + e.contacts * kContactBytes;
+  e.work = e.bodies * kBodyWork + e.joints * kJointWork + e.contacts * kContactWork + e.particles * kParticleWork;
+  return e;
+}
+
+double cellParticles(const AmoebaSpec& a, const QualitySpec& q) {
+  const double r = double(a.cytoplasm.particleRadius) * q.particleScale;
+  const double inner = std::max(0.0, double(a.radius) - a.chain.linkRadius);
+  // LiquidFun fills a shape on a grid of 0.75 particle diameters.
+  return std::min(1.0, double(a.cytoplasm.fill)) * kPi * inner * inner / (2.25 * r * r);
+}
+
+Estimate amoeba(const AmoebaSpec& a, const QualitySpec& q) {
+  Estimate e;
+  const double spacing = double(a.chain.linkSpacing) * q.linkScale;
+  const double links = std::max(8.0, std::ceil(2 * kPi * a.radius / spacing));
+  e.bodies = e.fixtures = links;
+  e.joints = 2 * links;
+  e.contacts = ringContacts(links, 2 * kPi * a.radius, a.chain.linkRadius);
+  e.particles = cellParticles(a, q);
+  e.contacts += 3 * e.particles; // particle pairs and particle-link contacts
+  return finish(e);
+}
+
+Estimate platelet(const PlateletGroupSpec& g) {
+  Estimate e;
+  const double s = g.satellites, rest = std::max(0.1, double(g.radius.max) - g.satelliteRadius);
+  e.bodies = s + 3; // kernel, interlayer, satellites, anchor
+  e.fixtures = s + 2;
+  e.joints = 3 * s + 1;
+  e.contacts = ringContacts(s, 2 * kPi * rest, g.satelliteRadius) + 2 * s; // ring, interlayer, kernel
+  return finish(e);
+}
+
+Estimate rigidCell(const RigidCellGroupSpec& g) {
+  Estimate e;
+  const double r = g.satelliteRadius, half = 0.5 * g.length.max;
+  const double a = std::max(0.01, half - r), b = std::max(0.01, half * g.aspect - r);
+  const double perimeter = kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+  const double n = 2 * std::max(4.0, std::ceil(perimeter / g.satelliteSpacing / 2));
+  e.bodies = e.fixtures = 2 * n + 1;
+  e.joints = 5 * n;
+  e.contacts = ringContacts(n, perimeter, r) + ringContacts(n, g.innerRing * perimeter, r);
+  // The rings overlap each other when the gap between them is narrower than a satellite.
+  if (2 * r > (1 - g.innerRing) * b) e.contacts += n * (1 + 2 * std::floor(2 * r / (g.innerRing * perimeter / n)));
+  e.contacts += n; // the kernel and the inner ring
+  return finish(e);
+}
+
+Estimate agar() {
+  Estimate e;
+  e.bodies = e.fixtures = 1;
+  return finish(e);
+}
+
+Estimate times(Estimate e, double k) {
+  e.bodies *= k, e.fixtures *= k, e.joints *= k, e.particles *= k, e.contacts *= k, e.bytes *= k, e.work *= k;
+  return e;
+}
+
+std::string grouped(double v) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "%.0f", v);
+  std::string s = buf, out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (i && (s.size() - i) % 3 == 0) out += ',';
+    out += s[i];
+  }
+  return out;
+}
+
+std::string megabytes(double bytes) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "%.0f MB", bytes / (1 << 20));
+  return buf;
+}
+
+struct Contributor {
+  std::string name;
+  double objects;
+  Estimate estimate;
+};
+
+std::string describe(const Contributor& c) {
+  const Estimate& e = c.estimate;
+  return c.name + " (" + grouped(c.objects) + (c.objects == 1 ? " object: " : " objects: ") + grouped(e.bodies) +
+         " bodies, " + grouped(e.joints) + " joints, " + grouped(e.particles) + " particles, " + grouped(e.contacts) +
+         " contacts)";
+}
+
+} // namespace
+
+Estimate& Estimate::operator+=(const Estimate& o) {
+  bodies += o.bodies, fixtures += o.fixtures, joints += o.joints, particles += o.particles;
+  contacts += o.contacts, bytes += o.bytes, work += o.work;
+  return *this;
+}
+
+BudgetCheck checkBudget(const SceneSpec& s, const QualitySpec& q) {
+  BudgetCheck out;
+  std::vector<Contributor> parts;
+  Estimate dish;
+  dish.bodies = 1, dish.fixtures = 4;
+  out.total += finish(dish);
+  for (size_t i = 0; i < s.amoebas.size(); ++i) {
+    const double particles = cellParticles(s.amoebas[i], q);
+    if (particles > kBudget.maxCellParticles && out.ok) {
+      out.ok = false;
+      out.error = "amoebas[" + std::to_string(i) + "].cytoplasm.particleRadius: would create " + grouped(particles) +
+                  " particles in one cell, more than " + grouped(kBudget.maxCellParticles);
+    }
+    parts.push_back({"amoebas[" + std::to_string(i) + "]", 1, amoeba(s.amoebas[i], q)});
+  }
+  auto group = [&](const char* kind, size_t i, double n, const Estimate& one) {
+    parts.push_back({std::string(kind) + "[" + std::to_string(i) + "]", n, times(one, n)});
+  };
+  for (size_t i = 0; i < s.platelets.size(); ++i)
+    group("platelets", i, s.platelets[i].count + double(s.platelets[i].at.size()), platelet(s.platelets[i]));
+  for (size_t i = 0; i < s.agar.size(); ++i) group("agar", i, s.agar[i].count + double(s.agar[i].at.size()), agar());
+  for (size_t i = 0; i < s.rigidCells.size(); ++i)
+    group("rigidCells", i, s.rigidCells[i].count + double(s.rigidCells[i].at.size()), rigidCell(s.rigidCells[i]));
+  for (const Contributor& c : parts) out.total += c.estimate;
+  if (!out.ok) return out;
+
+  const auto biggest = [&](double Estimate::*field) {
+    return *std::max_element(parts.begin(), parts.end(),
+                             [&](const Contributor& a, const Contributor& b) { return a.estimate.*field < b.estimate.*field; });
+  };
+  if (out.total.bytes > kBudget.maxBytes) {
+    out.ok = false;
+    out.error = "budget: the world would need about " + megabytes(out.total.bytes) + ", more than the " +
+                megabytes(kBudget.maxBytes) + " a world may use; the biggest part is " +
+                describe(biggest(&Estimate::bytes));
+  } else if (out.total.work > kBudget.maxWork) {
+    out.ok = false;
+    out.error = "budget: one step would cost about " + grouped(out.total.work) + " units of work, more than " +
+                grouped(kBudget.maxWork) + "; the biggest part is " + describe(biggest(&Estimate::work));
+  }
+  return out;
+}
+
+} // namespace phago
