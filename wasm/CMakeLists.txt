@@ -38,6 +38,8 @@ target_link_libraries(phago PUBLIC liquidfun)
 
 if(EMSCRIPTEN)
   set(PHAGO_EXPORTS "['_phago_api_version','_phago_world_create','_phago_world_destroy','_phago_world_set_input','_phago_world_step','_phago_world_set_quality','_phago_world_set_view','_phago_world_state','_phago_last_error','_malloc','_free']")
+  # ABORTING_MALLOC: an allocation that cannot be served aborts the module (LiquidFun never checks
+  # for NULL); the scene budget (src/budget.h) keeps every accepted world far from that point.
   # The core's objects go straight into the module so the linker keeps every exported symbol.
   add_executable(phago_core $<TARGET_OBJECTS:phago>)
   target_link_libraries(phago_core PRIVATE liquidfun)
@@ -45,7 +47,7 @@ if(EMSCRIPTEN)
   target_link_options(phago_core PRIVATE
     -O3 -flto
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
-    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
+    -sALLOW_MEMORY_GROWTH=1 -sABORTING_MALLOC=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
     "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"
     "-sEXPORTED_RUNTIME_METHODS=['HEAPU8','HEAPU32','HEAPF32','UTF8ToString','stringToUTF8','lengthBytesUTF8']")
   target_compile_options(phago PRIVATE -flto)

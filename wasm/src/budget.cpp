@@ -70,7 +70,7 @@ Estimate rigidCell(const RigidCellGroupSpec& g) {
   const double perimeter = kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
   const double n = 2 * std::max(4.0, std::ceil(perimeter / g.satelliteSpacing / 2));
   e.bodies = e.fixtures = 2 * n + 1;
-  e.joints = 5 * n;
+  e.joints = 6 * n;
   e.contacts = ringContacts(n, perimeter, r) + ringContacts(n, g.innerRing * perimeter, r);
   // The rings overlap each other when the gap between them is narrower than a satellite.
   if (2 * r > (1 - g.innerRing) * b) e.contacts += n * (1 + 2 * std::floor(2 * r / (g.innerRing * perimeter / n)));
