@@ -314,8 +314,8 @@ int budget(int argc, char** argv) {
   const int32_t world = phago_world_create(text.data(), uint32_t(text.size()), 1);
   const double createMs = ms(t);
   if (world < 0) {
-    std::printf("{\"status\":%d,\"error\":\"%s\",\"createMs\":%.1f,\"estimatedMB\":%.1f,\"estimatedWork\":%.0f}\n",
-                world, phago_last_error(), createMs, e.bytes / (1 << 20), e.work);
+    std::printf("{\"status\":%d,\"error\":\"%s\",\"createMs\":%.1f,\"estimatedMB\":%.1f,\"estimatedStepMs\":%.0f}\n",
+                world, phago_last_error(), createMs, e.bytes / (1 << 20), e.work / 1e6);
     return 0;
   }
   const double createdMB = g_heap.live / (1 << 20);
@@ -333,10 +333,10 @@ int budget(int argc, char** argv) {
   phago_world_destroy(world);
   const double destroyMs = ms(t);
   std::printf("{\"estimatedBodies\":%.0f,\"estimatedJoints\":%.0f,\"estimatedParticles\":%.0f,"
-              "\"estimatedContacts\":%.0f,\"estimatedMB\":%.1f,\"estimatedWork\":%.0f,\"createMs\":%.1f,"
+              "\"estimatedContacts\":%.0f,\"estimatedMB\":%.1f,\"estimatedStepMs\":%.0f,\"createMs\":%.1f,"
               "\"createdMB\":%.1f,\"qualityStatus\":%d,\"qualityMs\":%.1f,\"firstStepMs\":%.1f,"
               "\"laterStepMs\":%.1f,\"peakMB\":%.1f,\"destroyMs\":%.1f}\n",
-              e.bodies, e.joints, e.particles, e.contacts, e.bytes / (1 << 20), e.work, createMs, createdMB, status,
+              e.bodies, e.joints, e.particles, e.contacts, e.bytes / (1 << 20), e.work / 1e6, createMs, createdMB, status,
               qualityMs, firstStepMs, laterStepMs, peakMB, destroyMs);
   return 0;
 }

@@ -56,8 +56,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 2: phago_world_step(handle, int32_t(in.u8() % 20) - 2); break;
     case 3: {
       const std::string level = "{\"substeps\":" + std::to_string(in.u8() % 4) +
-                                ",\"particleScale\":" + std::to_string(0.4 + (in.u8() % 20) * 0.1) + "}";
-      phago_world_set_quality(handle, level.c_str(), uint32_t(level.size()));
+                                ",\"particleScale\":" + std::to_string(0.4 + (in.u8() % 20) * 0.1) +
+                                ",\"linkScale\":" + std::to_string(0.8 + (in.u8() % 8) * 0.05) + "}";
+      if (phago_world_set_quality(handle, level.c_str(), uint32_t(level.size())) == PHAGO_OK) {
+        // The same level again, with no step between, changes nothing (LiquidFun's lazy particle
+        // destruction once let a second change count the particles the first had removed).
+        const uint32_t* s = phago_world_state(handle);
+        // Header word 14: particles; table entry 0, word 1: vertices (chain links among them).
+        const uint32_t particles = s[14], vertices = s[16 + 1];
+        if (phago_world_set_quality(handle, level.c_str(), uint32_t(level.size())) != PHAGO_OK) __builtin_trap();
+        s = phago_world_state(handle);
+        if (s[14] != particles || s[16 + 1] != vertices) __builtin_trap();
+      }
       break;
     }
     case 4: phago_world_set_view(handle, in.f32(), in.f32(), in.f32(), in.f32()); break;

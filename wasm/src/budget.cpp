@@ -14,9 +14,14 @@ constexpr double kPi = 3.14159265358979;
 // Heap bytes per item, measured with `phago_bench budget` (Box2D's block allocator, the dynamic
 // tree's node array and LiquidFun's doubling buffers, rounded up).
 constexpr double kBodyBytes = 190, kFixtureBytes = 200, kJointBytes = 230, kParticleBytes = 260,
-                 kContactBytes = 330;
-// Step cost weights, measured the same way (a particle costs about three bodies).
-constexpr double kBodyWork = 1, kJointWork = 1, kContactWork = 1, kParticleWork = 3;
+                 kContactBytes = 330, kTouchingBytes = 250; // the solver's constraints of a touching pair
+// Nanoseconds per item per step, measured the same way: dish-3000 (bodies, joints and pairs
+// that do not touch, 41 ms a step) and 45 rigid cells of overlapping satellites (616,000
+// touching pairs, 3.3 s a step); a new touching pair costs about 4x more in the first step
+// (11 such cells: 5.8 s first step, 1.5 s later steps, on a loaded machine), and the first step
+// is what the budget bounds; 15 us keeps 500 ordinary rigid cells (two touching neighbours
+// per satellite) within it.
+constexpr double kBodyWork = 120, kJointWork = 120, kContactWork = 120, kTouchingWork = 15000, kParticleWork = 1000;
 
 // Circles of `radius` on a closed ring of `count` spaced `perimeter / count` apart: how many
 // neighbours each overlaps (Box2D makes a contact per overlapping pair of one body's circles).
@@ -29,8 +34,9 @@ double ringContacts(double count, double perimeter, double radius) {
 
 Estimate finish(Estimate e) {
   e.bytes = e.bodies * kBodyBytes + e.fixtures * kFixtureBytes + e.joints * kJointBytes +
-            e.particles * kParticleBytes + e.contacts * kContactBytes;
-  e.work = e.bodies * kBodyWork + e.joints * kJointWork + e.contacts * kContactWork + e.particles * kParticleWork;
+            e.particles * kParticleBytes + e.contacts * kContactBytes + e.touching * kTouchingBytes;
+  e.work = e.bodies * kBodyWork + e.joints * kJointWork + e.contacts * kContactWork + e.touching * kTouchingWork +
+           e.particles * kParticleWork;
   return e;
 }
 
@@ -47,7 +53,7 @@ Estimate amoeba(const AmoebaSpec& a, const QualitySpec& q) {
   const double links = std::max(8.0, std::ceil(2 * kPi * a.radius / spacing));
   e.bodies = e.fixtures = links;
   e.joints = 2 * links;
-  e.contacts = ringContacts(links, 2 * kPi * a.radius, a.chain.linkRadius);
+  e.contacts = e.touching = ringContacts(links, 2 * kPi * a.radius, a.chain.linkRadius);
   e.particles = cellParticles(a, q);
   e.contacts += 3 * e.particles; // particle pairs and particle-link contacts
   return finish(e);
@@ -59,7 +65,8 @@ Estimate platelet(const PlateletGroupSpec& g) {
   e.bodies = s + 3; // kernel, interlayer, satellites, anchor
   e.fixtures = s + 2;
   e.joints = 3 * s + 1;
-  e.contacts = ringContacts(s, 2 * kPi * rest, g.satelliteRadius) + 2 * s; // ring, interlayer, kernel
+  e.touching = ringContacts(s, 2 * kPi * rest, g.satelliteRadius);
+  e.contacts = e.touching + 2 * s; // and pairs with the interlayer and the kernel
   return finish(e);
 }
 
@@ -71,10 +78,10 @@ Estimate rigidCell(const RigidCellGroupSpec& g) {
   const double n = 2 * std::max(4.0, std::ceil(perimeter / g.satelliteSpacing / 2));
   e.bodies = e.fixtures = 2 * n + 1;
   e.joints = 6 * n;
-  e.contacts = ringContacts(n, perimeter, r) + ringContacts(n, g.innerRing * perimeter, r);
+  e.touching = ringContacts(n, perimeter, r) + ringContacts(n, g.innerRing * perimeter, r);
   // The rings overlap each other when the gap between them is narrower than a satellite.
-  if (2 * r > (1 - g.innerRing) * b) e.contacts += n * (1 + 2 * std::floor(2 * r / (g.innerRing * perimeter / n)));
-  e.contacts += n; // the kernel and the inner ring
+  if (2 * r > (1 - g.innerRing) * b) e.touching += n * (1 + 2 * std::floor(2 * r / (g.innerRing * perimeter / n)));
+  e.contacts = e.touching + n; // and the kernel with the inner ring
   return finish(e);
 }
 
@@ -85,7 +92,8 @@ Estimate agar() {
 }
 
 Estimate times(Estimate e, double k) {
-  e.bodies *= k, e.fixtures *= k, e.joints *= k, e.particles *= k, e.contacts *= k, e.bytes *= k, e.work *= k;
+  e.bodies *= k, e.fixtures *= k, e.joints *= k, e.particles *= k, e.contacts *= k, e.touching *= k;
+  e.bytes *= k, e.work *= k;
   return e;
 }
 
@@ -123,7 +131,7 @@ std::string describe(const Contributor& c) {
 
 Estimate& Estimate::operator+=(const Estimate& o) {
   bodies += o.bodies, fixtures += o.fixtures, joints += o.joints, particles += o.particles;
-  contacts += o.contacts, bytes += o.bytes, work += o.work;
+  contacts += o.contacts, touching += o.touching, bytes += o.bytes, work += o.work;
   return *this;
 }
 
@@ -164,8 +172,9 @@ BudgetCheck checkBudget(const SceneSpec& s, const QualitySpec& q) {
                 describe(biggest(&Estimate::bytes));
   } else if (out.total.work > kBudget.maxWork) {
     out.ok = false;
-    out.error = "budget: one step would cost about " + grouped(out.total.work) + " units of work, more than " +
-                grouped(kBudget.maxWork) + "; the biggest part is " + describe(biggest(&Estimate::work));
+    out.error = "budget: one step would take about " + grouped(out.total.work / 1e6) + " ms, more than the " +
+                grouped(kBudget.maxWork / 1e6) + " ms a step may take; the biggest part is " +
+                describe(biggest(&Estimate::work));
   }
   return out;
 }

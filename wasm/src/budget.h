@@ -12,16 +12,18 @@
 namespace phago {
 
 struct Estimate {
-  double bodies = 0, fixtures = 0, joints = 0, particles = 0, contacts = 0;
-  double bytes = 0; // Box2D/LiquidFun heap, measured per item (phago_bench budget)
-  double work = 0;  // cost of one step in abstract units: items weighted by measured time
+  double bodies = 0, fixtures = 0, joints = 0, particles = 0;
+  double contacts = 0; // broadphase pairs of the first step
+  double touching = 0; // of which circles really overlap (solved every step: the costly ones)
+  double bytes = 0;    // Box2D/LiquidFun heap, measured per item (phago_bench budget)
+  double work = 0;     // estimated time of one step in nanoseconds (native g++ -O3, measured per item)
   Estimate& operator+=(const Estimate& o);
 };
 
 // The budget of one world, and of all worlds alive in one module together.
 struct BudgetDef {
   double maxBytes = 256.0 * (1 << 20);
-  double maxWork = 1.5e6;             // about 1.5 s for the first step of the worst accepted scene
+  double maxWork = 1.5e9;             // ns: the first step of the worst accepted scene (docs/scenes.md)
   double maxCellParticles = 60000;    // per amoeba (LiquidFun's buffers grow by doubling)
   double maxModuleBytes = 1024.0 * (1 << 20); // the wasm heap stops at 2 GiB
 };

@@ -83,5 +83,5 @@ it('refuses a NUL byte instead of ending the text there', () => {
 
 it('aborts instead of returning NULL when memory cannot grow', () => {
   // ABORTING_MALLOC: no caller (LiquidFun never checks) can continue with a null pointer.
-  expect(() => m._malloc(0xfff00000)).toThrow(/Aborted|abort/i);
+  expect(() => m._malloc(0x7ff00000)).toThrow(/Aborted|abort/i);
 });
