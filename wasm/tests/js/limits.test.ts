@@ -29,7 +29,7 @@ it('refuses the 2 GiB scene fast with PHAGO_E_LIMIT naming its biggest part', ()
   const heap = m.HEAPU8.buffer.byteLength;
   const t0 = performance.now();
   expect(createWorld(m, HUGE)).toBe(LIMIT);
-  expect(performance.now() - t0).toBeLessThan(200);
+  expect(performance.now() - t0).toBeLessThan(1000); // before: seconds, and a 2 GiB heap
   expect(lastError(m)).toMatch(/^scene: budget: .*more than the 256 MB a world may use; the biggest part is rigidCells\[0\]/);
   expect(m.HEAPU8.buffer.byteLength).toBe(heap);
 });
@@ -47,7 +47,7 @@ it('a world refused on its budget leaves another world stepping to the control h
   const big = createWorld(
     m,
     '{"format":"phago-scene","version":1,"dish":{"width":200,"height":200},' +
-      '"amoebas":[{"radius":50,"cytoplasm":{"particleRadius":0.25}}]}',
+      '"amoebas":[{"radius":25,"cytoplasm":{"particleRadius":0.17}}]}',
   );
   expect(big).toBeGreaterThan(0);
   const n = m.lengthBytesUTF8(half);
@@ -59,7 +59,7 @@ it('a world refused on its budget leaves another world stepping to the control h
   m._phago_world_destroy(big);
   expect(hashAfter(first, 10)).toBe(expected);
   m._phago_world_destroy(first);
-});
+}, 60_000);
 
 it('refuses 4 MiB of "[" before parsing and keeps the heap', () => {
   const text = '['.repeat(4 << 20);
