@@ -15,28 +15,30 @@ constexpr double kPi = 3.14159265358979;
 // tree's node array and LiquidFun's doubling buffers, rounded up).
 constexpr double kBodyBytes = 190, kFixtureBytes = 200, kJointBytes = 230, kParticleBytes = 260,
                  kContactBytes = 330, kTouchingBytes = 250; // the solver's constraints of a touching pair
-// Nanoseconds per item per step, measured the same way: dish-3000 (bodies, joints and pairs
-// that do not touch, 41 ms a step) and 45 rigid cells of overlapping satellites (616,000
-// touching pairs, 3.3 s a step); a new touching pair costs about 4x more in the first step
-// (11 such cells: 5.8 s first step, 1.5 s later steps, on a loaded machine), and the first step
-// is what the budget bounds; 15 us keeps 500 ordinary rigid cells (two touching neighbours
-// per satellite) within it.
-constexpr double kBodyWork = 120, kJointWork = 120, kContactWork = 120, kTouchingWork = 15000, kParticleWork = 1000;
+// Nanoseconds per item per step, measured the same way: dish-3000 (bodies, joints, pairs and
+// 84,000 ring neighbours that touch: 41 ms a step) and rigid cells whose satellites each
+// overlap 16 neighbours (6 cells, 82,000 such pairs: 0.88 s for the first step, 0.52 s later).
+// A touching pair costs more the more neighbours its circles overlap.
+constexpr double kBodyWork = 120, kJointWork = 120, kContactWork = 120, kParticleWork = 1000;
+constexpr double kTouchingWork = 500, kTouchingWorkPerNeighbour = 1000;
 
-// Circles of `radius` on a closed ring of `count` spaced `perimeter / count` apart: how many
-// neighbours each overlaps (Box2D makes a contact per overlapping pair of one body's circles).
-double ringContacts(double count, double perimeter, double radius) {
-  if (count <= 1) return 0;
+// Circles of `radius` on a closed ring of `count` spaced `perimeter / count` apart, each
+// overlapping its neighbours (Box2D makes a contact per overlapping pair of one body's circles):
+// adds the pairs and their cost to `e`.
+void addRing(Estimate& e, double count, double perimeter, double radius) {
+  if (count <= 1) return;
   const double spacing = perimeter / count;
   const double each = std::min(count - 1, 2 * std::floor(2 * radius / std::max(1e-9, spacing)));
-  return count * each / 2;
+  const double pairs = count * each / 2;
+  e.touching += pairs;
+  e.contacts += pairs;
+  e.work += pairs * (kTouchingWork + kTouchingWorkPerNeighbour * each);
 }
 
 Estimate finish(Estimate e) {
   e.bytes = e.bodies * kBodyBytes + e.fixtures * kFixtureBytes + e.joints * kJointBytes +
             e.particles * kParticleBytes + e.contacts * kContactBytes + e.touching * kTouchingBytes;
-  e.work = e.bodies * kBodyWork + e.joints * kJointWork + e.contacts * kContactWork + e.touching * kTouchingWork +
-           e.particles * kParticleWork;
+  e.work += e.bodies * kBodyWork + e.joints * kJointWork + e.contacts * kContactWork + e.particles * kParticleWork;
   return e;
 }
 
@@ -53,7 +55,7 @@ Estimate amoeba(const AmoebaSpec& a, const QualitySpec& q) {
   const double links = std::max(8.0, std::ceil(2 * kPi * a.radius / spacing));
   e.bodies = e.fixtures = links;
   e.joints = 2 * links;
-  e.contacts = e.touching = ringContacts(links, 2 * kPi * a.radius, a.chain.linkRadius);
+  addRing(e, links, 2 * kPi * a.radius, a.chain.linkRadius);
   e.particles = cellParticles(a, q);
   e.contacts += 3 * e.particles; // particle pairs and particle-link contacts
   return finish(e);
@@ -65,8 +67,8 @@ Estimate platelet(const PlateletGroupSpec& g) {
   e.bodies = s + 3; // kernel, interlayer, satellites, anchor
   e.fixtures = s + 2;
   e.joints = 3 * s + 1;
-  e.touching = ringContacts(s, 2 * kPi * rest, g.satelliteRadius);
-  e.contacts = e.touching + 2 * s; // and pairs with the interlayer and the kernel
+  addRing(e, s, 2 * kPi * rest, g.satelliteRadius);
+  e.contacts += 2 * s; // and pairs with the interlayer and the kernel
   return finish(e);
 }
 
@@ -78,10 +80,12 @@ Estimate rigidCell(const RigidCellGroupSpec& g) {
   const double n = 2 * std::max(4.0, std::ceil(perimeter / g.satelliteSpacing / 2));
   e.bodies = e.fixtures = 2 * n + 1;
   e.joints = 6 * n;
-  e.touching = ringContacts(n, perimeter, r) + ringContacts(n, g.innerRing * perimeter, r);
-  // The rings overlap each other when the gap between them is narrower than a satellite.
-  if (2 * r > (1 - g.innerRing) * b) e.touching += n * (1 + 2 * std::floor(2 * r / (g.innerRing * perimeter / n)));
-  e.contacts = e.touching + n; // and the kernel with the inner ring
+  addRing(e, n, perimeter, r);
+  addRing(e, n, g.innerRing * perimeter, r);
+  // The rings overlap each other when the gap between them is narrower than a satellite: about
+  // as many pairs between the rings as within the inner one.
+  if (2 * r > (1 - g.innerRing) * b) addRing(e, n, g.innerRing * perimeter, r);
+  e.contacts += n; // and the kernel with the inner ring
   return finish(e);
 }
 

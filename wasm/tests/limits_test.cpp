@@ -29,11 +29,13 @@ TEST(Budget, TheTwoGibibyteSceneIsRefusedFastNamingItsBiggestPart) {
 }
 
 TEST(Budget, StepCostIsBudgetedAsWellAsMemory) {
-  // Small bodies that each touch dozens of neighbours: little memory per body, many contacts.
-  EXPECT_EQ(create(scene(R"("dish":{"width":5000,"height":5000},)"
-                         R"("rigidCells":[{"count":500,"length":40,"satelliteRadius":2,"satelliteSpacing":0.1,"clearance":0}])")),
-            PHAGO_E_LIMIT);
-  EXPECT_NE(lastError().find("budget:"), std::string::npos) << lastError();
+  // Satellites that each overlap 16 neighbours: 52 MB, but a first step of seconds.
+  const std::string rings = R"("dish":{"width":5000,"height":5000},"rigidCells":[{"count":6,"length":40,"satelliteRadius":0.6,"satelliteSpacing":0.15}])";
+  EXPECT_EQ(create(scene(rings)), PHAGO_E_LIMIT);
+  EXPECT_TRUE(std::regex_search(lastError(), std::regex("^scene: budget: one step would take about [0-9,]+ ms, more than the 1,500 ms a step may take; the biggest part is rigidCells\\[0\\]")))
+      << lastError();
+  const BudgetCheck b = checkBudget(parseScene(scene(rings).data(), uint32_t(scene(rings).size())).scene, QualitySpec{});
+  EXPECT_LT(b.total.bytes, kBudget.maxBytes / 4) << "refused for its time, not its memory";
 }
 
 TEST(Budget, EveryShippedSceneFitsWithRoomAtEveryLevel) {
