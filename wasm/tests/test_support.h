@@ -17,8 +17,10 @@
 
 namespace phago::test {
 
+// A playable scene (public/scenes) or a test fixture (tests/scenes), by name.
 inline std::string readScene(const std::string& name) {
   std::ifstream in(std::string(PHAGO_SCENES_DIR) + "/" + name + ".json");
+  if (!in) in.open(std::string(PHAGO_TEST_SCENES_DIR) + "/" + name + ".json");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
