@@ -104,19 +104,18 @@ TEST(Stability, SmallestAndLargestCells) {
 TEST(Stability, CrushedAgainstAWallByPlatelets) {
   // Two dozen platelets anchored a little inside the cell's place in a corner: their anchor
   // springs press them into it from every side while it drives into the walls.
-  std::string at = "[";
+  // They overlap one another, so the scene is built as a pile (makePile).
+  std::vector<std::pair<float, float>> at;
   const float cx = -26, cy = -16, reach = 9 + 3.5f - 1.2f;
-  int placed = 0;
-  for (int k = 0; k < 40 && placed < 24; ++k) {
+  for (int k = 0; k < 40 && at.size() < 24; ++k) {
     const float a = 2 * b2_pi * float(k) / 40, x = cx + reach * std::cos(a), y = cy + reach * std::sin(a);
     if (x < -36.5f || y < -26.5f) continue; // inside the dish
-    at += (placed++ ? "," : "") + std::string("[") + std::to_string(x) + "," + std::to_string(y) + "]";
+    at.emplace_back(x, y);
   }
-  at += "]";
-  auto w = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":80,"height":60},
+  auto w = makePile(R"({"format":"phago-scene","version":1,"dish":{"width":80,"height":60},
     "amoebas":[{"x":-26,"y":-16,"radius":9,"player":true}],
-    "platelets":[{"at":)" + at + R"(,"radius":[3.4,3.6],"satellites":14,"satelliteRadius":0.45,"kernelRadius":1,
-      "anchor":{"pull":20}}]})");
+    "platelets":[{"radius":[3.4,3.6],"satellites":14,"satelliteRadius":0.45,"kernelRadius":1,
+      "anchor":{"pull":20}}]})", [&](SceneSpec& s) { s.platelets[0].at = at; });
   runChecked(*w, 30, [&](int, b2Vec2& g, uint32_t& b) {
     g = b2Vec2(-100, -100);
     b = PHAGO_BUTTON_MOVE;
@@ -126,7 +125,7 @@ TEST(Stability, CrushedAgainstAWallByPlatelets) {
 TEST(Stability, RigidCellsPiledOnTheCell) {
   auto w = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":70,"height":50},
     "amoebas":[{"x":-20,"y":0,"radius":9,"player":true}],
-    "rigidCells":[{"at":[[-8,0],[-20,12],[-20,-12],[-32,0],[-8,14],[-8,-14]],"length":12,"speed":6}]})");
+    "rigidCells":[{"at":[[-8,0],[-20,12],[-20,-12],[-28.5,0],[-8,14],[-8,-14]],"length":12,"speed":6}]})");
   runChecked(*w, 30, [&](int i, b2Vec2& g, uint32_t& b) {
     g = toward(*w, 20 * std::cos(i * 0.02f), 20 * std::sin(i * 0.02f));
     b = PHAGO_BUTTON_MOVE;
@@ -134,13 +133,15 @@ TEST(Stability, RigidCellsPiledOnTheCell) {
 }
 
 TEST(Stability, EveryDemoObjectSpawnedInOneSpot) {
-  std::string platelets = "[", agar = "[";
-  for (int i = 0; i < 30; ++i) platelets += (i ? ",[0,0]" : "[0,0]");
-  for (int i = 0; i < 30; ++i) agar += (i ? ",[0,0]" : "[0,0]");
-  auto w = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":90},
+  // A pile no scene may ask for (positions.cpp refuses it), built directly from the spec.
+  auto w = makePile(R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":90},
     "amoebas":[{"x":0,"y":0,"radius":9,"player":true}],
-    "platelets":[{"at":)" + platelets + R"(]}],"agar":[{"at":)" + agar + R"(]}],
-    "rigidCells":[{"at":[[0,0],[0,0],[0,0]],"length":10}]})");
+    "platelets":[{}],"agar":[{}],"rigidCells":[{"length":10}]})",
+                    [](SceneSpec& s) {
+                      s.platelets[0].at.assign(30, {0.0f, 0.0f});
+                      s.agar[0].at.assign(30, {0.0f, 0.0f});
+                      s.rigidCells[0].at.assign(3, {0.0f, 0.0f});
+                    });
   // Objects born inside one another cannot keep their shapes (particles, links and kernels are
   // shoved out of place on the first step); what must hold is that nothing explodes: every
   // value finite, everything in the dish, energy bounded, the state buffer consistent.

@@ -1,6 +1,7 @@
 // Shared helpers for the core's tests: scenes from files or inline JSON.
 #pragma once
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -35,6 +36,19 @@ inline SceneSpec parseOrFail(const std::string& json) {
 inline std::unique_ptr<World> makeWorld(const std::string& json, uint32_t seed = 1) {
   SceneResult r = parseScene(json.data(), uint32_t(json.size()));
   if (!r.ok) throw std::runtime_error(r.error);
+  std::string error;
+  auto w = World::create(r.scene, seed, error);
+  if (!w) throw std::runtime_error(error);
+  return w;
+}
+
+// A world from a spec the validator refuses (positions.cpp: piles of overlapping objects), built
+// directly: the physics must survive piles even though no scene may ask for one.
+inline std::unique_ptr<World> makePile(const std::string& json, const std::function<void(SceneSpec&)>& pile,
+                                       uint32_t seed = 1) {
+  SceneResult r = parseScene(json.data(), uint32_t(json.size()));
+  if (!r.ok) throw std::runtime_error(r.error);
+  pile(r.scene);
   std::string error;
   auto w = World::create(r.scene, seed, error);
   if (!w) throw std::runtime_error(error);
