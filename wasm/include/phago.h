@@ -22,7 +22,7 @@ typedef enum phago_status {
   PHAGO_E_INVALID_ARGUMENT = -1, /* NaN, infinity, out of range, null pointer */
   PHAGO_E_UNKNOWN_HANDLE = -2,   /* never created, or already destroyed */
   PHAGO_E_SCENE = -3,            /* scene JSON invalid; the message names the field */
-  PHAGO_E_LIMIT = -4,            /* a count or size beyond what the core accepts */
+  PHAGO_E_LIMIT = -4,            /* a count, size or budget (memory, step time) beyond what the core accepts */
   PHAGO_E_INTERNAL = -5
 } phago_status;
 
