@@ -65,7 +65,7 @@ export class Ui {
         h('p', {}, 'Reload the page after fixing the problem. Nothing is sent anywhere: Phago runs entirely in this browser.')),
     );
     this.simHelp = h('div', { class: 'phago-help-line', id: 'help-line', hidden: true },
-      'hold left mouse or arrows / WASD: crawl · Q: consume · - / + or wheel: zoom · Esc: pause · F: FPS · H: help');
+      'hold mouse or arrows / WASD: crawl · Q: consume · - + or wheel: zoom · Esc: pause · F: FPS · H: help');
     const loadingEl = h(
       'div',
       { class: 'phago-loading', id: 'loading', role: 'progressbar', 'aria-label': 'Loading Phago', 'aria-valuemin': 0, 'aria-valuemax': 100, 'aria-valuenow': 0 },
