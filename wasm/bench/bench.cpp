@@ -5,6 +5,9 @@
 //   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
 //   phago_bench soak <scene.json> <level.json> <minutes>      seeded AI play, invariants every step
 //   phago_bench replay <log.json> <scenes dir>                 an input log (docs/replay.md) natively
+//   phago_bench greedy <scene.json> <level.json> <seconds> <first seed> <seeds> [overshoot]
+//                                                             the greedy player of issue 11 per seed:
+//                                                             improper entries, leaks, invariants
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
@@ -18,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "greedy_player.h"
 #include "invariants.h"
 #include "phago.h"
 #include "polygon.h"
@@ -275,6 +279,42 @@ int replay(int argc, char** argv) {
   return 0;
 }
 
+int greedy(int argc, char** argv) {
+  if (argc < 7) return 2;
+  const QualitySpec q = level(argv[3]);
+  const double seconds = std::atof(argv[4]);
+  const uint32_t first = uint32_t(std::atoi(argv[5])), seeds = uint32_t(std::atoi(argv[6]));
+  const float overshoot = argc > 7 ? float(std::atof(argv[7])) : bench::kGreedyOvershoot;
+  uint64_t improper = 0, leaks = 0, violations = 0;
+  for (uint32_t seed = first; seed < first + seeds; ++seed) {
+    auto w = makeWorld(argv[2], q, seed);
+    if (!w->player()) return 2;
+    uint32_t seedLeaks = 0, seedViolations = 0;
+    std::string firstViolation, firstImproper;
+    while (w->time() < seconds) {
+      bench::greedyInput(*w, overshoot);
+      w->step(1);
+      for (const Event& e : w->events()) {
+        seedLeaks += e.type == EventType::ParticleLeaked;
+        if (e.type == EventType::ImproperEntry && firstImproper.empty())
+          firstImproper = "object " + std::to_string(e.subject) + " at t=" + std::to_string(w->time());
+      }
+      if (auto v = checkInvariants(*w))
+        if (!seedViolations++) firstViolation = describe(*v) + " at t=" + std::to_string(w->time());
+    }
+    const uint32_t seedImproper = w->absorption().improperEntries();
+    improper += seedImproper, leaks += seedLeaks, violations += seedViolations;
+    std::fprintf(stderr, "  seed %u: improper %u (%s), leaks %u, violations %u (%s), eaten %u\n", seed, seedImproper,
+                 firstImproper.c_str(), seedLeaks, seedViolations, firstViolation.c_str(),
+                 w->player()->consumedAgar + w->player()->consumedRigid);
+  }
+  std::printf("{\"level\":\"%s\",\"seeds\":%u,\"seconds\":%.1f,\"improper\":%llu,\"leaks\":%llu,"
+              "\"violations\":%llu}\n",
+              q.name.c_str(), seeds, seconds, (unsigned long long)improper, (unsigned long long)leaks,
+              (unsigned long long)violations);
+  return improper || leaks || violations ? 1 : 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -285,6 +325,7 @@ int main(int argc, char** argv) {
   else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
   else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
   else if (!std::strcmp(cmd, "replay")) rc = replay(argc, argv);
+  else if (!std::strcmp(cmd, "greedy")) rc = greedy(argc, argv);
   if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
   return rc;
 }

@@ -79,6 +79,10 @@ std::optional<Violation> checkInvariants(const World& w) {
     if (a->outside() > 0) return Violation{"particle inside its cell", who, std::to_string(a->outside()) + " outside"};
     if (a->maxStretch() > a->spec().chain.maxStretch + kStretchTolerance)
       return Violation{"link within its cap", who, "stretch " + str(a->maxStretch())};
+    size_t crossing[2];
+    if (!isSimplePolygon(a->outline().data(), a->outline().size(), crossing))
+      return Violation{"chain outline is a simple polygon", who,
+                       "segments from links " + std::to_string(crossing[0]) + " and " + std::to_string(crossing[1]) + " cross"};
   }
   for (const auto& r : w.rigidCells()) {
     std::vector<b2Vec2> ring;

@@ -13,4 +13,9 @@ bool pointInPolygon(const b2Vec2* vertices, size_t count, b2Vec2 point);
 float polygonArea(const b2Vec2* vertices, size_t count);
 b2Vec2 polygonCentroid(const b2Vec2* vertices, size_t count);
 
+// True if no two non-adjacent edges of the closed outline cross or touch. A sweep over x: edges
+// sorted by their left end, each tested only against those overlapping it in x, so an outline of
+// short edges (a chain) costs about n log n. On failure `crossing` gets the two edges' first vertices.
+bool isSimplePolygon(const b2Vec2* vertices, size_t count, size_t crossing[2] = nullptr);
+
 } // namespace phago
