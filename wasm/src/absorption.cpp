@@ -9,9 +9,6 @@ namespace phago {
 
 namespace {
 
-// A released agar gets this many gate times to clear the chain before collisions return anyway.
-constexpr float kMaxGateOverrun = 4;
-
 bool towardIt(const Amoeba& cell, b2Vec2 at, float maxAngleDeg) {
   if (!cell.moving()) return false;
   b2Vec2 heading = cell.goal() - cell.centroid();
@@ -27,6 +24,20 @@ bool touchesChain(const Amoeba& cell, b2Vec2 c, float r) {
   const float reach = r + cell.spec().chain.linkRadius;
   for (const b2Vec2& v : cell.outline())
     if ((v - c).LengthSquared() < reach * reach) return true;
+  return false;
+}
+
+bool passes(const Agar& a, const b2Body* link) {
+  // A link inserted by growth or a level change while the gate is open may be born around
+  // the agar; it must let it pass as the front links do, or the agar is caught between links.
+  const uint32_t serial = Amoeba::linkSerial(link);
+  return serial >= a.gateBorn || std::find(a.gated.begin(), a.gated.end(), serial) != a.gated.end();
+}
+
+bool inGate(const Amoeba& cell, const Agar& a) {
+  const float reach = a.radius * a.scale() + cell.spec().chain.linkRadius;
+  for (b2Body* link : cell.links())
+    if ((link->GetPosition() - a.position()).LengthSquared() < reach * reach && passes(a, link)) return true;
   return false;
 }
 
@@ -49,8 +60,7 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
   switch (kindOf(other)) {
   case Kind::Agar: {
     const Agar* a = pop_->agarById(idOf(other));
-    return a && a->stage == Stage::Absorbing && a->owner == cell &&
-           std::find(a->gated.begin(), a->gated.end(), link) != a->gated.end();
+    return a && a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link);
   }
   case Kind::RigidCell: {
     const RigidCell* r = pop_->rigidCell(idOf(other));
@@ -71,15 +81,26 @@ void Absorption::PreSolve(b2Contact* contact, const b2Manifold*) {
 
 void Absorption::beforeStep(Population& pop) {
   pop_ = &pop;
-  // An agar in the gate is drawn in at the cell's own speed, so the advancing front and the
-  // cytoplasm cannot carry it along in the gate until time runs out (or pushed out, if released).
+  // An agar in the gate is moved in at the cell's own speed relative to the links it passes (or
+  // out, if released), so it clears them in a bounded time whatever the chain does: links that
+  // are the rear by now move inward at that speed too, and an agar drawn in at it in absolute
+  // terms rode along with them until the gate gave up. Its velocity is set, not added to: added
+  // every step it built up to about 25 times the cell's speed and struck the links beside the
+  // gate hard enough to stretch them past their rope caps.
   for (auto& a : pop.agar) {
     if (a->stage != Stage::Absorbing) continue;
     const Amoeba* cell = pop.amoeba(a->owner);
     b2Vec2 in = cell->centroid() - a->position();
     if (in.Normalize() < 1e-3f) continue;
+    const float reach = a->radius * a->scale() + cell->spec().chain.linkRadius;
+    b2Vec2 gate(0, 0);
+    int passing = 0;
+    for (b2Body* link : cell->links())
+      if ((link->GetPosition() - a->position()).LengthSquared() < reach * reach && passes(*a, link))
+        gate += link->GetLinearVelocity(), ++passing;
+    if (passing) gate *= 1.0f / float(passing);
     const float speed = (a->releasing ? -1.0f : 1.0f) * cell->spec().speed;
-    a->body->SetLinearVelocity(a->body->GetLinearVelocity() + speed * in);
+    a->body->SetLinearVelocity(gate + speed * in);
   }
   for (const Swallow& s : swallows_) {
     RigidCell* r = pop.rigidCell(s.rigid);
@@ -162,7 +183,8 @@ void Absorption::start(Population& pop, Amoeba& cell, const Candidate& c, EventL
     a->gateLeft = rules_.agarGateTime;
     a->gated.clear();
     for (size_t i = 0; i < cell.links().size(); ++i)
-      if (cell.parts()[i] == Part::Front) a->gated.push_back(cell.links()[i]);
+      if (cell.parts()[i] == Part::Front) a->gated.push_back(Amoeba::linkSerial(cell.links()[i]));
+    a->gateBorn = cell.nextLinkSerial();
     const b2Vec2 p = a->body->GetPosition();
     events.push_back({EventType::AbsorptionStarted, a->id(), p.x, p.y, ObjectKind::Agar, a->area(), cell.id()});
     return;
@@ -187,12 +209,15 @@ void Absorption::settleAgar(Population& pop, EventList& events) {
     const b2Vec2 p = a.body->GetPosition();
     // The gate closes only once the agar is clear of the chain, so it ends wholly inside or
     // wholly outside. One that cannot get in (a crowded cell) is pushed back out until clear.
+    // Closing it on an agar still between links would pop it to either side, so there is no
+    // deadline; only the links it passes through count, the others hold it on one side.
     if (a.gateLeft > 0) continue;
-    if (touchesChain(*cell, p, a.radius * a.scale()) && a.gateLeft > -kMaxGateOverrun * rules_.agarGateTime) {
+    if (inGate(*cell, a)) {
       a.releasing = a.gateLeft <= -rules_.agarGateTime;
       continue;
     }
-    const bool in = inside(*cell, p) && !a.releasing;
+    // Clear of the gate, the side it is on is the outcome, whichever way it was being moved.
+    const bool in = inside(*cell, p);
     a.gated.clear();
     a.releasing = false;
     a.stage = in ? Stage::Absorbed : Stage::Free;

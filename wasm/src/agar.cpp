@@ -25,8 +25,13 @@ std::unique_ptr<Agar> createAgar(b2World& world, const AgarGroupSpec& spec, cons
 }
 
 void Agar::setScale(float s) {
+  // The mass stays as it was: a pellet digested to a fifth of its radius would weigh a
+  // twenty-fifth, and one that light, squeezed by the cytoplasm against the chain, was flung
+  // about at 100 units/s and tore links past their rope caps.
+  b2Fixture* f = body->GetFixtureList();
+  f->SetDensity(f->GetDensity() * (scale_ * scale_) / (s * s));
   scale_ = s;
-  static_cast<b2CircleShape*>(body->GetFixtureList()->GetShape())->m_radius = radius * s;
+  static_cast<b2CircleShape*>(f->GetShape())->m_radius = radius * s;
   body->ResetMassData();
 }
 

@@ -18,7 +18,8 @@ struct Agar : Absorbable {
   float radius;                     // at full size
   float gateLeft = 0;               // seconds its collisions with the gated links stay off
   bool releasing = false;           // could not get in: being pushed back out through the gate
-  std::vector<const b2Body*> gated; // the owner's front links when absorption started
+  std::vector<uint32_t> gated;      // serials of the owner's front links when absorption started
+  uint32_t gateBorn = 0;            // the owner's links with this serial or later (born in the gate) pass it too
 
   uint32_t id() const { return id_; }
   b2Vec2 position() const { return body->GetPosition(); }

@@ -98,10 +98,15 @@ b2Body* Amoeba::createLink(b2Vec2 at) {
   fixture.friction = 0.1f;
   fixture.filter.categoryBits = kChain;
   fixture.filter.maskBits = kEverything;
+  fixture.userData = reinterpret_cast<void*>(uintptr_t(nextLinkSerial_++));
   b2Body* b = world_.CreateBody(&body);
   b->CreateFixture(&fixture);
   tag(b, Kind::Chain, id_);
   return b;
+}
+
+uint32_t Amoeba::linkSerial(const b2Body* link) {
+  return uint32_t(reinterpret_cast<uintptr_t>(link->GetFixtureList()->GetUserData()));
 }
 
 void Amoeba::joinLinks(b2Body* a, b2Body* b) {
@@ -211,28 +216,63 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
   updateOutline();
 }
 
+b2Vec2 Amoeba::insertionPoint(size_t at) const {
+  const b2Vec2 pa = links_[at]->GetPosition(), pb = links_[(at + 1) % links_.size()]->GetPosition();
+  b2Vec2 edge = pb - pa;
+  const float len = edge.Normalize();
+  // Outward (the chain is counter-clockwise), where both new joints start at their rest length.
+  const float out = std::sqrt(std::fmax(0.0f, restLength_ * restLength_ - 0.25f * len * len));
+  return 0.5f * (pa + pb) + out * b2Vec2(edge.y, -edge.x);
+}
+
+bool Amoeba::clearForLink(b2Vec2 at) const {
+  // A link born overlapping an agar pellet, a platelet or a wall would shove it across the
+  // chain: a pellet pressed on the front ends up inside without being absorbed.
+  struct Query : b2QueryCallback {
+    b2CircleShape circle;
+    b2Transform where;
+    uint32_t self = 0;
+    bool hit = false;
+    bool ReportFixture(b2Fixture* f) override {
+      const b2Body* b = f->GetBody();
+      if (kindOf(b) == Kind::Chain && idOf(b) == self) return true;
+      hit = b2TestOverlap(&circle, 0, f->GetShape(), 0, where, b->GetTransform());
+      return !hit;
+    }
+  } q;
+  q.circle.m_radius = spec_.chain.linkRadius;
+  q.where.Set(at, 0);
+  q.self = id_;
+  b2AABB box;
+  box.lowerBound = at - b2Vec2(q.circle.m_radius, q.circle.m_radius);
+  box.upperBound = at + b2Vec2(q.circle.m_radius, q.circle.m_radius);
+  world_.QueryAABB(&q, box);
+  return !q.hit;
+}
+
 void Amoeba::insertLink() {
-  // Between the two most distant neighbours: the old joints are replaced by two of the same length.
+  // Between the two most distant neighbours whose gap is clear of other objects; the old
+  // joints are replaced by two of the same length. With no clear gap it waits for a later step.
   const size_t n = links_.size();
-  size_t at = 0;
-  float longest = -1;
-  for (size_t i = 0; i < n; ++i) {
-    const float d = (links_[(i + 1) % n]->GetPosition() - links_[i]->GetPosition()).LengthSquared();
-    if (d > longest) longest = d, at = i;
-  }
+  std::vector<std::pair<float, size_t>> gaps(n);
+  for (size_t i = 0; i < n; ++i) gaps[i] = {-(links_[(i + 1) % n]->GetPosition() - links_[i]->GetPosition()).LengthSquared(), i};
+  std::sort(gaps.begin(), gaps.end());
+  size_t at = n;
+  for (const auto& gap : gaps)
+    if (clearForLink(insertionPoint(gap.second))) {
+      at = gap.second;
+      break;
+    }
+  if (at == n) return;
   b2Body* a = links_[at];
   b2Body* b = links_[(at + 1) % n];
+  const b2Vec2 born = insertionPoint(at);
   for (b2JointEdge* e = a->GetJointList(); e;) {
     b2JointEdge* next = e->next;
     if (e->other == b) world_.DestroyJoint(e->joint);
     e = next;
   }
-  const b2Vec2 pa = a->GetPosition(), pb = b->GetPosition();
-  b2Vec2 edge = pb - pa;
-  const float len = edge.Normalize();
-  // Outward (the chain is counter-clockwise), where both new joints start at their rest length.
-  const float out = std::sqrt(std::fmax(0.0f, restLength_ * restLength_ - 0.25f * len * len));
-  b2Body* c = createLink(0.5f * (pa + pb) + out * b2Vec2(edge.y, -edge.x));
+  b2Body* c = createLink(born);
   c->SetLinearVelocity(0.5f * (a->GetLinearVelocity() + b->GetLinearVelocity()));
   joinLinks(a, c);
   joinLinks(c, b);

@@ -44,6 +44,10 @@ public:
   const std::vector<b2Body*>& links() const { return links_; }
   const std::vector<Part>& parts() const { return parts_; }
   const std::vector<b2Vec2>& outline() const { return outline_; } // chain centres, CCW
+  // Every link gets a serial at creation (kept in its fixture's user data), increasing, never
+  // reused: absorption tells the links present when a gate opened from those born since.
+  static uint32_t linkSerial(const b2Body* link);
+  uint32_t nextLinkSerial() const { return nextLinkSerial_; }
   b2Vec2 centroid() const { return centroid_; }
   b2Vec2 goal() const { return goal_; }
   bool moving() const { return moving_; }
@@ -66,6 +70,8 @@ private:
   void partition(b2Vec2 goal);
   void updateOutline();
   void insertLink();
+  b2Vec2 insertionPoint(size_t at) const; // where a link between links at and at + 1 is born
+  bool clearForLink(b2Vec2 at) const;
   b2Body* createLink(b2Vec2 at);
   void joinLinks(b2Body* a, b2Body* b);
   b2Vec2 spawnPoint();
@@ -77,6 +83,7 @@ private:
   float timeStep_, linearDamping_;
   int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
   uint32_t nextParticleId_ = 0;
+  uint32_t nextLinkSerial_ = 0;
   b2ParticleSystem* particles_ = nullptr;
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;

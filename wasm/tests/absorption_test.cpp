@@ -1,6 +1,7 @@
 // Physical absorption and consumption (thesis 3.1.3, 3.3.1) end to end on the real core.
 #include <cmath>
 
+#include "greedy_player.h"
 #include "polygon.h"
 #include "test_support.h"
 
@@ -207,4 +208,45 @@ TEST(Consumption, HoldingConsumeWithNothingInsideDoesNothing) {
   }
   EXPECT_EQ(world->agar().size(), 1u);
   EXPECT_EQ(world->player()->consumedAgar, 0u);
+}
+
+namespace {
+
+// Issue 11: the greedy player chases the nearest free pellet; once one is in the gate it turns to
+// the next, so the gate becomes the rear. Returns the seconds until `pellet` is absorbed (or -1).
+float secondsToAbsorb(World& w, const Agar& pellet, float limit) {
+  while (w.time() < limit) {
+    bench::greedyInput(w, 0);
+    w.step(1);
+    if (pellet.stage >= Stage::Absorbed) return float(w.time());
+  }
+  return -1;
+}
+
+} // namespace
+
+TEST(AgarAbsorption, PelletPressedIntoTheWallIsAbsorbedWhileTheCellTurnsToTheNext) {
+  // The wall at x = -50; the cell comes up along it to a pellet on it, the next one further up.
+  auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":100,"height":70},
+    "amoebas":[{"x":-40,"y":-12,"radius":9,"player":true,"speed":4}],
+    "agar":[{"at":[[-49.35,2],[-49.35,14]],"radius":0.6}]})");
+  const Agar& first = *world->agar()[0];
+  const Agar& next = *world->agar()[1];
+  EXPECT_GT(secondsToAbsorb(*world, first, 12), 0) << "the pellet on the wall was never absorbed";
+  EXPECT_GT(secondsToAbsorb(*world, next, 30), 0) << "the next pellet along the wall was never absorbed";
+  EXPECT_EQ(world->absorption().improperEntries(), 0u);
+  EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+TEST(AgarAbsorption, PelletPressedIntoAPlateletIsAbsorbedWhileTheCellTurnsToTheNext) {
+  auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":80},
+    "amoebas":[{"x":-26,"y":0,"radius":9,"player":true,"speed":4}],
+    "platelets":[{"at":[[0,0]],"radius":5}],
+    "agar":[{"at":[[-5.75,0],[-20,-18]],"radius":0.6}]})");
+  const Agar& first = *world->agar()[0];
+  const Agar& next = *world->agar()[1];
+  EXPECT_GT(secondsToAbsorb(*world, first, 12), 0) << "the pellet on the platelet was never absorbed";
+  EXPECT_GT(secondsToAbsorb(*world, next, 30), 0);
+  EXPECT_EQ(world->absorption().improperEntries(), 0u);
+  EXPECT_EQ(world->particlesOutside(), 0u);
 }

@@ -1,7 +1,10 @@
 // The two stability bugs of thesis 4.2.2, driven hard: improper absorption (a rigid cell
 // squeezing between stretched links) and leakage when the cell grows.
 #include <cmath>
+#include <iterator>
 
+#include "greedy_player.h"
+#include "invariants.h"
 #include "polygon.h"
 #include "test_support.h"
 
@@ -72,3 +75,49 @@ TEST(Stress, EatingAgarAfterAgarGrowsTheCellWithoutALeak) {
   EXPECT_GT(cell.links().size(), links0);
   EXPECT_EQ(world->absorption().improperEntries(), 0u);
 }
+
+namespace {
+
+// The game dish at each level of public/quality.json, played by the greedy player of issue 11
+// (the nearest free agar, a little past it; consume whenever something is inside). Seeds 1 and 2
+// gave improper entries at high and low before the gate was fixed. `phago_bench greedy` runs the
+// longer sweep.
+constexpr int kGreedyLevels = 4;
+constexpr uint32_t kGreedySeeds[] = {1, 2, 3};
+constexpr double kGreedySeconds = 60;
+
+class GreedyFeeding : public ::testing::TestWithParam<int> {};
+
+} // namespace
+
+TEST(GreedyFeedingLevels, EveryQualityLevelIsSwept) { EXPECT_EQ(levels().size(), size_t(kGreedyLevels)); }
+
+TEST_P(GreedyFeeding, NoImproperEntryNoLeakAndEveryInvariantEveryStep) {
+  const std::vector<QualitySpec> all = levels();
+  ASSERT_LT(size_t(GetParam()), all.size());
+  const QualitySpec& q = all[size_t(GetParam())];
+  uint32_t eaten = 0;
+  for (uint32_t seed : kGreedySeeds) {
+    auto w = makeWorld(readScene("game"), seed);
+    std::string error;
+    ASSERT_TRUE(w->setQuality(q, error)) << error;
+    uint32_t leaks = 0;
+    while (w->time() < kGreedySeconds) {
+      bench::greedyInput(*w);
+      w->step(1);
+      for (const Event& e : w->events()) {
+        ASSERT_NE(e.type, EventType::ImproperEntry)
+            << q.name << " seed " << seed << " t " << w->time() << ": object " << e.subject << " entered improperly";
+        leaks += e.type == EventType::ParticleLeaked;
+      }
+      if (auto v = checkInvariants(*w)) FAIL() << q.name << " seed " << seed << " t " << w->time() << ": " << describe(*v);
+    }
+    EXPECT_EQ(leaks, 0u) << q.name << " seed " << seed;
+    eaten += w->player()->consumedAgar;
+  }
+  // The player really fed: the sweep proves nothing if nothing got in.
+  EXPECT_GE(eaten, 10u * std::size(kGreedySeeds)) << q.name;
+}
+
+// One test per level (by its index in public/quality.json), so ctest can run them side by side.
+INSTANTIATE_TEST_SUITE_P(Levels, GreedyFeeding, ::testing::Range(0, kGreedyLevels));
