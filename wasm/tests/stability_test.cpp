@@ -93,7 +93,9 @@ TEST(Stability, SmallestAndLargestCells) {
                              R"({"x":0,"y":0,"radius":30,"player":true})"}) {
     auto w = makeWorld(std::string(R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":160},"amoebas":[)") +
                        amoeba + R"(],"platelets":[{"count":12,"keepClear":34}]})");
-    if (w->player()->spec().radius > 20) EXPECT_GT(w->player()->particleCount(), 4000);
+    if (w->player()->spec().radius > 20) {
+      EXPECT_GT(w->player()->particleCount(), 4000);
+    }
     runChecked(*w, 15, [&](int i, b2Vec2& g, uint32_t& b) {
       g = b2Vec2(50 * std::cos(i * 0.01f), 50 * std::sin(i * 0.01f));
       b = PHAGO_BUTTON_MOVE;
