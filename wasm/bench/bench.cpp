@@ -162,7 +162,7 @@ Accuracy measure(const char* scenePath, const QualitySpec& q, double seconds) {
     for (const auto& g : w->agar()) {
       k = k * 1664525u + 1013904223u;
       const float angle = float(k >> 8) * (2 * b2_pi / 16777216.0f);
-      g->body->SetLinearVelocity(b2Vec2(8 * std::cos(angle), 8 * std::sin(angle)));
+      g->body()->SetLinearVelocity(b2Vec2(8 * std::cos(angle), 8 * std::sin(angle)));
     }
     const float e0 = kinetic(*w);
     while (w->time() < 10) w->step(1);

@@ -100,14 +100,14 @@ void Absorption::beforeStep(Population& pop) {
         gate += link->GetLinearVelocity(), ++passing;
     if (passing) gate *= 1.0f / float(passing);
     const float speed = (a->releasing ? -1.0f : 1.0f) * cell->spec().speed;
-    a->body->SetLinearVelocity(gate + speed * in);
+    a->body()->SetLinearVelocity(gate + speed * in);
   }
   for (const Swallow& s : swallows_) {
     RigidCell* r = pop.rigidCell(s.rigid);
     const Amoeba* cell = pop.amoeba(s.cell);
     const float left = std::fmax(rules_.rigidTime - s.elapsed, 0.25f * rules_.rigidTime);
     const float distance = (cell->centroid() - r->kernel()->GetPosition()).Length();
-    r->pull(cell->centroid(), std::fmax(distance / left, 1.0f));
+    r->pull(cell->centroid(), std::fmax(distance / left, 1.0f), rules_.rigidPullRate);
   }
 }
 
@@ -135,7 +135,7 @@ void Absorption::findCandidates(Population& pop, EventList& events) {
         const uint32_t id = idOf(e->other);
         if (kind == Kind::Agar) {
           const Agar* a = pop.agarById(id);
-          if (!a || a->stage != Stage::Free || !towardIt(cell, a->body->GetPosition(), rules_.towardAngle)) continue;
+          if (!a || a->stage != Stage::Free || !towardIt(cell, a->body()->GetPosition(), rules_.towardAngle)) continue;
           auto it = std::find_if(candidates_.begin(), candidates_.end(),
                                  [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
           if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::Agar, 0, true});
@@ -185,7 +185,7 @@ void Absorption::start(Population& pop, Amoeba& cell, const Candidate& c, EventL
     for (size_t i = 0; i < cell.links().size(); ++i)
       if (cell.parts()[i] == Part::Front) a->gated.push_back(Amoeba::linkSerial(cell.links()[i]));
     a->gateBorn = cell.nextLinkSerial();
-    const b2Vec2 p = a->body->GetPosition();
+    const b2Vec2 p = a->body()->GetPosition();
     events.push_back({EventType::AbsorptionStarted, a->id(), p.x, p.y, ObjectKind::Agar, a->area(), cell.id()});
     return;
   }
@@ -206,7 +206,7 @@ void Absorption::settleAgar(Population& pop, EventList& events) {
     if (a.stage != Stage::Absorbing) continue;
     a.gateLeft -= dt_;
     const Amoeba* cell = pop.amoeba(a.owner);
-    const b2Vec2 p = a.body->GetPosition();
+    const b2Vec2 p = a.body()->GetPosition();
     // The gate closes only once the agar is clear of the chain, so it ends wholly inside or
     // wholly outside. One that cannot get in (a crowded cell) is pushed back out until clear.
     // Closing it on an agar still between links would pop it to either side, so there is no
@@ -289,11 +289,7 @@ void Absorption::consume(Population& pop, const Amoeba* consumer, EventList& eve
   };
   for (auto& a : pop.agar) step(*a, ObjectKind::Agar, doneAgar);
   for (auto& r : pop.rigidCells) step(*r, ObjectKind::RigidCell, doneRigid);
-  for (uint32_t id : doneAgar) {
-    Agar* a = pop.agarById(id);
-    a->body->GetWorld()->DestroyBody(a->body);
-    pop.remove(pop.agar, id);
-  }
+  for (uint32_t id : doneAgar) pop.remove(pop.agar, id);
   for (uint32_t id : doneRigid) pop.remove(pop.rigidCells, id);
 }
 

@@ -4,35 +4,36 @@
 
 namespace phago {
 
-std::unique_ptr<Agar> createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius,
-                uint32_t id) {
+Agar::Agar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius, uint32_t id)
+    : radius(radius), id_(id) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = at;
   def.linearDamping = physics.linearDamping;
   def.angularDamping = physics.linearDamping;
-  b2Body* body = world.CreateBody(&def);
+  body_ = world.CreateBody(&def);
   b2CircleShape circle;
   circle.m_radius = radius;
   b2FixtureDef fixture;
   fixture.shape = &circle;
   fixture.density = spec.density;
-  fixture.friction = 0.2f;
+  fixture.friction = spec.friction;
   fixture.filter.categoryBits = kAgar;
-  body->CreateFixture(&fixture);
-  tag(body, Kind::Agar, id);
-  return std::make_unique<Agar>(id, body, radius);
+  body_->CreateFixture(&fixture);
+  tag(body_, Kind::Agar, id);
 }
+
+Agar::~Agar() { body_->GetWorld()->DestroyBody(body_); }
 
 void Agar::setScale(float s) {
   // The mass stays as it was: a pellet digested to a fifth of its radius would weigh a
   // twenty-fifth, and one that light, squeezed by the cytoplasm against the chain, was flung
   // about at 100 units/s and tore links past their rope caps.
-  b2Fixture* f = body->GetFixtureList();
+  b2Fixture* f = body_->GetFixtureList();
   f->SetDensity(f->GetDensity() * (scale_ * scale_) / (s * s));
   scale_ = s;
   static_cast<b2CircleShape*>(f->GetShape())->m_radius = radius * s;
-  body->ResetMassData();
+  body_->ResetMassData();
 }
 
 } // namespace phago

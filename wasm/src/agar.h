@@ -3,7 +3,6 @@
 #include <Box2D/Box2D.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "body_tag.h"
@@ -11,10 +10,14 @@
 
 namespace phago {
 
-struct Agar : Absorbable {
-  Agar(uint32_t id, b2Body* body, float radius) : body(body), radius(radius), id_(id) {}
+class Agar : public Absorbable {
+public:
+  // Creates its body in `world`; the destructor destroys it.
+  Agar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at, float radius, uint32_t id);
+  ~Agar();
+  Agar(const Agar&) = delete;
+  Agar& operator=(const Agar&) = delete;
 
-  b2Body* body;
   float radius;                     // at full size
   float gateLeft = 0;               // seconds its collisions with the gated links stay off
   bool releasing = false;           // could not get in: being pushed back out through the gate
@@ -22,17 +25,16 @@ struct Agar : Absorbable {
   uint32_t gateBorn = 0;            // the owner's links with this serial or later (born in the gate) pass it too
 
   uint32_t id() const { return id_; }
-  b2Vec2 position() const { return body->GetPosition(); }
+  b2Body* body() const { return body_; }
+  b2Vec2 position() const { return body_->GetPosition(); }
   float area() const { return b2_pi * radius * radius; }
   float scale() const { return scale_; }
   void setScale(float s);
 
 private:
+  b2Body* body_;
   uint32_t id_;
   float scale_ = 1;
 };
-
-std::unique_ptr<Agar> createAgar(b2World& world, const AgarGroupSpec& spec, const PhysicsSpec& physics, b2Vec2 at,
-                                 float radius, uint32_t id);
 
 } // namespace phago

@@ -42,8 +42,6 @@ b2ParticleColor grownTint(Rng& rng) {
   return b2ParticleColor(uint8(v - 14), uint8(v + 6), uint8(v - 34), 255);
 }
 
-constexpr int kParticlesPerGrowthStep = 6;
-
 } // namespace
 
 float particleSizeFactor(uint32_t particleId) {
@@ -95,7 +93,7 @@ b2Body* Amoeba::createLink(b2Vec2 at) {
   b2FixtureDef fixture;
   fixture.shape = &circle;
   fixture.density = spec_.chain.density;
-  fixture.friction = 0.1f;
+  fixture.friction = spec_.chain.friction;
   fixture.filter.categoryBits = kChain;
   fixture.filter.maskBits = kEverything;
   fixture.userData = reinterpret_cast<void*>(uintptr_t(nextLinkSerial_++));
@@ -144,7 +142,7 @@ b2Vec2 Amoeba::spawnPoint() {
 
 void Amoeba::applyGrowth() {
   if (pendingParticles_ <= 0) return;
-  const int batch = std::min(pendingParticles_, kParticlesPerGrowthStep);
+  const int batch = std::min(pendingParticles_, spec_.cytoplasm.growthPerStep);
   const b2Vec2 at = spawnPoint();
   const float jitter = particles_->GetRadius();
   for (int i = 0; i < batch; ++i) {

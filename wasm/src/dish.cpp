@@ -12,7 +12,7 @@ Dish createDish(b2World& world, const DishSpec& spec) {
   b2PolygonShape box;
   b2FixtureDef fixture;
   fixture.shape = &box;
-  fixture.friction = 0.3f;
+  fixture.friction = spec.friction;
   fixture.filter.categoryBits = kWall;
   const struct { float cx, cy, ex, ey; } sides[] = {
       {0, -hh - t / 2, hw + t, t / 2}, {0, hh + t / 2, hw + t, t / 2},

@@ -70,7 +70,7 @@ void Platelet::buildRing() {
   b2CircleShape circle;
   b2FixtureDef fixture;
   fixture.shape = &circle;
-  fixture.friction = 0.2f;
+  fixture.friction = spec_.friction;
   circle.m_radius = spec_.kernelRadius;
   fixture.density = spec_.kernelDensity;
   fixture.filter.categoryBits = kKernel;
@@ -147,7 +147,7 @@ void Platelet::setModel(Model model) {
     circle.m_radius = radius();
     b2FixtureDef fixture;
     fixture.shape = &circle;
-    fixture.friction = 0.2f;
+    fixture.friction = spec_.friction;
     fixture.density = mass_ / (b2_pi * circle.m_radius * circle.m_radius); // same mass as the ring
     fixture.filter.categoryBits = kSatellite;
     fixture.filter.maskBits = kEverything;

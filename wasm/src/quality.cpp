@@ -43,7 +43,8 @@ QualityResult parseQuality(const char* text, uint32_t length) {
   };
   for (auto it = j.begin(); it != j.end(); ++it) {
     static const char* known[] = {"name", "substeps", "velocityIterations", "positionIterations", "particleIterations",
-                                  "particleScale", "linkScale", "detailDistance", "platelet", "label", "description"};
+                                  "particleScale", "linkScale", "detailDistance", "detailHysteresis", "platelet", "label",
+                                  "description"};
     bool ok = false;
     for (const char* k : known) ok = ok || it.key() == k;
     if (!ok) fail(it.key(), "unknown field");
@@ -59,6 +60,7 @@ QualityResult parseQuality(const char* text, uint32_t length) {
   number("particleScale", q.particleScale, 0.5f, 2);
   number("linkScale", q.linkScale, 0.5f, 2);
   number("detailDistance", q.detailDistance, 0, 1e9f);
+  number("detailHysteresis", q.detailHysteresis, 1, 4);
   if (j.contains("platelet")) {
     const json& p = j["platelet"];
     if (p == "ring") q.plateletRings = true;

@@ -16,6 +16,7 @@ struct QualitySpec {
   float particleScale = 1;     // particle radius relative to the scene's (so particles per area)
   float linkScale = 1;         // chain link spacing relative to the scene's (so links per length)
   float detailDistance = 1e9f; // beyond the view by this much, platelets become discs, rigid cells sleep
+  float detailHysteresis = 1.25f; // simplified beyond this times detailDistance, restored within detailDistance
   bool plateletRings = true;   // near the view: ring soft bodies (true) or single discs
 };
 

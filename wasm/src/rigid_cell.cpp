@@ -22,7 +22,7 @@ RigidCell::RigidCell(b2World& world, const RigidCellGroupSpec& spec, const Physi
   b2CircleShape circle;
   b2FixtureDef fixture;
   fixture.shape = &circle;
-  fixture.friction = 0.2f;
+  fixture.friction = spec.friction;
 
   kernelRadius_ = spec.kernel * (spec.innerRing * b - spec.satelliteRadius);
   kernel_ = world.CreateBody(&body);
@@ -108,10 +108,10 @@ void RigidCell::setScale(float scale) {
   for (Joint& j : joints_) j.joint->SetLength(j.length * scale);
 }
 
-void RigidCell::pull(b2Vec2 target, float speed) {
+void RigidCell::pull(b2Vec2 target, float speed, float rate) {
   b2Vec2 d = target - kernel_->GetPosition();
   const float distance = d.Normalize();
-  const b2Vec2 v = std::fmin(speed, distance * 4) * d;
+  const b2Vec2 v = std::fmin(speed, distance * rate) * d;
   forEachBody([&](b2Body* b) { b->SetLinearVelocity(v); });
 }
 

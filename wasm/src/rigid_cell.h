@@ -28,8 +28,9 @@ public:
   bool dormant = false;
   // Scales every shape and joint length about the kernel (absorption and consumption shrink).
   void setScale(float scale);
-  // Moves the whole cell toward `target` at `speed`, as one piece (absorption pull).
-  void pull(b2Vec2 target, float speed);
+  // Moves the whole cell toward `target` at `speed` as one piece (absorption pull), slowing to
+  // distance * `rate` near it.
+  void pull(b2Vec2 target, float speed, float rate);
 
   uint32_t id() const { return id_; }
   b2Body* kernel() const { return kernel_; }

@@ -141,12 +141,13 @@ void readPhysics(Reader& r, const json& j, PhysicsSpec& s) {
 }
 
 void readDish(Reader& r, const json& j, DishSpec& s) {
-  if (!r.object(j, "dish", {"x", "y", "width", "height", "wallThickness"})) return;
+  if (!r.object(j, "dish", {"x", "y", "width", "height", "wallThickness", "friction"})) return;
   r.number(j, "x", "dish", s.x, -1e5f, 1e5f);
   r.number(j, "y", "dish", s.y, -1e5f, 1e5f);
   r.number(j, "width", "dish", s.width, 20, 5000);
   r.number(j, "height", "dish", s.height, 20, 5000);
   r.number(j, "wallThickness", "dish", s.wallThickness, 0.1f, 100);
+  r.number(j, "friction", "dish", s.friction, 0, 10);
 }
 
 void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
@@ -157,19 +158,21 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   r.boolean(j, "player", p, a.player);
   r.number(j, "speed", p, a.speed, 0, 50);
   r.boolean(j, "wander", p, a.wander);
-  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density"})) {
+  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density", "friction"})) {
     const std::string cp = p + ".chain";
     r.number(*c, "linkRadius", cp, a.chain.linkRadius, 0.1f, 5);
     r.number(*c, "linkSpacing", cp, a.chain.linkSpacing, 0.05f, 10);
     r.number(*c, "maxStretch", cp, a.chain.maxStretch, 1, 3);
     r.number(*c, "density", cp, a.chain.density, 0.01f, 100);
+    r.number(*c, "friction", cp, a.chain.friction, 0, 10);
   }
-  if (const json* c = r.child(j, "cytoplasm", p, {"particleRadius", "fill", "damping", "viscosity"})) {
+  if (const json* c = r.child(j, "cytoplasm", p, {"particleRadius", "fill", "damping", "viscosity", "growthPerStep"})) {
     const std::string cp = p + ".cytoplasm";
     r.number(*c, "particleRadius", cp, a.cytoplasm.particleRadius, 0.05f, 3);
     r.number(*c, "fill", cp, a.cytoplasm.fill, 0.05f, 1.2f);
     r.number(*c, "damping", cp, a.cytoplasm.damping, 0, 10);
     r.number(*c, "viscosity", cp, a.cytoplasm.viscosity, 0, 10);
+    r.integer(*c, "growthPerStep", cp, a.cytoplasm.growthPerStep, 1, 1000);
   }
   if (const json* c = r.child(j, "partition", p, {"front", "rear"})) {
     r.number(*c, "front", p + ".partition", a.partition.front, 0.02f, 0.5f);
@@ -201,7 +204,7 @@ void readSpring(Reader& r, const json& j, const std::string& p, SpringSpec& s) {
 
 void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "radius", "clearance", "keepClear", "satellites", "satelliteRadius",
-                       "kernelRadius", "interlayer", "density", "kernelDensity", "spring", "anchor"}))
+                       "kernelRadius", "interlayer", "density", "kernelDensity", "friction", "spring", "anchor"}))
     return;
   r.integer(j, "count", p, g.count, 0, SceneLimits::maxPlatelets, true);
   r.points(j, "at", p, g.at, SceneLimits::maxPlatelets);
@@ -214,6 +217,7 @@ void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroup
   r.number(j, "interlayer", p, g.interlayer, 0.1f, 0.95f);
   r.number(j, "density", p, g.density, 0.01f, 100);
   r.number(j, "kernelDensity", p, g.kernelDensity, 0.01f, 1000);
+  r.number(j, "friction", p, g.friction, 0, 10);
   readSpring(r, j, p, g.spring);
   if (const json* a = r.child(j, "anchor", p, {"maxDistance", "pull"})) {
     r.number(*a, "maxDistance", p + ".anchor", g.anchor.maxDistance, 0.1f, 100);
@@ -226,17 +230,18 @@ void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroup
 }
 
 void readAgar(Reader& r, const json& j, const std::string& p, AgarGroupSpec& g) {
-  if (!r.object(j, p, {"count", "at", "radius", "density"})) return;
+  if (!r.object(j, p, {"count", "at", "radius", "density", "friction"})) return;
   r.integer(j, "count", p, g.count, 0, SceneLimits::maxAgar, true);
   r.points(j, "at", p, g.at, SceneLimits::maxAgar);
   r.range(j, "radius", p, g.radius, 0.1f, 5);
   r.number(j, "density", p, g.density, 0.01f, 100);
+  r.number(j, "friction", p, g.friction, 0, 10);
   r.countOrAt(g.count, g.at.size(), p);
 }
 
 void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "length", "aspect", "satelliteSpacing", "satelliteRadius", "innerRing",
-                       "kernel", "density", "kernelDensity", "spring", "speed", "clearance"}))
+                       "kernel", "density", "kernelDensity", "friction", "spring", "speed", "clearance"}))
     return;
   r.integer(j, "count", p, g.count, 0, SceneLimits::maxRigidCells, true);
   r.points(j, "at", p, g.at, SceneLimits::maxRigidCells);
@@ -248,6 +253,7 @@ void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGro
   r.number(j, "kernel", p, g.kernel, 0.05f, 0.9f);
   r.number(j, "density", p, g.density, 0.01f, 100);
   r.number(j, "kernelDensity", p, g.kernelDensity, 0.01f, 1000);
+  r.number(j, "friction", p, g.friction, 0, 10);
   r.number(j, "speed", p, g.speed, 0, 50);
   r.number(j, "clearance", p, g.clearance, 0, 50);
   readSpring(r, j, p, g.spring);
@@ -261,20 +267,27 @@ void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGro
 
 void readAbsorption(Reader& r, const json& j, AbsorptionSpec& a) {
   const std::string p = "absorption";
-  if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "ratio", "fit",
-                       "consumeTime", "minScale", "consumeSlowdown", "growth"}))
+  if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "rigidPullRate", "ratio",
+                       "fit", "consumeTime", "minScale", "consumeSlowdown", "growth"}))
     return;
   r.number(j, "holdTime", p, a.holdTime, 0, 10);
   r.number(j, "towardAngle", p, a.towardAngle, 1, 180);
   r.number(j, "agarGateTime", p, a.agarGateTime, 0.05f, 10);
   r.integer(j, "minContacts", p, a.minContacts, 1, 64);
   r.number(j, "rigidTime", p, a.rigidTime, 0.1f, 20);
+  r.number(j, "rigidPullRate", p, a.rigidPullRate, 0.1f, 100);
   r.number(j, "ratio", p, a.ratio, 0.1f, 100);
   r.number(j, "fit", p, a.fit, 0.02f, 0.9f);
   r.number(j, "consumeTime", p, a.consumeTime, 0.05f, 60);
   r.number(j, "minScale", p, a.minScale, 0.01f, 0.9f);
   r.number(j, "consumeSlowdown", p, a.consumeSlowdown, 0, 1);
   r.number(j, "growth", p, a.growth, 0, 100);
+}
+
+void readWander(Reader& r, const json& j, WanderSpec& w) {
+  if (!r.object(j, "wander", {"interval", "arrival"})) return;
+  r.range(j, "interval", "wander", w.interval, 0.05f, 600);
+  r.number(j, "arrival", "wander", w.arrival, 0, 1000);
 }
 
 template <typename Spec, typename Read>
@@ -308,7 +321,7 @@ SceneResult parseScene(const char* text, uint32_t length) {
     return out;
   }
   if (!r.object(root, "", {"format", "version", "name", "dish", "physics", "amoebas", "platelets", "agar", "rigidCells",
-                         "absorption", "background"}))
+                         "absorption", "wander", "background"}))
     return out;
   if (!root.contains("format") || root["format"] != "phago-scene") {
     r.fail("format", "must be \"phago-scene\"");
@@ -330,6 +343,7 @@ SceneResult parseScene(const char* text, uint32_t length) {
   readList(r, root, "agar", s.agar, SceneLimits::maxGroups, readAgar);
   readList(r, root, "rigidCells", s.rigidCells, SceneLimits::maxGroups, readRigidCells);
   if (root.contains("absorption")) readAbsorption(r, root["absorption"], s.absorption);
+  if (root.contains("wander")) readWander(r, root["wander"], s.wander);
   if (root.contains("background") && !r.failed()) {
     // Drawn by the front end only; the core checks its shape so one scene file has one validator.
     const json& b = root["background"];

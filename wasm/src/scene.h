@@ -22,6 +22,7 @@ struct PhysicsSpec {
 struct DishSpec {
   float x = 0, y = 0; // centre
   float width = 170, height = 120, wallThickness = 2;
+  float friction = 0.3f; // of the walls
 };
 
 struct ChainSpec {
@@ -29,6 +30,7 @@ struct ChainSpec {
   float linkSpacing = 1.2f;  // rest distance between neighbouring circle centres
   float maxStretch = 1.25f;  // rope cap on a link, as a multiple of its rest length
   float density = 1.0f;
+  float friction = 0.1f;
 };
 
 struct CytoplasmSpec {
@@ -36,6 +38,7 @@ struct CytoplasmSpec {
   float fill = 0.92f; // fraction of the inner area filled at creation
   float damping = 0.5f;
   float viscosity = 0.25f;
+  int growthPerStep = 6; // particles a growing cell adds per step (thesis 3.1.2 dynamic scalability)
 };
 
 struct PartitionSpec {
@@ -72,6 +75,7 @@ struct PlateletGroupSpec {
   float kernelRadius = 1.3f;
   float interlayer = 0.72f; // interlayer radius as a fraction of the rest radius
   float density = 1, kernelDensity = 6;
+  float friction = 0.2f;
   SpringSpec spring;
   AnchorSpec anchor;
 };
@@ -81,6 +85,7 @@ struct AgarGroupSpec {
   std::vector<std::pair<float, float>> at;
   Range radius{0.45f, 0.75f};
   float density = 0.8f;
+  float friction = 0.2f;
 };
 
 struct RigidCellGroupSpec {
@@ -93,6 +98,7 @@ struct RigidCellGroupSpec {
   float innerRing = 0.55f; // inner ring size relative to the outer
   float kernel = 0.45f;    // kernel radius relative to the inner ring's half width
   float density = 1, kernelDensity = 4;
+  float friction = 0.2f;
   SpringSpec spring{6, 0.7f};
   float speed = 3;
   float clearance = 2;
@@ -105,12 +111,19 @@ struct AbsorptionSpec {
   float agarGateTime = 0.9f;  // front collisions stay off this long for a ready agar
   int minContacts = 3;        // chain links touching a rigid cell before it can be absorbed
   float rigidTime = 1.6f;     // a rigid cell is pulled in and shrunk over this time
+  float rigidPullRate = 4;    // 1/s: the pull slows to distance * rate near the centroid, so it does not overshoot
   float ratio = 3.0f;         // amoeba area / rigid cell area needed to absorb it
   float fit = 0.15f;          // a swallowed rigid cell shrinks to this fraction of the amoeba's area
   float consumeTime = 1.2f;   // seconds of holding Q to consume an object from full size
   float minScale = 0.2f;      // consumed objects are destroyed at this scale
   float consumeSlowdown = 0.35f; // speed factor while consuming
   float growth = 1.0f;        // particle area added per unit of consumed area
+};
+
+// The seeded random AI of every cell the player does not control (thesis 3.3.1).
+struct WanderSpec {
+  Range interval{3, 8}; // seconds until a new goal, drawn per goal
+  float arrival = 2;    // a goal this close counts as reached, and a new one is drawn
 };
 
 struct SceneSpec {
@@ -122,6 +135,7 @@ struct SceneSpec {
   std::vector<AgarGroupSpec> agar;
   std::vector<RigidCellGroupSpec> rigidCells;
   AbsorptionSpec absorption;
+  WanderSpec wander;
 };
 
 // Limits that keep a scene inside memory and frame budgets; exceeding one is a limit error.

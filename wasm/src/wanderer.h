@@ -4,20 +4,22 @@
 #include <Box2D/Box2D.h>
 
 #include "rng.h"
+#include "scene.h"
 
 namespace phago {
 
 class Wanderer {
 public:
-  Wanderer(uint64_t seed, b2Vec2 min, b2Vec2 max) : rng_(seed), min_(min), max_(max) {}
+  Wanderer(uint64_t seed, b2Vec2 min, b2Vec2 max, const WanderSpec& spec = WanderSpec{})
+      : rng_(seed), min_(min), max_(max), spec_(spec) {}
 
   b2Vec2 goal(b2Vec2 at, float dt) {
     timer_ -= dt;
-    if (timer_ <= 0 || (goal_ - at).LengthSquared() < 4) {
+    if (timer_ <= 0 || (goal_ - at).LengthSquared() < spec_.arrival * spec_.arrival) {
       const b2Vec2 margin = 0.1f * (max_ - min_);
       const float x = rng_.uniform(min_.x + margin.x, max_.x - margin.x); // x first on every compiler
       goal_.Set(x, rng_.uniform(min_.y + margin.y, max_.y - margin.y));
-      timer_ = rng_.uniform(3, 8);
+      timer_ = rng_.uniform(spec_.interval.min, spec_.interval.max);
     }
     return goal_;
   }
@@ -25,6 +27,7 @@ public:
 private:
   Rng rng_;
   b2Vec2 min_, max_;
+  WanderSpec spec_;
   b2Vec2 goal_{0, 0};
   float timer_ = 0;
 };

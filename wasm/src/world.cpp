@@ -21,6 +21,7 @@ World::~World() {
   pop_.amoebas.clear();
   pop_.platelets.clear();
   pop_.rigidCells.clear();
+  pop_.agar.clear();
 }
 
 std::unique_ptr<World> World::create(const SceneSpec& scene, uint32_t seed, std::string& error) {
@@ -43,7 +44,7 @@ bool World::populate(uint32_t seed, std::string& error) {
     pop_.amoebas.push_back(std::make_unique<Amoeba>(world_, spec, physics, nextId_++, rng));
     Amoeba& a = *pop_.amoebas.back();
     if (spec.player) player_ = &a;
-    else if (spec.wander) pop_.wanderers.emplace(a.id(), Wanderer(uint64_t(seed) << 32 | a.id(), dish_.min, dish_.max));
+    else if (spec.wander) pop_.wanderers.emplace(a.id(), Wanderer(uint64_t(seed) << 32 | a.id(), dish_.min, dish_.max, scene_.wander));
     float keepClear = spec.radius + spec.chain.linkRadius;
     for (const auto& g : scene_.platelets) keepClear = std::max(keepClear, g.keepClear);
     placer.reserve(b2Vec2(spec.x, spec.y), keepClear);
@@ -57,7 +58,7 @@ bool World::populate(uint32_t seed, std::string& error) {
       const float angle = rng.uniform(0, 2 * b2_pi);
       pop_.rigidCells.push_back(std::make_unique<RigidCell>(world_, g, physics, c, length, angle, nextId_++));
       pop_.wanderers.emplace(pop_.rigidCells.back()->id(),
-                             Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max));
+                             Wanderer(uint64_t(seed) << 32 | pop_.rigidCells.back()->id(), dish_.min, dish_.max, scene_.wander));
     };
     for (const auto& at : g.at) {
       const float length = rng.uniform(g.length.min, g.length.max);
@@ -99,7 +100,7 @@ bool World::populate(uint32_t seed, std::string& error) {
     const AgarGroupSpec& g = scene_.agar[gi];
     for (const auto& at : g.at) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
-      pop_.agar.push_back(createAgar(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++));
+      pop_.agar.push_back(std::make_unique<Agar>(world_, g, physics, b2Vec2(at.first, at.second), r, nextId_++));
     }
     for (int i = 0; i < g.count; ++i) {
       const float r = rng.uniform(g.radius.min, g.radius.max);
@@ -109,7 +110,7 @@ bool World::populate(uint32_t seed, std::string& error) {
                 std::to_string(g.count) + " fit in the dish";
         return false;
       }
-      pop_.agar.push_back(createAgar(world_, g, physics, c, r, nextId_++));
+      pop_.agar.push_back(std::make_unique<Agar>(world_, g, physics, c, r, nextId_++));
     }
   }
 
@@ -151,13 +152,13 @@ void World::setView(b2Vec2 centre, b2Vec2 halfExtent) {
 }
 
 void World::updateDetail() {
-  // Hysteresis: simplified beyond 1.25 times the detail distance, restored within it, so a
+  // Hysteresis: simplified beyond detailHysteresis times the detail distance, restored within it, so a
   // camera at the boundary does not make objects switch every step.
   auto distance = [&](b2Vec2 p) {
     const b2Vec2 d = b2Abs(p - viewCentre_) - viewHalf_;
     return b2Max(d, b2Vec2_zero).Length();
   };
-  const float near = quality_.detailDistance, far = 1.25f * quality_.detailDistance;
+  const float near = quality_.detailDistance, far = quality_.detailHysteresis * quality_.detailDistance;
   const Platelet::Model nearModel = quality_.plateletRings ? Platelet::Model::Ring : Platelet::Model::Disc;
   for (auto& p : pop_.platelets) {
     const float d = distance(p->kernel()->GetPosition()) - p->radius();

@@ -1,5 +1,6 @@
 #include <cctype>
 
+#include "greedy_player.h"
 #include "test_support.h"
 
 using namespace phago;
@@ -122,4 +123,41 @@ TEST(Scene, StateHashCoversTheWholeBufferAndRepeatsForTheSameInputs) {
   b->setInput(b2Vec2(-40, 0), PHAGO_BUTTON_MOVE);
   b->step(1);
   EXPECT_NE(a->state()[header::kHash], b->state()[header::kHash]) << "a different input must change the hash";
+}
+
+TEST(Scene, TunablesWrittenOutAtTheirDefaultsBuildTheSameWorld) {
+  // Every number moved from the code into the spec, given explicitly at its documented default.
+  const std::string tunables = R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":90,"friction":0.3},
+    "amoebas":[{"x":-20,"y":0,"radius":9,"player":true,"chain":{"friction":0.1},"cytoplasm":{"growthPerStep":6}}],
+    "platelets":[{"count":6,"friction":0.2}],"agar":[{"count":12,"friction":0.2}],
+    "rigidCells":[{"count":2,"length":[8,10],"friction":0.2}],"absorption":{"rigidPullRate":4,"growth":5},
+    "wander":{"interval":[3,8],"arrival":2}})";
+  const std::string plain = R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":90},
+    "amoebas":[{"x":-20,"y":0,"radius":9,"player":true}],
+    "platelets":[{"count":6}],"agar":[{"count":12}],"rigidCells":[{"count":2,"length":[8,10]}],"absorption":{"growth":5}})";
+  std::string restless = tunables;
+  restless.replace(restless.find(R"("interval":[3,8])"), 16, R"("interval":[1,2])");
+  auto a = makeWorld(tunables, 3), b = makeWorld(plain, 3), c = makeWorld(restless, 3);
+  for (int i = 0; i < 600; ++i) {
+    for (World* w : {a.get(), b.get(), c.get()}) {
+      bench::greedyInput(*w);
+      w->step(1);
+    }
+  }
+  EXPECT_EQ(a->state(), b->state());
+  EXPECT_NE(a->state(), c->state()) << "the fields are read, not ignored";
+}
+
+TEST(Scene, TunablesAreRangeChecked) {
+  auto error = [](const std::string& body) {
+    const std::string json = R"({"format":"phago-scene","version":1,)" + body + "}";
+    return parseScene(json.data(), uint32_t(json.size())).error;
+  };
+  EXPECT_EQ(error(R"("dish":{"friction":-1})"), "scene: dish.friction: must be between 0 and 10");
+  EXPECT_EQ(error(R"("wander":{"interval":[8,3]})"), "scene: wander.interval: must be [min, max] with 0.05 <= min <= max <= 600");
+  EXPECT_EQ(error(R"("wander":{"pause":1})"), "scene: wander.pause: unknown field");
+  EXPECT_EQ(error(R"("absorption":{"rigidPullRate":0})"), "scene: absorption.rigidPullRate: must be between 0.1 and 100");
+  const std::string level = R"({"name":"x","detailHysteresis":0.5})";
+  EXPECT_EQ(parseQuality(level.data(), uint32_t(level.size())).error,
+            "quality: detailHysteresis: must be a number between 1 and 4");
 }
