@@ -8,6 +8,9 @@
 //   phago_bench budget <scene.json> [level.json] [steps]      the scene's estimate (budget.h) against
 //                                                             what it really builds: heap bytes, create,
 //                                                             set_quality, first steps and destroy times
+//   phago_bench greedy <scene.json> <level.json> <seconds> <first seed> <seeds> [overshoot]
+//                                                             the greedy player of issue 11 per seed:
+//                                                             improper entries, leaks, invariants
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
@@ -23,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "budget.h"
+#include "greedy_player.h"
 #include "invariants.h"
 #include "phago.h"
 #include "polygon.h"
@@ -163,7 +167,7 @@ Accuracy measure(const char* scenePath, const QualitySpec& q, double seconds) {
     for (const auto& g : w->agar()) {
       k = k * 1664525u + 1013904223u;
       const float angle = float(k >> 8) * (2 * b2_pi / 16777216.0f);
-      g->body->SetLinearVelocity(b2Vec2(8 * std::cos(angle), 8 * std::sin(angle)));
+      g->body()->SetLinearVelocity(b2Vec2(8 * std::cos(angle), 8 * std::sin(angle)));
     }
     const float e0 = kinetic(*w);
     while (w->time() < 10) w->step(1);
@@ -341,6 +345,42 @@ int budget(int argc, char** argv) {
   return 0;
 }
 
+int greedy(int argc, char** argv) {
+  if (argc < 7) return 2;
+  const QualitySpec q = level(argv[3]);
+  const double seconds = std::atof(argv[4]);
+  const uint32_t first = uint32_t(std::atoi(argv[5])), seeds = uint32_t(std::atoi(argv[6]));
+  const float overshoot = argc > 7 ? float(std::atof(argv[7])) : bench::kGreedyOvershoot;
+  uint64_t improper = 0, leaks = 0, violations = 0;
+  for (uint32_t seed = first; seed < first + seeds; ++seed) {
+    auto w = makeWorld(argv[2], q, seed);
+    if (!w->player()) return 2;
+    uint32_t seedLeaks = 0, seedViolations = 0;
+    std::string firstViolation, firstImproper;
+    while (w->time() < seconds) {
+      bench::greedyInput(*w, overshoot);
+      w->step(1);
+      for (const Event& e : w->events()) {
+        seedLeaks += e.type == EventType::ParticleLeaked;
+        if (e.type == EventType::ImproperEntry && firstImproper.empty())
+          firstImproper = "object " + std::to_string(e.subject) + " at t=" + std::to_string(w->time());
+      }
+      if (auto v = checkInvariants(*w))
+        if (!seedViolations++) firstViolation = describe(*v) + " at t=" + std::to_string(w->time());
+    }
+    const uint32_t seedImproper = w->absorption().improperEntries();
+    improper += seedImproper, leaks += seedLeaks, violations += seedViolations;
+    std::fprintf(stderr, "  seed %u: improper %u (%s), leaks %u, violations %u (%s), eaten %u\n", seed, seedImproper,
+                 firstImproper.c_str(), seedLeaks, seedViolations, firstViolation.c_str(),
+                 w->player()->consumedAgar + w->player()->consumedRigid);
+  }
+  std::printf("{\"level\":\"%s\",\"seeds\":%u,\"seconds\":%.1f,\"improper\":%llu,\"leaks\":%llu,"
+              "\"violations\":%llu}\n",
+              q.name.c_str(), seeds, seconds, (unsigned long long)improper, (unsigned long long)leaks,
+              (unsigned long long)violations);
+  return improper || leaks || violations ? 1 : 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -352,6 +392,7 @@ int main(int argc, char** argv) {
   else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
   else if (!std::strcmp(cmd, "replay")) rc = replay(argc, argv);
   else if (!std::strcmp(cmd, "budget")) rc = budget(argc, argv);
+  else if (!std::strcmp(cmd, "greedy")) rc = greedy(argc, argv);
   if (rc == 2) std::fprintf(stderr, "usage: see the comment at the top of wasm/bench/bench.cpp\n");
   return rc;
 }
