@@ -26,7 +26,7 @@ die() { printf '[setup] error: %s\n' "$*" >&2; exit 1; }
 t0=$SECONDS
 
 # --- 1. system packages ------------------------------------------------------------------
-packages=(emscripten chromium nlohmann-json3-dev cmake ninja-build g++ curl ca-certificates)
+packages=(emscripten chromium nlohmann-json3-dev cmake ninja-build g++ curl ca-certificates patch)
 # Tests also need GoogleTest, and clang with libFuzzer and the sanitizer runtimes for the fuzz corpus.
 if [ "$with_test" = 1 ]; then packages+=(googletest libgtest-dev clang-14 libclang-rt-14-dev); fi
 
