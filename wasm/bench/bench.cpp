@@ -23,6 +23,7 @@
 #include "polygon.h"
 #include "quality.h"
 #include "scenario.h"
+#include "squeeze.h"
 #include "scene.h"
 #include "wanderer.h"
 #include "world.h"
@@ -108,6 +109,8 @@ struct Accuracy {
   double returnError = 0;  // platelet's distance from its anchor 5 s after a push
   b2Vec2 at10s{0, 0};      // player's centroid after 10 s of the session
   double energyRatio = 0;  // kinetic energy after 10 s / at start, closed undamped box
+  double roundness = 0;    // mean 4*pi*A/P^2 of the player's chain over the crawl
+  bench::Squeeze squeeze;  // the player's spec through a gap of 0.75 of its diameter
 };
 
 float kinetic(World& w) {
@@ -124,15 +127,20 @@ Accuracy measure(const char* scenePath, const QualitySpec& q, double seconds) {
     const auto& o0 = w->player()->outline();
     const float area0 = polygonArea(o0.data(), o0.size());
     uint32_t leaks = 0;
+    int steps = 0;
     while (w->time() < seconds) {
       sessionStep(*w);
       const auto& o = w->player()->outline();
       a.areaDrift = std::fmax(a.areaDrift, std::fabs(polygonArea(o.data(), o.size()) - area0) / area0);
+      a.roundness += bench::roundness(o);
+      ++steps;
       a.maxStretch = std::fmax(a.maxStretch, w->player()->maxStretch());
       for (const Event& e : w->events()) leaks += e.type == EventType::ParticleLeaked;
       if (a.at10s.x == 0 && w->time() >= 10) a.at10s = w->player()->centroid();
     }
     a.leaksPerMinute = leaks * 60 / seconds;
+    a.roundness /= std::max(1, steps);
+    a.squeeze = bench::squeeze(w->player()->spec(), q);
   }
   {
     auto w = makeWorld(scenePath, q, 1);
@@ -170,9 +178,13 @@ Accuracy measure(const char* scenePath, const QualitySpec& q, double seconds) {
 int accuracy(int argc, char** argv) {
   if (argc < 5) return 2;
   const Accuracy a = measure(argv[2], level(argv[3]), std::fmax(10.5, std::atof(argv[4])));
+  const bench::Squeeze& s = a.squeeze;
   std::printf("{\"areaDrift\":%.5f,\"maxStretch\":%.4f,\"leaksPerMinute\":%.2f,\"returnError\":%.4f,"
-              "\"x10\":%.4f,\"y10\":%.4f,\"energyRatio\":%.5f}\n",
-              a.areaDrift, a.maxStretch, a.leaksPerMinute, a.returnError, a.at10s.x, a.at10s.y, a.energyRatio);
+              "\"x10\":%.4f,\"y10\":%.4f,\"energyRatio\":%.5f,\"roundness\":%.4f,"
+              "\"squeezeGap\":%.3f,\"squeezePassed\":%d,\"squeezeSeconds\":%.2f,\"squeezeAreaDrift\":%.5f,"
+              "\"squeezeElongation\":%.3f,\"squeezeMaxStretch\":%.4f,\"squeezeOutside\":%u}\n",
+              a.areaDrift, a.maxStretch, a.leaksPerMinute, a.returnError, a.at10s.x, a.at10s.y, a.energyRatio,
+              a.roundness, s.gap, int(s.passed), s.seconds, s.areaDrift, s.elongation, s.maxStretch, s.maxOutside);
   return 0;
 }
 
@@ -194,11 +206,7 @@ int crawl(int argc, char** argv) {
     for (const auto& e : w->events()) leakEvents += e.type == EventType::ParticleLeaked;
     maxOutside = std::max(maxOutside, w->particlesOutside());
     maxStretch = std::fmax(maxStretch, w->player()->maxStretch());
-    // Roundness 4*pi*A/P^2: 1 for a circle, lower for the irregular outline of a crawling cell.
-    const auto& o = w->player()->outline();
-    float perimeter = 0;
-    for (size_t k = 0; k < o.size(); ++k) perimeter += (o[(k + 1) % o.size()] - o[k]).Length();
-    const float roundness = 4 * b2_pi * polygonArea(o.data(), o.size()) / (perimeter * perimeter);
+    const float roundness = bench::roundness(w->player()->outline());
     roundnessSum += roundness;
     roundnessMin = std::fmin(roundnessMin, roundness);
   }
