@@ -65,6 +65,13 @@ for (const level of levels) {
     returnError: a.returnError,
     pathDeviation: Math.hypot(a.x10 - ref.x10, a.y10 - ref.y10),
     energyDrift: Math.abs(a.energyRatio - ref.energyRatio),
+    roundness: a.roundness,
+    squeezeGap: a.squeezeGap,
+    squeezePassed: a.squeezePassed,
+    squeezeSeconds: a.squeezeSeconds,
+    squeezeAreaDrift: a.squeezeAreaDrift,
+    squeezeElongation: a.squeezeElongation,
+    squeezeOutside: a.squeezeOutside,
   };
   say(`  ${level.name}: path deviation ${result.accuracy[level.name].pathDeviation.toFixed(2)} units after 10 s`);
 }
@@ -193,6 +200,7 @@ function pareto(r) {
 
 function markdown(r) {
   const f = (x, d = 3) => (x === null || x === undefined ? '–' : Number(x).toFixed(d));
+  const squeezed = (a) => (a.squeezePassed ? f(a.squeezeSeconds, 1) : 'no');
   const rows = (head, body) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...body.map((b) => `| ${b.join(' | ')} |`)].join('\n');
   const page = (scene, q) => r.page.find((p) => p.scene === scene && p.quality === q);
   const perStep = (p) => (p?.stats ? p.stats.stepMsPerStep ?? null : null);
@@ -228,15 +236,20 @@ tried: profile-guided flags, \`-sMALLOC=emmalloc\`, a smaller state buffer per s
 
 ## Accuracy (demo scene, ${seconds.accuracy} s sessions)
 
-${rows(['level', 'area drift', 'largest link stretch', 'leaks / min', 'platelet return error', 'path deviation at 10 s', 'energy drift'],
-    [...levels.map((l) => { const a = r.accuracy[l.name]; return [l.name, f(a.areaDrift), f(a.maxStretch), f(a.leaksPerMinute, 1), f(a.returnError, 4), f(a.pathDeviation, 2), f(a.energyDrift, 4)]; }),
-      ['reference', f(r.reference.areaDrift), f(r.reference.maxStretch), f(r.reference.leaksPerMinute, 1), f(r.reference.returnError, 4), '0', '0']])}
+${rows(['level', 'area drift', 'roundness', 'largest link stretch', 'leaks / min', 'platelet return error', 'path deviation at 10 s', 'energy drift', 'gap squeeze: passed in s', 'squeeze area drift', 'squeeze elongation', 'squeeze particles outside'],
+    [...levels.map((l) => { const a = r.accuracy[l.name]; return [l.name, f(a.areaDrift), f(a.roundness), f(a.maxStretch), f(a.leaksPerMinute, 1), f(a.returnError, 4), f(a.pathDeviation, 2), f(a.energyDrift, 4), squeezed(a), f(a.squeezeAreaDrift), f(a.squeezeElongation, 2), a.squeezeOutside]; }),
+      ['reference', f(r.reference.areaDrift), f(r.reference.roundness), f(r.reference.maxStretch), f(r.reference.leaksPerMinute, 1), f(r.reference.returnError, 4), '0', '0', squeezed(r.reference), f(r.reference.squeezeAreaDrift), f(r.reference.squeezeElongation, 2), r.reference.squeezeOutside]])}
 
 - area drift: largest |polygon area − initial| / initial of the player's chain over the session;
 - link stretch: largest link length / rest length (the rope cap is ${JSON.parse(readFileSync(scene('demo'), 'utf8')).amoebas[0].chain.maxStretch});
 - platelet return error: distance of a platelet's kernel from its anchor 5 s after a 0.5 s push, world units;
 - path deviation: distance between the player's centroid and the reference's after 10 s of the same input;
-- energy drift: |kinetic energy ratio after 10 s − the reference's| in a closed undamped box of agar.
+- energy drift: |kinetic energy ratio after 10 s − the reference's| in a closed undamped box of agar;
+- roundness: mean 4πA/P² of the player's chain over the session (1 for a circle; before the area
+  constraint the crawl reached 0.78 by shrinking);
+- gap squeeze (\`wasm/bench/squeeze.h\`): the player's cell alone crawls through a gap of ${f(r.accuracy[levels[0].name].squeezeGap, 2)} units
+  (0.75 of its diameter) between two fixed walls: seconds until every link is through ("no" if not within 40 s), the largest
+  area drift and principal-axis ratio of the chain on the way, the most particles outside the chain at once.
 
 ## Cost per level (demo scene)
 

@@ -65,17 +65,20 @@ Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physic
   fill(rng);
   initialLinks_ = int(links_.size());
   initialParticles_ = particles_->GetParticleCount();
+  if (spec.area.hold) area_ = std::make_unique<CellArea>(world, links_, initialParticles_);
   updateOutline();
 }
 
 Amoeba::~Amoeba() {
+  area_.reset(); // the joint goes before the bodies it names
   for (b2Body* b : links_) world_.DestroyBody(b);
   world_.DestroyParticleSystem(particles_);
 }
 
 void Amoeba::buildChain() {
-  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / spec_.chain.linkSpacing)));
-  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n);
+  const float reserve = spec_.chain.reserve;
+  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius * reserve / spec_.chain.linkSpacing)));
+  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n) * reserve;
   for (int i = 0; i < n; ++i) {
     const float a = 2 * b2_pi * i / n;
     links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * std::cos(a), spec_.y + spec_.radius * std::sin(a))));
@@ -152,6 +155,7 @@ void Amoeba::applyGrowth() {
     particles_->CreateParticle(def);
   }
   pendingParticles_ -= batch;
+  if (area_) area_->addParticles(batch);
   // Chain length grows with the square root of the cytoplasm, as a circle's perimeter with its area.
   const float target = initialLinks_ * std::sqrt(float(particles_->GetParticleCount()) / float(initialParticles_));
   if (float(links_.size()) < target) insertLink();
@@ -162,7 +166,8 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
   std::vector<float> along(n + 1, 0);
   for (size_t i = 0; i < n; ++i) along[i + 1] = along[i] + (outline_[(i + 1) % n] - outline_[i]).Length();
   const float perimeter = along[n];
-  const int links = std::max(8, int(std::lround(perimeter / linkSpacing)));
+  const float rest = restLength_ * float(n); // the membrane's length (with its reserve), whatever its stretch now
+  const int links = std::max(8, int(std::lround(rest / linkSpacing)));
   if (links != int(n)) {
     std::vector<b2Vec2> points;
     for (int k = 0, i = 0; k < links; ++k) {
@@ -171,13 +176,15 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
       const float t = (s - along[size_t(i)]) / std::fmax(1e-6f, along[size_t(i) + 1] - along[size_t(i)]);
       points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
     }
+    if (area_) area_->detach();
     for (b2Body* b : links_) world_.DestroyBody(b);
     links_.clear();
-    restLength_ = perimeter / float(links);
+    restLength_ = rest / float(links);
     for (const b2Vec2& p : points) links_.push_back(createLink(p));
     for (int i = 0; i < links; ++i) joinLinks(links_[size_t(i)], links_[size_t(i + 1) % size_t(links)]);
     parts_.assign(size_t(links), Part::Wing);
     initialLinks_ = int(std::lround(initialLinks_ * float(links) / float(n)));
+    if (area_) area_->attach(links_); // the target is kept
   }
 
   const float old = particles_->GetRadius();
@@ -205,6 +212,7 @@ void Amoeba::reparameterize(float linkSpacing, float particleRadius) {
       }
     }
     particles_->SetRadius(particleRadius);
+    if (area_) area_->rescaleParticles(old, particleRadius);
     initialParticles_ = int(std::lround(initialParticles_ * (old * old) / (particleRadius * particleRadius)));
     pendingParticles_ = int(std::lround(pendingParticles_ * (old * old) / (particleRadius * particleRadius)));
   }
@@ -222,6 +230,7 @@ void Amoeba::insertLink() {
   }
   b2Body* a = links_[at];
   b2Body* b = links_[(at + 1) % n];
+  if (area_) area_->detach(); // it joins links 0 and 1 as well
   for (b2JointEdge* e = a->GetJointList(); e;) {
     b2JointEdge* next = e->next;
     if (e->other == b) world_.DestroyJoint(e->joint);
@@ -238,6 +247,7 @@ void Amoeba::insertLink() {
   joinLinks(c, b);
   links_.insert(links_.begin() + long(at + 1), c);
   parts_.insert(parts_.begin() + long(at + 1), Part::Wing);
+  if (area_) area_->attach(links_);
   updateOutline();
 }
 

@@ -5,8 +5,10 @@
 #include <Box2D/Box2D.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "cell_area.h"
 #include "events.h"
 #include "rng.h"
 #include "scene.h"
@@ -52,6 +54,8 @@ public:
   uint32_t outside() const { return uint32_t(outsideIds_.size()); }
   // Thesis 3.3.1: the cell's area is the sum of its particles' areas.
   float area() const;
+  // The chain's area constraint (cell_area.h); null when the spec does not hold the area.
+  const CellArea* areaConstraint() const { return area_.get(); }
   b2ParticleSystem& particles() const { return *particles_; }
   int32_t particleCount() const { return particles_->GetParticleCount(); }
   int32_t initialParticles() const { return initialParticles_; }
@@ -78,6 +82,7 @@ private:
   int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
   uint32_t nextParticleId_ = 0;
   b2ParticleSystem* particles_ = nullptr;
+  std::unique_ptr<CellArea> area_;
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;
   std::vector<b2Vec2> outline_;

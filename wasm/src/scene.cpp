@@ -150,19 +150,21 @@ void readDish(Reader& r, const json& j, DishSpec& s) {
 }
 
 void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
-  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chain", "cytoplasm", "partition"})) return;
+  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chain", "cytoplasm", "partition", "area"}))
+    return;
   r.number(j, "x", p, a.x, -1e5f, 1e5f);
   r.number(j, "y", p, a.y, -1e5f, 1e5f);
   r.number(j, "radius", p, a.radius, 3, 60);
   r.boolean(j, "player", p, a.player);
   r.number(j, "speed", p, a.speed, 0, 50);
   r.boolean(j, "wander", p, a.wander);
-  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density"})) {
+  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density", "reserve"})) {
     const std::string cp = p + ".chain";
     r.number(*c, "linkRadius", cp, a.chain.linkRadius, 0.1f, 5);
     r.number(*c, "linkSpacing", cp, a.chain.linkSpacing, 0.05f, 10);
     r.number(*c, "maxStretch", cp, a.chain.maxStretch, 1, 3);
     r.number(*c, "density", cp, a.chain.density, 0.01f, 100);
+    r.number(*c, "reserve", cp, a.chain.reserve, 1, 1.5f);
   }
   if (const json* c = r.child(j, "cytoplasm", p, {"particleRadius", "fill", "damping", "viscosity"})) {
     const std::string cp = p + ".cytoplasm";
@@ -171,6 +173,7 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
     r.number(*c, "damping", cp, a.cytoplasm.damping, 0, 10);
     r.number(*c, "viscosity", cp, a.cytoplasm.viscosity, 0, 10);
   }
+  if (const json* c = r.child(j, "area", p, {"hold"})) r.boolean(*c, "hold", p + ".area", a.area.hold);
   if (const json* c = r.child(j, "partition", p, {"front", "rear"})) {
     r.number(*c, "front", p + ".partition", a.partition.front, 0.02f, 0.5f);
     r.number(*c, "rear", p + ".partition", a.partition.rear, 0.0f, 0.5f);
@@ -183,7 +186,7 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
                   "linkSpacing * maxStretch must stay below twice linkRadius, or gaps open between links");
   if (a.cytoplasm.particleRadius > a.chain.linkRadius)
     return r.fail(p + ".cytoplasm.particleRadius", "must not exceed chain.linkRadius");
-  int links = int(std::ceil(2 * 3.14159265f * a.radius / a.chain.linkSpacing));
+  int links = int(std::ceil(2 * 3.14159265f * a.radius * a.chain.reserve / a.chain.linkSpacing));
   if (links > 2000) return r.fail(p + ".radius", "needs more than 2000 chain links at this linkSpacing", true);
   float inner = a.radius - a.chain.linkRadius;
   if (inner < 4 * a.cytoplasm.particleRadius) return r.fail(p + ".radius", "too small for its chain and particles");

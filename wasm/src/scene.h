@@ -29,6 +29,17 @@ struct ChainSpec {
   float linkSpacing = 1.2f;  // rest distance between neighbouring circle centres
   float maxStretch = 1.25f;  // rope cap on a link, as a multiple of its rest length
   float density = 1.0f;
+  // Membrane reserve: the chain's rest length as a multiple of the circle's. A circle is the
+  // shortest outline of its area, so a cell that keeps its area can change shape only with
+  // spare membrane, as a real cell keeps it in folds. The cell starts as a circle with its links
+  // pressed together and opens into a longer, irregular outline; 1.14 lets its roundness
+  // (4 pi A / P^2) fall to 1 / 1.14^2 = 0.77 without stretching a link.
+  float reserve = 1.14f;
+};
+
+// Issue 13: the cytoplasm is nearly incompressible, so the chain holds its area (cell_area.h).
+struct AreaSpec {
+  bool hold = true; // a constant-volume joint holds the chain's area at its target
 };
 
 struct CytoplasmSpec {
@@ -51,6 +62,7 @@ struct AmoebaSpec {
   ChainSpec chain;
   CytoplasmSpec cytoplasm;
   PartitionSpec partition;
+  AreaSpec area;
 };
 
 struct SpringSpec {

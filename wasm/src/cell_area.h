@@ -1,0 +1,40 @@
+// The amoeboid cell's area constraint (issue 13): the cytoplasm is nearly incompressible, so the
+// chain holds a target area. A b2ConstantVolumeJoint over the links (added to LiquidFun by
+// wasm/third_party/liquidfun-constant-volume-joint.patch) corrects the area in the solver's
+// velocity and position iterations, along the outline normals. The target is the chain's area
+// at creation and grows with the cytoplasm: each particle added brings its share of it.
+#pragma once
+#include <Box2D/Box2D.h>
+
+#include <vector>
+
+namespace phago {
+
+class CellArea {
+public:
+  // Holds the area of `links` (a counter-clockwise loop) as it is now, shared by `particles`.
+  CellArea(b2World& world, const std::vector<b2Body*>& links, int particles);
+  ~CellArea() { detach(); }
+  CellArea(const CellArea&) = delete;
+  CellArea& operator=(const CellArea&) = delete;
+
+  // The joint names its bodies: release it before the chain changes, bind it again after.
+  void detach();
+  void attach(const std::vector<b2Body*>& links);
+  // Growth raises the target smoothly, a batch of particles at a time; nothing lowers it.
+  void addParticles(int count) { setTarget(target_ + float(count) * perParticle_); }
+  // New particles of another radius carry the same area in a different number.
+  void rescaleParticles(float oldRadius, float newRadius) {
+    perParticle_ *= (newRadius * newRadius) / (oldRadius * oldRadius);
+  }
+  float target() const { return target_; }
+
+private:
+  void setTarget(float area);
+
+  b2World& world_;
+  b2ConstantVolumeJoint* joint_ = nullptr;
+  float target_ = 0, perParticle_ = 0;
+};
+
+} // namespace phago
