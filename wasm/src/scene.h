@@ -32,9 +32,10 @@ struct ChainSpec {
   // Membrane reserve: the chain's rest length as a multiple of the circle's. A circle is the
   // shortest outline of its area, so a cell that keeps its area can change shape only with
   // spare membrane, as a real cell keeps it in folds. The cell starts as a circle with its links
-  // pressed together and opens into a longer, irregular outline; 1.14 lets its roundness
-  // (4 pi A / P^2) fall to 1 / 1.14^2 = 0.77 without stretching a link.
-  float reserve = 1.14f;
+  // pressed together and opens into a longer outline; its roundness (4 pi A / P^2) can fall to
+  // 1 / reserve^2 without stretching a link. More than 1.07 leaves the membrane so slack that a
+  // swallowing (frozen) cell no longer closes around a paramecium (RigidAbsorption tests).
+  float reserve = 1.07f;
 };
 
 // Issue 13: the cytoplasm is nearly incompressible, so the chain holds its area (cell_area.h).

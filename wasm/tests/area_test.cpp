@@ -64,9 +64,10 @@ TEST(Area, HeldWithinTolerancePerStepOverACrawlAtEveryQualityLevel) {
   }
 }
 
-TEST(Area, TheCrawlingCellStillDeforms) {
+TEST(Area, TheCrawlingCellStillDeformsAtConstantArea) {
   // Roundness 4 pi A / P^2 of the chain, averaged over the bench session at the scene's own
-  // settings: before the area constraint the demo's crawl gave 0.78, by shrinking.
+  // settings. Before the area constraint the demo's crawl gave 0.78, by shrinking; at constant
+  // area it is bounded below by 1 / reserve^2 (0.87 for 1.07) and the cell must use that room.
   auto world = makeWorld(readScene("demo"));
   double sum = 0;
   const int steps = int(30 / world->timeStep());
@@ -74,7 +75,9 @@ TEST(Area, TheCrawlingCellStillDeforms) {
     sessionStep(*world);
     sum += bench::roundness(world->player()->outline());
   }
-  EXPECT_LE(sum / steps, 0.78);
+  const float reserve = world->player()->spec().chain.reserve;
+  EXPECT_LE(sum / steps, 0.9);
+  EXPECT_LE(sum / steps, 1.02 / (reserve * reserve)) << "it takes the shapes its spare membrane allows";
 }
 
 TEST(Area, GrowthRaisesTheTargetSmoothlyAndTheChainFollows) {
