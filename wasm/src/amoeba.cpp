@@ -62,17 +62,20 @@ Amoeba::Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physic
   initialRestLength_ = restLength_;
   initialParticles_ = particles_->GetParticleCount();
   cytoplasm_ = initialParticles_;
+  if (spec.area.hold) area_ = std::make_unique<CellArea>(world, links_, initialParticles_);
   updateOutline();
 }
 
 Amoeba::~Amoeba() {
+  area_.reset(); // the joint goes before the bodies it names
   for (b2Body* b : links_) world_.DestroyBody(b);
   world_.DestroyParticleSystem(particles_);
 }
 
 void Amoeba::buildChain() {
-  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / spec_.chain.linkSpacing)));
-  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n);
+  const float reserve = spec_.chain.reserve;
+  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius * reserve / spec_.chain.linkSpacing)));
+  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n) * reserve;
   for (int i = 0; i < n; ++i) {
     const float a = 2 * b2_pi * i / n;
     links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * std::cos(a), spec_.y + spec_.radius * std::sin(a))));
@@ -173,6 +176,7 @@ void Amoeba::applyGrowth() {
   }
   pendingParticles_ -= batch;
   cytoplasm_ += double(batch) * particleScale_ * particleScale_;
+  if (area_) area_->addParticles(batch);
   if (int(links_.size()) < linkTarget(linkScale_)) insertLink();
 }
 
@@ -219,18 +223,21 @@ void Amoeba::rebuildChain(int links, float restLength) {
     const float t = (s - along[size_t(i)]) / std::fmax(1e-6f, along[size_t(i) + 1] - along[size_t(i)]);
     points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
   }
+  if (area_) area_->detach();
   for (b2Body* b : links_) world_.DestroyBody(b);
   links_.clear();
   restLength_ = restLength;
   for (const b2Vec2& p : points) links_.push_back(createLink(p));
   for (int i = 0; i < links; ++i) joinLinks(links_[size_t(i)], links_[size_t(i + 1) % size_t(links)]);
   parts_.assign(size_t(links), Part::Wing);
+  if (area_) area_->attach(links_); // the target is kept
   updateOutline();
 }
 
 void Amoeba::rebuildParticles(float radius, int32_t target) {
   // A new particle system rather than DestroyParticle: LiquidFun destroys particles lazily, at
   // the next step, so a second change before a step would count (and copy) the dead ones.
+  const float old = particles_->GetRadius();
   const int32 count = particles_->GetParticleCount();
   const b2Vec2* pos = particles_->GetPositionBuffer();
   const b2Vec2* vel = particles_->GetVelocityBuffer();
@@ -276,6 +283,7 @@ void Amoeba::rebuildParticles(float radius, int32_t target) {
   def.gravityScale = 0;
   particles_ = world_.CreateParticleSystem(&def);
   for (const b2ParticleDef& p : keep) particles_->CreateParticle(p);
+  if (area_ && radius != old) area_->rescaleParticles(old, radius);
 }
 
 b2Vec2 Amoeba::insertionPoint(size_t at) const {
@@ -329,6 +337,7 @@ void Amoeba::insertLink() {
   b2Body* a = links_[at];
   b2Body* b = links_[(at + 1) % n];
   const b2Vec2 born = insertionPoint(at);
+  if (area_) area_->detach(); // it joins links 0 and 1 as well
   for (b2JointEdge* e = a->GetJointList(); e;) {
     b2JointEdge* next = e->next;
     if (e->other == b) world_.DestroyJoint(e->joint);
@@ -340,6 +349,7 @@ void Amoeba::insertLink() {
   joinLinks(c, b);
   links_.insert(links_.begin() + long(at + 1), c);
   parts_.insert(parts_.begin() + long(at + 1), Part::Wing);
+  if (area_) area_->attach(links_);
   updateOutline();
 }
 

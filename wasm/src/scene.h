@@ -31,6 +31,18 @@ struct ChainSpec {
   float maxStretch = 1.25f;  // rope cap on a link, as a multiple of its rest length
   float density = 1.0f;
   float friction = 0.1f;
+  // Membrane reserve: the chain's rest length as a multiple of the circle's. A circle is the
+  // shortest outline of its area, so a cell that keeps its area can change shape only with
+  // spare membrane, as a real cell keeps it in folds. The cell starts as a circle with its links
+  // pressed together and opens into a longer outline; its roundness (4 pi A / P^2) can fall to
+  // 1 / reserve^2 without stretching a link. More than 1.07 leaves the membrane so slack that a
+  // swallowing (frozen) cell no longer closes around a paramecium (RigidAbsorption tests).
+  float reserve = 1.07f;
+};
+
+// Issue 13: the cytoplasm is nearly incompressible, so the chain holds its area (cell_area.h).
+struct AreaSpec {
+  bool hold = true; // a constant-volume joint holds the chain's area at its target
 };
 
 struct CytoplasmSpec {
@@ -54,6 +66,7 @@ struct AmoebaSpec {
   ChainSpec chain;
   CytoplasmSpec cytoplasm;
   PartitionSpec partition;
+  AreaSpec area;
 };
 
 struct SpringSpec {
