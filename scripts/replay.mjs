@@ -3,53 +3,27 @@
 // and this run ends on another.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { checkLog, replayLog } from './replay_log.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const generated = `${root}web/src/core/generated/`;
 
-export async function replay(log) {
-  if (log?.format !== 'phago-input-log' || log.version !== 1) throw new Error('not a phago-input-log version 1');
-  if (!/^[a-z0-9-]+$/.test(log.scene)) throw new Error(`bad scene name ${JSON.stringify(log.scene)}`);
+/** The real wasm build, loaded from web/src/core/generated/ (a fresh module per call). */
+export async function loadCore() {
   const { default: createPhagoCore } = await import(`${generated}phago_core.js`);
-  const m = await createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_core.wasm`) });
-  const withString = (text, f) => {
-    const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
-    m.stringToUTF8(text, p, n + 1);
-    try { return f(p, n); } finally { m._free(p); }
-  };
-  const check = (rc, what) => {
-    if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
-    return rc;
-  };
+  return createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_core.wasm`) });
+}
+
+export async function replay(log, checkpoints = []) {
+  checkLog(log);
   const scene = readFileSync(`${root}public/scenes/${log.scene}.json`, 'utf8');
-  const world = check(withString(scene, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)), 'create');
-  const apply = (e) => {
-    if (e[0] === 'i') check(m._phago_world_set_input(world, e[2], e[3], e[4]), `input at step ${e[1]}`);
-    else if (e[0] === 'v') check(m._phago_world_set_view(world, e[2], e[3], e[4], e[5]), `view at step ${e[1]}`);
-    else if (e[0] === 'q') check(withString(JSON.stringify(e[2]), (p, n) => m._phago_world_set_quality(world, p, n)), `quality at step ${e[1]}`);
-    else throw new Error(`unknown entry ${JSON.stringify(e)}`);
-  };
-  let next = 0;
-  const entries = log.entries;
-  for (let step = 0; ; step++) {
-    while (next < entries.length && entries[next][1] === step) apply(entries[next++]);
-    if (step === log.final.step) break;
-    check(m._phago_world_step(world, 1), `step ${step}`);
-  }
-  // A zero-step call rewrites the state without the last call's events, so how the recorder
-  // grouped steps into calls does not show in the hash (the recorder ends the same way).
-  check(m._phago_world_step(world, 0), 'final step(0)');
-  const b = m._phago_world_state(world) >>> 2;
-  const amoebas = b + 16 + 4, rec = b + m.HEAPU32[amoebas] + m.HEAPU32[amoebas + 2] * Math.max(0, m.HEAPU32[b + 7] | 0);
-  const result = { step: m.HEAPU32[b + 4], hash: m.HEAPU32[b + 51], playerX: m.HEAPF32[rec + 5], playerY: m.HEAPF32[rec + 6] };
-  m._phago_world_destroy(world);
-  return result;
+  return replayLog(await loadCore(), scene, log, checkpoints);
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const log = JSON.parse(readFileSync(process.argv[2], 'utf8'));
-  const got = await replay(log);
-  const match = log.final.hash === undefined || log.final.hash === got.hash;
-  console.log(JSON.stringify({ ...got, expected: log.final.hash ?? null, match }));
+  const { step, hash, playerX, playerY } = await replay(log);
+  const match = log.final.hash === undefined || log.final.hash === hash;
+  console.log(JSON.stringify({ step, hash, playerX, playerY, expected: log.final.hash ?? null, match }));
   process.exit(match ? 0 : 1);
 }

@@ -1,0 +1,66 @@
+// Replays a phago-input-log (docs/replay.md) on a loaded core module. Plain JavaScript with no
+// Node or browser API, so Node (scripts/replay.mjs, vitest), Chromium and Firefox
+// (tests/golden/replay.html) run the very same loop on the same wasm bytes.
+//
+// `m` is the Emscripten module, `sceneText` the scene's JSON text. `checkpoints` lists steps at
+// which to take the state hash on the way (each after a step(0), as at the end), so a mismatch
+// can be narrowed to the first checkpoint that differs.
+
+/** Header word of the state hash (FNV-1a of the buffer) and of the step count (docs/state-buffer.md). */
+export const HASH_WORD = 51, STEP_WORD = 4;
+
+/** The player's centroid from the state buffer whose header starts at word `b`. */
+export function playerCentroid(m, b) {
+  const amoebas = b + 16 + 4, rec = b + m.HEAPU32[amoebas] + m.HEAPU32[amoebas + 2] * Math.max(0, m.HEAPU32[b + 7] | 0);
+  return { x: m.HEAPF32[rec + 5], y: m.HEAPF32[rec + 6] };
+}
+
+export function checkLog(log) {
+  if (log?.format !== 'phago-input-log' || log.version !== 1) throw new Error('not a phago-input-log version 1');
+  if (!/^[a-z0-9-]+$/.test(log.scene)) throw new Error(`bad scene name ${JSON.stringify(log.scene)}`);
+  if (!Number.isInteger(log.final?.step) || log.final.step < 0) throw new Error('log.final.step must be a step count');
+}
+
+export function replayLog(m, sceneText, log, checkpoints = []) {
+  checkLog(log);
+  const withString = (text, f) => {
+    const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+    m.stringToUTF8(text, p, n + 1);
+    try { return f(p, n); } finally { m._free(p); }
+  };
+  const check = (rc, what) => {
+    if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
+    return rc;
+  };
+  const world = check(withString(sceneText, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)), 'create');
+  const header = () => m._phago_world_state(world) >>> 2;
+  // A zero-step call rewrites the state without the last call's events, so how the recorder
+  // grouped steps into calls does not show in the hash (the recorder ends the same way).
+  const hashNow = (what) => {
+    check(m._phago_world_step(world, 0), what);
+    return m.HEAPU32[header() + HASH_WORD];
+  };
+  const apply = (e) => {
+    if (e[0] === 'i') check(m._phago_world_set_input(world, e[2], e[3], e[4]), `input at step ${e[1]}`);
+    else if (e[0] === 'v') check(m._phago_world_set_view(world, e[2], e[3], e[4], e[5]), `view at step ${e[1]}`);
+    else if (e[0] === 'q') check(withString(JSON.stringify(e[2]), (p, n) => m._phago_world_set_quality(world, p, n)), `quality at step ${e[1]}`);
+    else throw new Error(`unknown entry ${JSON.stringify(e)}`);
+  };
+  const wanted = new Set(checkpoints);
+  const hashes = [];
+  try {
+    let next = 0;
+    const entries = log.entries;
+    for (let step = 0; ; step++) {
+      while (next < entries.length && entries[next][1] === step) apply(entries[next++]);
+      if (step === log.final.step) break;
+      if (wanted.has(step)) hashes.push([step, hashNow(`checkpoint ${step}`)]);
+      check(m._phago_world_step(world, 1), `step ${step}`);
+    }
+    const hash = hashNow('final step(0)');
+    const b = header(), p = playerCentroid(m, b);
+    return { step: m.HEAPU32[b + STEP_WORD], hash, playerX: p.x, playerY: p.y, checkpoints: hashes };
+  } finally {
+    m._phago_world_destroy(world);
+  }
+}
