@@ -26,7 +26,7 @@ die() { printf '[setup] error: %s\n' "$*" >&2; exit 1; }
 t0=$SECONDS
 
 # --- 1. system packages ------------------------------------------------------------------
-packages=(emscripten chromium nlohmann-json3-dev cmake ninja-build g++ curl ca-certificates)
+packages=(emscripten chromium nlohmann-json3-dev cmake ninja-build g++ curl ca-certificates patch)
 # Tests also need GoogleTest, clang with libFuzzer and the sanitizer runtimes for the fuzz corpus,
 # and Firefox ESR for the golden hashes in SpiderMonkey (wasm/tests/js/golden_firefox.test.ts).
 if [ "$with_test" = 1 ]; then packages+=(googletest libgtest-dev clang-14 libclang-rt-14-dev firefox-esr); fi

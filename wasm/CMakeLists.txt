@@ -20,6 +20,13 @@ endif()
 file(GLOB_RECURSE LIQUIDFUN_SOURCES CONFIGURE_DEPENDS "${LIQUIDFUN_DIR}/Box2D/*.cpp")
 add_library(liquidfun STATIC ${LIQUIDFUN_SOURCES})
 target_include_directories(liquidfun SYSTEM PUBLIC "${LIQUIDFUN_DIR}")
+# Cross-build determinism (docs/replay.md), as Box2D v3 does it: no fusing of a*b+c into one FMA
+# (rounded once instead of twice; g++ and clang fuse where the target has FMA, e.g. arm64), and
+# LiquidFun's sines and cosines from our portable wasm/trig/deterministic_trig.h (the fetch script
+# patches b2Math.h to call it). PUBLIC, so the core and everything that links it get the same.
+# No -ffast-math, no relaxed SIMD: both would let compilers choose different roundings.
+target_compile_options(liquidfun PUBLIC -ffp-contract=off)
+target_include_directories(liquidfun PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/trig")
 target_compile_options(liquidfun PRIVATE -w)
 
 # nlohmann/json from Debian's nlohmann-json3-dev. Copied on its own so the Emscripten build does not
@@ -60,6 +67,7 @@ elseif(PHAGO_TESTS)
   target_compile_definitions(phago_tests PRIVATE PHAGO_QUALITY_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../public/quality.json")
   target_link_libraries(phago_tests PRIVATE phago GTest::gtest GTest::gtest_main)
   target_compile_definitions(phago_tests PRIVATE PHAGO_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../public/scenes")
+  target_compile_definitions(phago_tests PRIVATE PHAGO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tests/golden")
   add_executable(phago_bench bench/bench.cpp)
   target_include_directories(phago_bench PRIVATE src bench)
   target_include_directories(phago_bench SYSTEM PRIVATE "${NLOHMANN_JSON_INCLUDE}")

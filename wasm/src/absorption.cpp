@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "polygon.h"
+#include "deterministic_trig.h"
 
 namespace phago {
 
@@ -17,7 +18,7 @@ bool towardIt(const Amoeba& cell, b2Vec2 at, float maxAngleDeg) {
   b2Vec2 heading = cell.goal() - cell.centroid();
   b2Vec2 to = at - cell.centroid();
   if (heading.Normalize() < 1e-3f || to.Normalize() < 1e-3f) return false;
-  return b2Dot(heading, to) >= std::cos(maxAngleDeg * b2_pi / 180);
+  return b2Dot(heading, to) >= phago_cosf(maxAngleDeg * b2_pi / 180);
 }
 
 bool inside(const Amoeba& cell, b2Vec2 p) { return pointInPolygon(cell.outline().data(), cell.outline().size(), p); }

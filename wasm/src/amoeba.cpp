@@ -5,6 +5,7 @@
 
 #include "body_tag.h"
 #include "collision.h"
+#include "deterministic_trig.h"
 #include "polygon.h"
 
 namespace phago {
@@ -75,10 +76,10 @@ Amoeba::~Amoeba() {
 
 void Amoeba::buildChain() {
   const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / spec_.chain.linkSpacing)));
-  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n);
+  restLength_ = 2 * spec_.radius * phago_sinf(b2_pi / n);
   for (int i = 0; i < n; ++i) {
     const float a = 2 * b2_pi * i / n;
-    links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * std::cos(a), spec_.y + spec_.radius * std::sin(a))));
+    links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * phago_cosf(a), spec_.y + spec_.radius * phago_sinf(a))));
   }
   for (int i = 0; i < n; ++i) joinLinks(links_[i], links_[(i + 1) % n]);
   parts_.assign(n, Part::Wing);

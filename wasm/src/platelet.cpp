@@ -4,6 +4,7 @@
 
 #include "body_tag.h"
 #include "collision.h"
+#include "deterministic_trig.h"
 #include "rng.h"
 
 namespace phago {
@@ -28,8 +29,8 @@ Platelet::Platelet(b2World& world, const PlateletGroupSpec& spec, const PhysicsS
   const float tilt = rng.uniform(0.0f, b2_pi);
   for (int i = 0; i < spec.satellites; ++i) {
     const float a = 2 * b2_pi * i / spec.satellites;
-    const float r = restRadius_ * (1 + squash * std::cos(2 * (a - tilt)));
-    rest_.emplace_back(r * std::cos(a), r * std::sin(a));
+    const float r = restRadius_ * (1 + squash * phago_cosf(2 * (a - tilt)));
+    rest_.emplace_back(r * phago_cosf(a), r * phago_sinf(a));
   }
 
   b2BodyDef body;
@@ -135,7 +136,7 @@ void Platelet::dropRing() {
 
 float Platelet::orientation() const {
   const b2Vec2 now = satellites_[0]->GetPosition() - kernel_->GetPosition();
-  return std::atan2(now.y, now.x) - std::atan2(rest_[0].y, rest_[0].x);
+  return phago_atan2f(now.y, now.x) - phago_atan2f(rest_[0].y, rest_[0].x);
 }
 
 void Platelet::setModel(Model model) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "collision.h"
+#include "deterministic_trig.h"
 
 namespace phago {
 
@@ -44,7 +45,7 @@ RigidCell::RigidCell(b2World& world, const RigidCellGroupSpec& spec, const Physi
     const float k = ring == 0 ? 1.0f : spec.innerRing;
     for (int i = 0; i < n; ++i) {
       const float t = 2 * b2_pi * i / n;
-      body.position = centre + b2Mul(rot, b2Vec2(k * a * std::cos(t), k * b * std::sin(t)));
+      body.position = centre + b2Mul(rot, b2Vec2(k * a * phago_cosf(t), k * b * phago_sinf(t)));
       b2Body* s = world.CreateBody(&body);
       s->CreateFixture(&fixture);
       tag(s, Kind::RigidCell, id);

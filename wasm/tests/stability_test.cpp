@@ -181,6 +181,7 @@ TEST(Stability, FarFromTheOriginBehavesLikeTheOriginal) {
 TEST(Stability, AiPlayAtEveryLevel) {
   // The short version of the soak (scripts/soak.sh runs 30 simulated minutes per level).
   for (const QualitySpec& q : levels()) {
+    SCOPED_TRACE("quality " + q.name);
     auto w = makeWorld(readScene("demo"), 9);
     std::string error;
     ASSERT_TRUE(w->setQuality(q, error)) << error;
