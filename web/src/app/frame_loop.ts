@@ -1,8 +1,13 @@
-// One frame, one direction: input in → view rectangle → one step(n) call → state buffer out → draw.
+// One frame, one direction: input in → view rectangle → the frame's steps → state buffer out → draw.
 // The loop itself knows nothing of menus or rounds: the session tells it through FrameHooks whether
 // the physics runs this frame and how many steps it may take, and hears about every step.
+//
+// Determinism (docs/replay.md): everything the core is given is a function of the player's input
+// and the step number, never of frame timing. The camera, whose view rectangle and cursor goal go
+// to the core, moves once per physics step by the fixed time step, not per frame by wall time, and
+// the loop steps one step per call so each step gets the inputs of its own camera. Two loads of
+// the same seed at 10 fps and at 60 fps make the same calls at the same steps.
 import type { PhagoWorld } from '../core/phago_core';
-import { MAX_STEPS_PER_CALL } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
 import type { InputController } from '../input/input_controller';
 import type { Camera, Point } from '../render/camera';
@@ -40,8 +45,10 @@ export interface FrameHooks {
   ambient(): boolean;
   /** The most steps this frame may take, e.g. the steps left before a round's clock reaches 0. */
   stepLimit(state: StateBuffer): number;
-  /** After every running frame: the new state; when `steps` > 0 its events are those of these
-   * steps, when 0 the buffer is the previous frame's (its events were already seen). */
+  /** After every single step: the state holding that step's events (the loop steps one step per
+   * call, and a call's state keeps only its own events). */
+  stepped(state: StateBuffer): void;
+  /** After every running frame, with the state of its last step (`steps` of them, maybe 0). */
   afterStep(state: StateBuffer, steps: number, stepMs: number, wallMs: number): void;
   /** After every drawn frame, running or not. */
   afterFrame(state: StateBuffer, now: number): void;
@@ -128,6 +135,31 @@ export class FrameLoop {
     cancelAnimationFrame(this.handle);
   }
 
+  /** Input in, before each step: the cursor's goal (the camera moves under a still mouse) and the
+   * view rectangle for the core's level of detail, both from the camera of this step. */
+  private feedCore(world: PhagoWorld): void {
+    const camera = this.camera;
+    camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
+    world.setInput(this.goal.x, this.goal.y, this.input.buttons);
+    // Snapped outwards to a coarse grid, the view changes only when the camera has really moved,
+    // which keeps the detail decisions (and the input log) from churning as the camera eases.
+    const g = VIEW_GRID;
+    world.setView(Math.round(camera.x / g) * g, Math.round(camera.y / g) * g,
+      (Math.ceil(camera.width / 2 / camera.zoom / g) + 0.5) * g, (Math.ceil(camera.height / 2 / camera.zoom / g) + 0.5) * g);
+  }
+
+  /** Moves the camera toward the player by `dt` seconds of simulated time (snaps on the first
+   * frame of a world), then keeps it over the dish. */
+  private followPlayer(s: StateBuffer, dt: number): void {
+    const p = s.playerIndex;
+    if (p >= 0 && p < s.amoebaCount) {
+      if (this.first) this.camera.snap(s.amoebaCentroidX(p), s.amoebaCentroidY(p));
+      else this.camera.follow(s.amoebaCentroidX(p), s.amoebaCentroidY(p), dt);
+    }
+    this.camera.keepInside(s.boundsMinX, s.boundsMinY, s.boundsMaxX, s.boundsMaxY, WALL_MARGIN);
+    this.first = false;
+  }
+
   private frame(now: number): void {
     const wallMs = this.last < 0 ? 0 : now - this.last;
     const elapsed = Math.min(1, wallMs / 1000);
@@ -140,19 +172,17 @@ export class FrameLoop {
 
     let steps = 0;
     const zoom = this.input.takeZoom(elapsed);
+    if (this.first) this.followPlayer(this.state, 0);
     if (running) {
-      // Input in: the cursor is converted every frame, since the camera moves under a still mouse.
       camera.zoomBy(zoom);
-      camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
-      world.setInput(this.goal.x, this.goal.y, this.input.buttons);
-      // The view rectangle drives the core's level of detail. Snapped outwards to a coarse grid,
-      // it changes only when the camera really moves, not with frame timing (the eased follow and
-      // zoom), so two loads of the same seed make the same detail decisions.
-      const g = VIEW_GRID;
-      world.setView(Math.round(camera.x / g) * g, Math.round(camera.y / g) * g,
-        (Math.ceil(camera.width / 2 / camera.zoom / g) + 0.5) * g, (Math.ceil(camera.height / 2 / camera.zoom / g) + 0.5) * g);
       steps = this.clock.advance(elapsed, this.hooks.stepLimit(this.state));
-      for (let left = steps; left > 0; left -= MAX_STEPS_PER_CALL) world.step(Math.min(left, MAX_STEPS_PER_CALL));
+      for (let i = 0; i < steps; i++) {
+        this.feedCore(world);
+        world.step(1);
+        this.state = world.state();
+        this.followPlayer(this.state, this.state.timeStep);
+        this.hooks.stepped(this.state);
+      }
     } else {
       this.clock.reset();
     }
@@ -160,14 +190,6 @@ export class FrameLoop {
     if (s.timeStep > 0) this.clock.timeStep = s.timeStep;
     const t1 = performance.now();
     if (running) this.hooks.afterStep(s, steps, t1 - t0, wallMs);
-
-    const p = s.playerIndex;
-    if (p >= 0 && p < s.amoebaCount) {
-      if (this.first) camera.snap(s.amoebaCentroidX(p), s.amoebaCentroidY(p));
-      else camera.follow(s.amoebaCentroidX(p), s.amoebaCentroidY(p), elapsed);
-    }
-    camera.keepInside(s.boundsMinX, s.boundsMinY, s.boundsMaxX, s.boundsMaxY, WALL_MARGIN);
-    this.first = false;
     const dt = running || this.hooks.ambient() ? elapsed : 0;
     this.renderer.draw(s, camera, s.time, dt);
     const t2 = performance.now();

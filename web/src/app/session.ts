@@ -403,6 +403,7 @@ export class Session implements UiActions {
       // Score pop-ups finish and the background drifts on behind menus; a paused view holds still.
       ambient: () => this.state !== 'paused',
       stepLimit: (s) => (this.round ? this.round.stepsLeft(s.time, s.timeStep) : Infinity),
+      stepped: (s) => this.readEvents(s),
       afterStep: (s, steps, stepMs, wallMs) => this.afterStep(s, steps, stepMs, wallMs),
       afterFrame: (s, now) => this.afterFrame(s, now),
     };
@@ -410,12 +411,9 @@ export class Session implements UiActions {
 
   private afterStep(s: StateBuffer, steps: number, stepMs: number, wallMs: number): void {
     if (this.input?.move) this.moved = true;
-    if (steps > 0) {
-      this.readEvents(s);
-      if (this.auto) {
-        const next = this.auto.sample(stepMs, steps * s.timeStep * 1000, wallMs);
-        if (next !== null) this.applyLevel(this.d.qualityDoc.levels[next]!);
-      }
+    if (steps > 0 && this.auto) {
+      const next = this.auto.sample(stepMs, steps * s.timeStep * 1000, wallMs);
+      if (next !== null) this.applyLevel(this.d.qualityDoc.levels[next]!);
     }
     const round = this.round;
     if (round) {
