@@ -193,6 +193,7 @@ function pareto(r) {
 
 function markdown(r) {
   const f = (x, d = 3) => (x === null || x === undefined ? '–' : Number(x).toFixed(d));
+  const hex = (h) => (h >>> 0).toString(16).padStart(8, '0');
   const rows = (head, body) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...body.map((b) => `| ${b.join(' | ')} |`)].join('\n');
   const page = (scene, q) => r.page.find((p) => p.scene === scene && p.quality === q);
   const perStep = (p) => (p?.stats ? p.stats.stepMsPerStep ?? null : null);
@@ -266,10 +267,11 @@ JS column is CPU time spent decoding the state buffer and issuing draw calls.
 
 ## Native against wasm on the same input log
 
-A ${r.divergence.seconds} s session recorded on the wasm build and replayed natively ends on ${r.divergence.sameHash ? 'the same' : 'a different'} state hash;
-the player's centroids end ${f(r.divergence.playerDistance, 3)} world units apart. Each build is deterministic on its own
-(\`docs/replay.md\`); across builds, glibc's and Emscripten's musl \`sinf\`/\`cosf\` differ in the last bit,
-LiquidFun calls them every step for every rotating body, and the crawl amplifies the difference.
+A ${r.divergence.seconds} s session recorded on the wasm build and replayed natively ends on ${r.divergence.sameHash ? 'the same' : 'a different'} state hash
+(${hex(r.divergence.wasmHash)} in wasm, ${hex(r.divergence.nativeHash)} natively); the player's centroids end ${f(r.divergence.playerDistance, 3)} world units apart.
+The builds share one portable sine, cosine and atan2, stable sorts in LiquidFun's particle system and
+\`-ffp-contract=off\` (\`docs/replay.md\`, "Native and wasm agree"); the golden logs (\`tests/golden\`)
+check the same on every \`npm test\`, natively, in Node, Chromium and Firefox.
 
 ## Sizes
 

@@ -249,11 +249,19 @@ int replay(int argc, char** argv) {
   const auto log = nlohmann::json::parse(readFile(argv[2]), nullptr, false);
   if (log.is_discarded() || log.value("format", "") != "phago-input-log") return 2;
   const std::string scenePath = std::string(argv[3]) + "/" + log["scene"].get<std::string>() + ".json";
-  auto w = makeWorld(scenePath.c_str(), QualitySpec{}, log["seed"].get<uint32_t>());
+  // Built as phago_world_create builds it (no quality level until the log's own "q" entry), so
+  // the replay is the C API's and ends on the wasm build's hash (docs/replay.md).
+  const std::string text = readFile(scenePath.c_str());
+  const SceneResult parsed = parseScene(text.data(), uint32_t(text.size()));
+  std::string error;
+  auto w = parsed.ok ? World::create(parsed.scene, log["seed"].get<uint32_t>(), error) : nullptr;
+  if (!w) {
+    std::fprintf(stderr, "%s\n", parsed.ok ? error.c_str() : parsed.error.c_str());
+    return 2;
+  }
   const auto& entries = log["entries"];
   const uint32_t final = log["final"]["step"].get<uint32_t>();
   size_t next = 0;
-  std::string error;
   for (uint32_t step = 0;; ++step) {
     for (; next < entries.size() && entries[next][1].get<uint32_t>() == step; ++next) {
       const auto& e = entries[next];
