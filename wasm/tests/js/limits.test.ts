@@ -3,10 +3,10 @@
 // harms another world of the same module; deep nesting leaves no heap behind; and an allocation
 // that cannot be served aborts the module instead of handing back NULL.
 import { beforeAll, expect, it } from 'vitest';
+import { HeaderWord } from '../../../web/src/core/state_layout';
 import { type CoreModule, createWorld, demoScene, lastError, loadCore } from './load_core';
 
 const LIMIT = -4, SCENE = -3;
-const HASH_WORD = 51;
 
 // The scene: a 5000 x 5000 dish, 230 rigid cells of length 80 made of satellites of
 // radius 0.051. It once grew the heap to 2 GiB and wrote through a null pointer.
@@ -22,7 +22,7 @@ beforeAll(async () => {
 function hashAfter(world: number, steps: number): number {
   m._phago_world_set_input(world, 20, 5, 1);
   for (let i = 0; i < steps; i++) expect(m._phago_world_step(world, 4)).toBe(0);
-  return m.HEAPU32[(m._phago_world_state(world) >>> 2) + HASH_WORD]!;
+  return m.HEAPU32[(m._phago_world_state(world) >>> 2) + HeaderWord.hash]!;
 }
 
 it('refuses the 2 GiB scene fast with PHAGO_E_LIMIT naming its biggest part', () => {

@@ -355,6 +355,7 @@ export class Session implements UiActions {
       // Score pop-ups finish and the background drifts on behind menus; a paused view holds still.
       ambient: () => this.state !== 'paused',
       stepLimit: (s) => (this.round ? this.round.stepLimit(s) : Infinity),
+      stepped: (s) => this.round?.readEvents(s),
       afterStep: (s, steps, stepMs, wallMs) => this.afterStep(s, steps, stepMs, wallMs),
       afterFrame: (s, now) => this.afterFrame(s, now),
     };
@@ -365,10 +366,7 @@ export class Session implements UiActions {
     this.ui.touch.ready = p >= 0 && s.amoebaAgarInside(p) + s.amoebaRigidInside(p) > 0;
     const round = this.round;
     if (round && this.input?.move) round.noteMove();
-    if (steps > 0) {
-      round?.readEvents(s);
-      this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
-    }
+    if (steps > 0) this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
     if (round) {
       round.show(s, this.tipInputs(), steps * s.timeStep);
       if (round.isOver(s)) this.endRound(round);
