@@ -8,6 +8,7 @@ import type { InputController } from '../input/input_controller';
 import type { Camera, Point } from '../render/camera';
 import type { SceneRenderer } from '../render/scene_renderer';
 import { FixedStepClock } from './fixed_step';
+import { markStartup } from './startup_marks';
 
 /** World units of the grid the level-of-detail view snaps to. */
 const VIEW_GRID = 16;
@@ -173,7 +174,10 @@ export class FrameLoop {
     const t2 = performance.now();
 
     const tm = this.timings;
-    if (tm.firstFrameMs === null) tm.firstFrameMs = t2;
+    if (tm.firstFrameMs === null) {
+      tm.firstFrameMs = t2;
+      markStartup('first-frame');
+    }
     tm.stepMs += (t1 - t0 - tm.stepMs) * EMA;
     if (steps > 0) {
       // The first stepped frames seed the averages, so early readings are not dragged toward 0.

@@ -16,6 +16,7 @@ import { AUTO, AutoQuality, findLevel, levelJson, resolveQualityChoice, type Qua
 import { loadBest, recordBest, saveSettings, type KeyValueStore, type Settings } from './settings';
 import { InputLog, type InputLogDoc } from './input_log';
 import { stateHash, stateHashValue, takeSnapshot, type AppState, type Snapshot } from './snapshot';
+import { markStartup } from './startup_marks';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 
@@ -108,6 +109,7 @@ export class Session implements UiActions {
     await this.loadScene(sceneFor(params, params.mode ?? 'game'));
     progress(0.88, 'Building the world…');
     this.world = this.buildWorld(this.seed);
+    markStartup('world-created');
     const s = this.world.state();
     progress(0.94, 'Preparing the microscope…');
     this.renderer = await SceneRenderer.create({
@@ -116,6 +118,7 @@ export class Session implements UiActions {
       backgroundCount: backgroundCount(this.sceneText),
       bounds: { minX: s.boundsMinX, minY: s.boundsMinY, maxX: s.boundsMaxX, maxY: s.boundsMaxY },
     });
+    markStartup('renderer-created');
     const r = this.renderer;
     this.camera.setViewport(r.width, r.height);
     this.initialZoom = this.camera.clampZoom(Math.min(r.width, r.height) / INITIAL_VIEW_SPAN);

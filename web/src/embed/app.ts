@@ -7,6 +7,7 @@ import { findLevel, parseQualityDoc, AUTO, type QualityDoc } from '../app/qualit
 import { Session, type SessionStats } from '../app/session';
 import { browserStore, defaultSettings, loadSettings } from '../app/settings';
 import { takeSnapshot, type Snapshot } from '../app/snapshot';
+import { markStartup } from '../app/startup_marks';
 import type { LaunchParams } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
@@ -244,5 +245,8 @@ async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
     at += c.length;
   }
   progress(1);
-  return loadPhagoCore({ wasmBinary: bytes });
+  markStartup('wasm-fetched');
+  const core = await loadPhagoCore({ wasmBinary: bytes });
+  markStartup('core-ready');
+  return core;
 }

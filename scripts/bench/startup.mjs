@@ -1,0 +1,122 @@
+// Start-up of the built page (dist/) in headless Chromium: how long after navigation the first
+// frame is drawn (simulation and game) and the start screen is visible, each the median of five
+// loads in fresh browser contexts (empty HTTP cache), with the split of the first frame read back
+// from the app's performance marks (`phago:*`, web/src/app/startup_marks.ts) and the JavaScript
+// the page fetched before its first frame.
+//   node scripts/bench/startup.mjs [--loads 5] [--port 4216]   prints the JSON on stdout
+// scripts/bench.mjs runs it as part of `npm run bench`.
+import { spawn } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { fileURLToPath } from 'node:url';
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+
+/** The pages measured: URL query and what counts as "ready". */
+export const STARTUP_PAGES = [
+  { name: 'simulation', query: '?mode=simulation&seed=1', until: 'frame' },
+  { name: 'game', query: '?mode=game&seed=1', until: 'frame' },
+  { name: 'start screen', query: '?seed=1', until: 'start' },
+];
+
+/** The split of the first frame, in order: each phase ends at its mark (ms after navigation). */
+export const PHASES = [
+  ['network', 'phago:wasm-fetched', 'navigation until the wasm has arrived'],
+  ['wasm compile', 'phago:core-ready', 'compiling and instantiating the wasm'],
+  ['world creation', 'phago:world-created', 'scene parsed, world built and stepped to frame 0'],
+  ['renderer creation', 'phago:renderer-created', 'WebGL context, atlas and tiles, first shaders'],
+  ['first draw', 'phago:first-frame', 'the first frame: state decoded, layers updated, rendered'],
+];
+
+const median = (xs) => {
+  const v = xs.filter((x) => typeof x === 'number').sort((a, b) => a - b);
+  return v.length ? v[(v.length - 1) >> 1] + (v.length % 2 ? 0 : (v[v.length >> 1] - v[(v.length - 1) >> 1]) / 2) : null;
+};
+
+// Runs in the page before any of its scripts: notes when the start screen's Game button becomes
+// visible (a MutationObserver fires in the same task as the DOM change).
+function watchStartScreen() {
+  const seen = () => {
+    const b = document.getElementById('start-game');
+    if (b && b.checkVisibility()) {
+      window.__startScreenMs = performance.now();
+      return true;
+    }
+    return false;
+  };
+  new MutationObserver((_, o) => { if (seen()) o.disconnect(); }).observe(document, { subtree: true, childList: true, attributes: true });
+}
+
+async function loadOnce(browser, base, page) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const tab = await context.newPage();
+  await tab.addInitScript(watchStartScreen);
+  await tab.goto(`${base}${page.query}`);
+  if (page.until === 'frame') await tab.waitForFunction(() => window.phago?.stats()?.firstFrameMs != null, null, { timeout: 60000 });
+  else await tab.waitForFunction(() => window.__startScreenMs != null, null, { timeout: 60000 });
+  const r = await tab.evaluate(() => {
+    const marks = Object.fromEntries(performance.getEntriesByType('mark').filter((m) => m.name.startsWith('phago:')).map((m) => [m.name, m.startTime]));
+    const frame = window.phago?.stats()?.firstFrameMs ?? null;
+    const limit = frame ?? window.__startScreenMs;
+    const js = performance.getEntriesByType('resource')
+      .filter((e) => e.name.endsWith('.js') && e.responseEnd <= limit)
+      .map((e) => new URL(e.name).pathname.replace(/^.*\//, ''));
+    const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
+    return { firstFrameMs: frame, startScreenMs: window.__startScreenMs ?? null, marks, js, wasmResponseEnd: wasm?.responseEnd ?? null };
+  });
+  await context.close();
+  return r;
+}
+
+/** Measures every page `loads` times against a `vite preview` of dist/ on `port`. */
+export async function startupBench({ loads = 5, port = 4216, say = () => {} } = {}) {
+  const { chromium } = await import('@playwright/test');
+  const server = spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
+    cwd: root, stdio: 'ignore',
+  });
+  try {
+    const base = `http://127.0.0.1:${port}/`;
+    for (let i = 0; i < 100; i++) {
+      try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--disable-gpu', '--enable-unsafe-swiftshader'] });
+    const out = {};
+    try {
+      // One unmeasured load first: the OS file cache and Chromium's own start-up are not the page's.
+      await loadOnce(browser, base, STARTUP_PAGES[0]);
+      for (const page of STARTUP_PAGES) {
+        const runs = [];
+        for (let i = 0; i < loads; i++) runs.push(await loadOnce(browser, base, page));
+        const readyMs = runs.map((r) => (page.until === 'frame' ? r.firstFrameMs : r.startScreenMs));
+        const phases = {};
+        let prev = 'navigation';
+        for (const [name, mark] of PHASES) {
+          phases[name] = median(runs.map((r) => (r.marks[mark] ?? NaN) - (prev === 'navigation' ? 0 : r.marks[prev] ?? NaN)).filter(Number.isFinite));
+          prev = mark;
+        }
+        const js = [...new Set(runs.flatMap((r) => r.js))].sort();
+        const jsGzip = js.reduce((s, f) => s + gzipSync(readFileSync(join(root, 'dist/assets', f)), { level: 9 }).length, 0);
+        out[page.name] = {
+          query: page.query, loads, medianMs: median(readyMs), runsMs: readyMs,
+          startScreenMs: median(runs.map((r) => r.startScreenMs)),
+          phases, marks: runs.map((r) => r.marks), wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),
+          jsBeforeReady: js, jsBeforeReadyGzip: jsGzip,
+        };
+        say(`startup: ${page.name} median ${out[page.name].medianMs?.toFixed(0)} ms (${readyMs.map((x) => x?.toFixed(0)).join(', ')})`);
+      }
+    } finally {
+      await browser.close();
+    }
+    return out;
+  } finally {
+    server.kill();
+  }
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const arg = (name, d) => { const i = process.argv.indexOf(name); return i > 0 ? Number(process.argv[i + 1]) : d; };
+  const r = await startupBench({ loads: arg('--loads', 5), port: arg('--port', 4216), say: (t) => process.stderr.write(`${t}\n`) });
+  process.stdout.write(JSON.stringify(r, null, 2) + '\n');
+}
