@@ -1,4 +1,43 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
+
+/** Writes build/bundle-stats.json: every emitted chunk, what it imports (statically and
+ * dynamically) and its modules' rendered sizes, for the size budget (scripts/bench/sizes.mjs). */
+function bundleStats(): Plugin {
+  return {
+    name: 'phago-bundle-stats',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      const chunks = Object.values(bundle).flatMap((c) =>
+        c.type !== 'chunk' ? [] : [{
+          file: c.fileName, name: c.name, isEntry: c.isEntry, isDynamicEntry: c.isDynamicEntry,
+          imports: c.imports, dynamicImports: c.dynamicImports,
+          modules: Object.fromEntries(Object.entries(c.modules).map(([id, m]) => [id.replace(process.cwd() + '/', ''), m.renderedLength])),
+        }]);
+      mkdirSync('build', { recursive: true });
+      writeFileSync('build/bundle-stats.json', JSON.stringify({ chunks }, null, 1) + '\n');
+    },
+  };
+}
+
+/** A preload hint for the wasm core in the page's <head>: its download starts with the page's
+ * scripts, not after they ran (web/src/embed/app.ts fetches the same URL and compiles it as it
+ * streams in). */
+function preloadWasm(): Plugin {
+  return {
+    name: 'phago-preload-wasm',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, ctx) {
+        const wasm = Object.keys(ctx.bundle ?? {}).find((f) => /phago_core-[^/]*\.wasm$/.test(f));
+        if (!wasm) return [];
+        return [{ tag: 'link', attrs: { rel: 'preload', href: `./${wasm}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head-prepend' }];
+      },
+    },
+  };
+}
 
 // The repo root is the Vite root: index.html lives here, static scene files in public/.
 export default defineConfig({
@@ -6,6 +45,7 @@ export default defineConfig({
   // Relative base so dist/ can be served from any path; scene fetches use import.meta.env.BASE_URL.
   base: './',
   publicDir: 'public',
+  plugins: [bundleStats(), preloadWasm()],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
+# The browser module's optimisation level (compile and link); the native build stays at -O3.
+set(PHAGO_WASM_OPT "-O3" CACHE STRING "optimisation flag of the Emscripten build")
+set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
+if(EMSCRIPTEN)
+  set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
+endif()
 
 set(LIQUIDFUN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../build/third_party/liquidfun-0.8.0/liquidfun-cpp"
     CACHE PATH "LiquidFun sources, fetched by scripts/fetch-liquidfun.sh")
@@ -43,7 +49,7 @@ if(EMSCRIPTEN)
   target_link_libraries(phago_core PRIVATE liquidfun)
   set_target_properties(phago_core PROPERTIES SUFFIX ".js")
   target_link_options(phago_core PRIVATE
-    -O3 -flto
+    ${PHAGO_WASM_OPT} -flto ${PHAGO_WASM_LINK_EXTRA}
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
     "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"

@@ -35,7 +35,10 @@ interface PhagoModule {
   stringToUTF8(text: string, pointer: number, maxBytes: number): void;
   lengthBytesUTF8(text: string): number;
 }
-type ModuleFactory = (options: { wasmBinary?: Uint8Array }) => Promise<PhagoModule>;
+/** Emscripten's hook for instantiating the module yourself (e.g. from a module compiled while it
+ * downloaded): call `done` with the instance; the return value is ignored when async. */
+export type InstantiateWasm = (imports: WebAssembly.Imports, done: (instance: WebAssembly.Instance, module: WebAssembly.Module) => void) => object;
+type ModuleFactory = (options: { wasmBinary?: Uint8Array; instantiateWasm?: InstantiateWasm }) => Promise<PhagoModule>;
 
 /** A failed core call: `status` is the negative PHAGO_E_* code, the message phago_last_error(). */
 export class PhagoError extends Error {
@@ -53,6 +56,8 @@ export interface LoadOptions {
   /** The .wasm bytes, for Node (the glue is built for the web and would fetch a URL), or fetched
    * by the page itself to show download progress. */
   wasmBinary?: Uint8Array;
+  /** Or a module already compiled (the page compiles it while it downloads). */
+  wasmModule?: WebAssembly.Module;
 }
 
 // The URL of the .wasm asset (hashed by Vite), so the page can fetch it with progress.
@@ -67,7 +72,16 @@ export async function loadPhagoCore(options: LoadOptions = {}): Promise<PhagoCor
   const load = glue['./generated/phago_core.js'];
   if (!load) throw new Error('the wasm core is not built: run `bash scripts/build-wasm.sh`');
   const factory = (await load()).default;
-  const module = await factory(options.wasmBinary ? { wasmBinary: options.wasmBinary } : {});
+  const compiled = options.wasmModule;
+  if (!compiled) return new PhagoCore(await factory(options.wasmBinary ? { wasmBinary: options.wasmBinary } : {}));
+  // The glue waits for `done` forever if instantiation fails: race it against the failure.
+  let failed: (e: unknown) => void = () => {};
+  const failure = new Promise<never>((_, reject) => (failed = reject));
+  const instantiateWasm: InstantiateWasm = (imports, done) => {
+    WebAssembly.instantiate(compiled, imports).then((i) => done(i, compiled), failed);
+    return {};
+  };
+  const module = await Promise.race([factory({ instantiateWasm }), failure]);
   return new PhagoCore(module);
 }
 

@@ -4,17 +4,14 @@
 // page (main.ts) uses it directly so it can report an error in its snapshot even when start-up fails.
 import type { InputLogDoc } from '../app/input_log';
 import { findLevel, parseQualityDoc, AUTO, type QualityDoc } from '../app/quality';
-import { Session, type SessionStats } from '../app/session';
-import { browserStore, defaultSettings, loadSettings } from '../app/settings';
+import type { Session, SessionStats } from '../app/session';
+import { browserStore, defaultSettings, loadSettings, type Settings } from '../app/settings';
 import { takeSnapshot, type Snapshot } from '../app/snapshot';
 import { markStartup } from '../app/startup_marks';
-import type { LaunchParams } from '../app/url_params';
+import type { LaunchParams, Mode } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
 import { Ui } from '../ui/ui';
-// Pixi's shader and uniform code without new Function(), so a strict Content-Security-Policy
-// (no 'unsafe-eval', docs/embedding.md) works.
-import 'pixi.js/unsafe-eval';
 import { Emitter } from './events';
 import { EmbedOptionError } from './options';
 
@@ -49,17 +46,20 @@ export class PhagoApp {
   private readonly idleCamera = new Camera(16);
   private readonly resize: ResizeObserver | null;
   private readonly offFocus: () => void;
+  private SessionClass: typeof Session | null = null;
+  /** What the start screen was asked for before the session existed (it shows while loading). */
+  private early: { mode: Mode | null; settings: Partial<Settings>[] } = { mode: null, settings: [] };
 
   constructor(readonly container: HTMLElement, readonly config: AppConfig) {
     this.ui = new Ui(
       {
-        choose: (m) => this.session?.choose(m),
+        choose: (m) => (this.session ? this.session.choose(m) : void (this.early.mode = m)),
         resume: () => this.session?.resume(),
         restart: () => this.session?.restart(),
         newDish: () => this.session?.newDish(),
         menu: () => this.session?.menu(),
         pause: () => this.session?.pause('user'),
-        changeSettings: (p) => this.session?.changeSettings(p),
+        changeSettings: (p) => (this.session ? this.session.changeSettings(p) : void this.early.settings.push(p)),
         consumeButton: (h) => this.session?.consumeButton(h),
       },
       container,
@@ -109,12 +109,20 @@ export class PhagoApp {
           'or turn WebAssembly back on if a security setting disabled it, then reload.',
       );
     }
-    const progress = (f: number, label: string) => this.ui.loading.progress(f, label);
+    // Without a mode the start screen is the first thing shown: at once, while the rest loads.
+    const menuFirst = params.mode === null;
+    if (menuFirst) {
+      this.ui.loading.hide();
+      this.showStartScreen();
+    }
+    const progress = (f: number, label: string) => { if (!menuFirst) this.ui.loading.progress(f, label); };
     progress(0.02, 'Loading the physics core…');
-    const [core, qualityDoc] = await Promise.all([
+    const [core, qualityDoc, sessionModule] = await Promise.all([
       loadCore((f) => progress(0.02 + 0.73 * f, 'Loading the physics core…')),
       this.fetchText('quality.json', 'quality levels (quality.json)').then(parseQualityDoc),
+      import('../app/session_module'),
     ]);
+    this.SessionClass = sessionModule.Session;
     if (this.destroyed) return;
     this.core = core;
     checkQuality(params, qualityDoc, !!this.config.lenientQuality);
@@ -126,13 +134,23 @@ export class PhagoApp {
     await this.session.boot(progress);
     if (this.destroyed) return;
     this.ui.loading.hide();
+    for (const patch of this.early.settings) this.session.changeSettings(patch);
+    if (this.early.mode) this.session.choose(this.early.mode);
     this.emitReady();
+  }
+
+  /** The start screen before the session exists; its choice is applied once the session runs. */
+  private showStartScreen(): void {
+    this.ui.start.setTimeLimit(this.config.params.timeLimit);
+    this.ui.hud.visible = false;
+    this.ui.touch.visible = false;
+    this.ui.dialogs.replace(this.ui.start);
   }
 
   private qualityDoc: QualityDoc | null = null;
 
   private newSession(core: PhagoCore, qualityDoc: QualityDoc, params: LaunchParams, store: ReturnType<typeof browserStore>, settings: ReturnType<typeof loadSettings>): Session {
-    return new Session({
+    return new this.SessionClass!({
       core, qualityDoc, params, store, settings,
       ui: this.ui,
       host: this.ui.view,
@@ -220,33 +238,34 @@ function webAssemblyAvailable(): boolean {
   return typeof WebAssembly === 'object' && typeof WebAssembly.instantiate === 'function' && typeof WebAssembly.Module === 'function';
 }
 
-/** Fetches the .wasm with download progress, then instantiates a new core (its own module and
- * memory) from the bytes. */
+/** Fetches the .wasm, compiling it while it downloads (with download progress), then
+ * instantiates a new core (its own module and memory). */
 async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
   const url = wasmAssetUrl();
   if (!url || typeof ReadableStream === 'undefined') return loadPhagoCore();
   const res = await fetch(url);
   if (!res.ok || !res.body) throw new Error(`the physics core (${url}) could not be loaded: HTTP ${res.status}`);
   const total = Number(res.headers.get('content-length') ?? 0);
-  const reader = res.body.getReader();
-  const chunks: Uint8Array[] = [];
   let received = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    chunks.push(value);
-    received += value.length;
-    if (total > 0) progress(Math.min(1, received / total));
-  }
-  const bytes = new Uint8Array(received);
-  let at = 0;
-  for (const c of chunks) {
-    bytes.set(c, at);
-    at += c.length;
-  }
-  progress(1);
-  markStartup('wasm-fetched');
-  const core = await loadPhagoCore({ wasmBinary: bytes });
+  const counted = res.body.pipeThrough(
+    new TransformStream<Uint8Array, Uint8Array>({
+      transform(chunk, out) {
+        received += chunk.length;
+        if (total > 0) progress(Math.min(1, received / total));
+        out.enqueue(chunk);
+      },
+      flush() {
+        progress(1);
+        markStartup('wasm-fetched');
+      },
+    }),
+  );
+  // A Response of our own: servers that send the wasm with another content type still work.
+  const streamed = new Response(counted, { headers: { 'content-type': 'application/wasm' } });
+  const wasmModule = typeof WebAssembly.compileStreaming === 'function'
+    ? await WebAssembly.compileStreaming(streamed)
+    : await WebAssembly.compile(await streamed.arrayBuffer());
+  const core = await loadPhagoCore({ wasmModule });
   markStartup('core-ready');
   return core;
 }
