@@ -4,7 +4,8 @@
 // and in headless Chromium on the real page; sizes; the thesis's Table 4.1 replicated.
 // Writes docs/performance.json, docs/performance.md and docs/performance-pareto.svg.
 // `--render` rewrites the Markdown and the plot from docs/performance.json without measuring;
-// `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`).
+// `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`);
+// `--startup` re-measures only start-up and sizes, keeping the rest of docs/performance.json.
 import { execFileSync, spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -15,6 +16,8 @@ import { fileURLToPath } from 'node:url';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const quick = process.argv.includes('--quick');
 const renderOnly = process.argv.includes('--render');
+// `--startup` measures only start-up and sizes (7, 8) and keeps the other figures of docs/performance.json.
+const startupOnly = process.argv.includes('--startup');
 const outArg = process.argv.indexOf('--out');
 const outDir = outArg > 0 ? process.argv[outArg + 1] : join(root, 'docs');
 const started = Date.now();
@@ -44,13 +47,14 @@ if (renderOnly) {
   writeFileSync(join(root, 'docs/performance.md'), markdown(saved));
   process.exit(0);
 }
-const result = {
+const result = startupOnly ? { ...JSON.parse(readFileSync(join(root, 'docs/performance.json'), 'utf8')), startupGenerated: new Date().toISOString() } : {
   generated: new Date().toISOString(),
   quick,
   machine: { cpus: (await import('node:os')).cpus().length, node: process.version },
   levels: levels.map((l) => l.name),
 };
 
+if (!startupOnly) {
 // 1. Accuracy per level, against the reference.
 say(`accuracy: ${levels.length} levels and the reference (${reference.substeps} substeps), ${seconds.accuracy} s sessions`);
 const ref = native('accuracy', scene('demo'), levelFile(reference), String(seconds.accuracy));
@@ -111,15 +115,20 @@ result.divergence = {
 // 6. The real page in headless Chromium.
 result.page = await pageBench();
 
-// 7. Sizes.
-const wasmBytes = readFileSync(join(root, 'web/src/core/generated/phago_core.wasm'));
-const jsBundle = execFileSync('bash', ['-c', `ls ${join(root, 'dist/assets')}/*.js`], { encoding: 'utf8' }).trim().split('\n');
-result.sizes = {
-  wasm: wasmBytes.length,
-  wasmGzip: gzipSync(wasmBytes, { level: 9 }).length,
-  js: jsBundle.reduce((s, f) => s + statSync(f).size, 0),
-  jsGzip: jsBundle.reduce((s, f) => s + gzipSync(readFileSync(f), { level: 9 }).length, 0),
-};
+}
+
+// 7. Start-up: first frame and start screen after navigation, median of five loads (one in --quick).
+say('start-up: first frame (simulation, game) and start screen in Chromium');
+const { startupBench } = await import('./bench/startup.mjs');
+result.startup = await startupBench({ loads: quick ? 1 : 5, port: 4216, say });
+
+// 8. Sizes: wasm and first-frame JavaScript gzip, by function origin and by module. Function
+// names come from a side build with --profiling-funcs (build/wasm-names, same flags otherwise).
+say('sizes: wasm by function (side build with names), JavaScript by module');
+execFileSync('bash', ['-c', `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`], { stdio: 'inherit' });
+const { sizes, budget } = await import('./bench/sizes.mjs');
+result.sizes = sizes();
+result.sizeBudget = { wasmGzip: budget.wasmGzip, firstFrameJsGzip: budget.firstFrameJsGzip };
 
 mkdirSync(outDir, { recursive: true });
 writeFileSync(join(outDir, 'performance.json'), JSON.stringify(result, null, 2) + '\n');
@@ -206,6 +215,7 @@ function markdown(r) {
     ['at medium, 12,000 dynamic bodies step in at most 8 ms in Chromium', `table41-400 (12,047 bodies at full detail): ${f(perStep(p12k), 2)} ms/step in Chromium at medium (level of detail simulates ${p12k?.bodies ?? '–'}); at full detail ${f(t12k?.wasmMs, 2)} ms/step on the same wasm in Node (V8, as Chromium)`, (perStep(p12k) ?? 99) <= 8 && (t12k?.wasmMs ?? 99) <= 8 ? 'yes' : 'no'],
     ['3,000 platelets hold 60 Hz physics through level of detail', `${f(perStep(pBig), 2)} ms/step in Chromium at medium, ${pBig?.bodies ?? '–'} bodies simulated (16.7 ms per 60 Hz frame)`, (perStep(pBig) ?? 99) <= 16.7 ? 'yes' : 'no'],
     ['demo scene per-frame JS time (decode + draw calls) at most 4 ms', `${f(Math.min(...demoJs), 2)}–${f(Math.max(...demoJs), 2)} ms across levels`, Math.max(...demoJs) <= 4 ? 'yes' : 'no'],
+    ...startupTargets(r, f),
   ]);
   return `# Performance: speed versus accuracy
 
@@ -271,8 +281,50 @@ the player's centroids end ${f(r.divergence.playerDistance, 3)} world units apar
 (\`docs/replay.md\`); across builds, glibc's and Emscripten's musl \`sinf\`/\`cosf\` differ in the last bit,
 LiquidFun calls them every step for every rotating body, and the crawl amplifies the difference.
 
-## Sizes
-
-wasm ${r.sizes.wasm} bytes (${r.sizes.wasmGzip} gzip); JavaScript ${r.sizes.js} bytes (${r.sizes.jsGzip} gzip).
+${startupMarkdown(r, f, rows)}
 `;
+}
+
+function startupTargets(r, f) {
+  const st = r.startup, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
+  const by = (ms, limit) => (ms <= limit ? 'yes' : `no (${f(ms - limit, 0)} ms over)`);
+  return [
+    ['first frame within 1 s of navigation, simulation (median of five loads)', `${f(st.simulation.medianMs, 0)} ms`, by(st.simulation.medianMs, 1000)],
+    ['first frame within 1 s of navigation, game (median of five loads)', `${f(st.game.medianMs, 0)} ms`, by(st.game.medianMs, 1000)],
+    ['start screen visible within 0.3 s', `${f(st['start screen'].medianMs, 0)} ms`, by(st['start screen'].medianMs, 300)],
+    ['wasm at most 100 kB gzip', kb(sz.wasmGzip), sz.wasmGzip <= 100000 ? 'yes' : `no (${kb(sz.wasmGzip - 100000)} over)`],
+    ['JavaScript needed for the first frame at most 120 kB gzip', kb(sz.firstFrameJsGzip), sz.firstFrameJsGzip <= 120000 ? 'yes' : `no (${kb(sz.firstFrameJsGzip - 120000)} over)`],
+  ];
+}
+
+function startupMarkdown(r, f, rows) {
+  const st = r.startup, sz = r.sizes, kb = (b) => (b / 1000).toFixed(1);
+  const pages = Object.entries(st);
+  const phaseNames = Object.keys(pages[0][1].phases);
+  return `## Start-up (\`scripts/bench/startup.mjs\`)
+
+The built site on a local \`vite preview\`, headless Chromium (\`/usr/bin/chromium\`, SwiftShader, 1280 x 800),
+each page loaded ${pages[0][1].loads} time(s) in a fresh browser context (empty cache); medians, ms after navigation.
+The split comes from the app's performance marks (\`phago:*\`, \`web/src/app/startup_marks.ts\`): each phase ends
+at its mark. The wasm is compiled while it streams in, so "network" ends when its last byte arrived and "wasm compile"
+is only what is left after that.
+
+${rows(['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
+    pages.map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}
+
+"ready" is the first frame for the simulation and the game, and the start screen's buttons for \`?seed=1\`
+(the start screen shows before the physics and the renderer have loaded; they load behind it).
+
+## Sizes (\`scripts/bench/sizes.mjs\`; \`npm test\` checks them against \`scripts/bench/size_budget.json\`)
+
+wasm ${sz.wasm} bytes, **${sz.wasmGzip} gzip** (budget ${r.sizeBudget.wasmGzip}); JavaScript needed for the first frame
+${sz.firstFrameJs} bytes, **${sz.firstFrameJsGzip} gzip** (budget ${r.sizeBudget.firstFrameJsGzip}); all JavaScript ${sz.allJsGzip} gzip.
+
+wasm by section: ${sz.wasmSections.map((s) => `${s.name} ${s.bytes}`).join(', ')} bytes.
+${sz.wasmCodeByOrigin ? `Code by origin (bytes, from a build with names): ${sz.wasmCodeByOrigin.map((o) => `${o.name} ${o.bytes}`).join(', ')}.
+Largest functions: ${sz.wasmLargestFunctions.map((o) => `\`${o.name.replace(/[(<].*$/, '')}\` ${o.bytes}`).join(', ')}.` : ''}
+
+First-frame chunks (gzip bytes): ${sz.firstFrameChunks.map((c) => `${c.file.replace(/^assets\//, '')} ${c.gzip}`).join(', ')}.
+
+${rows(['module (package or folder)', 'share of the first-frame gzip, bytes (by rendered size)'], sz.firstFrameModules.slice(0, 16).map((m) => [m.name, m.gzipShare]))}`;
 }

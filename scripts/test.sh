@@ -4,7 +4,8 @@
 #   2. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
 #   3. vitest: TypeScript unit tests and Node tests that load the real wasm build
 #   4. Playwright: end-to-end tests in Debian's Chromium against the built page (dist/)
-#   5. the benchmark's --quick mode, whose JSON must have every field (figures go to build/bench)
+#   5. the download sizes against their budget (scripts/bench/size_budget.json; bytes, not timings)
+#   6. the benchmark's --quick mode, whose JSON must have every field (figures go to build/bench)
 # Run `bash scripts/setup.sh --test` first (`npm test` does both).
 # Extra arguments are passed to Playwright, e.g. `bash scripts/test.sh --grep zoom`.
 set -euo pipefail
@@ -16,7 +17,7 @@ t_all=$SECONDS
 stage_no=0
 stage() {
   stage_no=$((stage_no + 1))
-  printf '\n==================== [test %d/5] %s ====================\n' "$stage_no" "$*"
+  printf '\n==================== [test %d/6] %s ====================\n' "$stage_no" "$*"
   t_stage=$SECONDS
 }
 passed() { printf -- '---- %s passed in %d s\n' "$1" "$((SECONDS - t_stage))"; }
@@ -54,7 +55,12 @@ fi
 node node_modules/@playwright/test/cli.js test "$@"
 passed "Playwright"
 
-# --- 5. bench --quick ----------------------------------------------------------------------------
+# --- 5. size budget ------------------------------------------------------------------------------
+stage "download sizes within budget (wasm gzip, first-frame JavaScript gzip)"
+node scripts/bench/sizes.mjs --check
+passed "size budget"
+
+# --- 6. bench --quick ----------------------------------------------------------------------------
 stage "npm run bench -- --quick (into build/bench; docs/performance.md comes from a full run)"
 node scripts/bench.mjs --quick --out build/bench
 node scripts/bench/check.mjs build/bench/performance.json
