@@ -11,6 +11,7 @@ import { markStartup } from '../app/startup_marks';
 import type { LaunchParams, Mode } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
+import { prepareTextureImages } from '../render/texture_images';
 import { Ui } from '../ui/ui';
 import { Emitter } from './events';
 import { EmbedOptionError } from './options';
@@ -109,6 +110,8 @@ export class PhagoApp {
           'or turn WebAssembly back on if a security setting disabled it, then reload.',
       );
     }
+    // The renderer's images take longest to make: they are drawn in a worker from now on.
+    prepareTextureImages(params.seed);
     // Without a mode the start screen is the first thing shown: at once, while the rest loads.
     const menuFirst = params.mode === null;
     if (menuFirst) {

@@ -18,6 +18,7 @@ import { ParticleBatch } from './particle_batch';
 import { PlateletLayer } from './platelet_layer';
 import { RigidCellLayer, type ViewRect } from './rigid_cell_layer';
 import { SLIDE_RGB, SlideBackground } from './slide_background';
+import { takeTextureImages, type TextureImages } from './texture_images';
 import { TransmissionMesh } from './transmission_mesh';
 
 /** The slide's base tone where nothing lies on it: warm, light grey-beige (also the clear colour). */
@@ -78,10 +79,10 @@ export class SceneRenderer {
   private readonly viewRect: ViewRect = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
   private fx: Effects;
 
-  private constructor(readonly app: Application, options: RendererOptions) {
+  private constructor(readonly app: Application, options: RendererOptions, images: TextureImages) {
     this.fx = { ...DEFAULT_EFFECTS, ...options.effects };
-    this.atlas = buildAtlas(options.seed);
-    this.slide = new SlideBackground(options.seed);
+    this.atlas = buildAtlas(images.atlas);
+    this.slide = new SlideBackground(options.seed, images);
     this.depth = new DepthLayer(options.backgroundCount, options.bounds, options.seed, this.atlas.blurred);
     this.platelets = new PlateletLayer(this.atlas);
     this.rigid = new RigidCellLayer(this.atlas);
@@ -104,6 +105,8 @@ export class SceneRenderer {
     if (!isWebGLSupported(false)) {
       throw new WebGLUnavailableError('This browser cannot create a WebGL context, which Phago needs to draw the microscope view. Enable hardware acceleration or WebGL and reload.');
     }
+    // The images are drawn (in a worker, texture_images.ts) while the WebGL context starts.
+    const images = takeTextureImages(options.seed);
     const app = new Application();
     await app.init({
       preference: ['webgl'] as unknown as 'webgl', // WebGL only: the canvas fallback lacks the blend modes we use
@@ -121,7 +124,7 @@ export class SceneRenderer {
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
     options.host.appendChild(app.canvas);
-    return new SceneRenderer(app, options);
+    return new SceneRenderer(app, options, await images);
   }
 
   get canvas(): HTMLCanvasElement {

@@ -14,7 +14,8 @@ import { Geometry, GlProgram, Mesh, Shader, type Texture } from 'pixi.js';
 import type { Camera } from './camera';
 import type { Bounds } from './depth_layer';
 import { createRng, type Rng } from './rng';
-import { grainTile, illuminationTile, slideTile, wallShade } from './textures';
+import type { TextureImages } from './texture_images';
+import { toTexture } from './texture_source';
 
 /** World units covered by one repeat of each tile. */
 export const DUST_TILE_WORLD = 47;
@@ -140,9 +141,11 @@ export class SlideBackground {
   private width = -1;
   private height = -1;
 
-  constructor(seed: number) {
+  /** `images`: the tiles drawn for `seed` (texture_images.ts). */
+  constructor(seed: number, images: TextureImages) {
     this.rng = createRng(seed ^ 0x9a1);
-    const dust = slideTile(seed), broad = illuminationTile(seed), grain = grainTile(seed), wall = wallShade();
+    const dust = toTexture(images.dust, { repeat: true }), broad = toTexture(images.broad, { repeat: true });
+    const grain = toTexture(images.grain, { repeat: true }), wall = toTexture(images.wall);
     this.textures = [dust, broad, grain, wall];
     this.geometry = new Geometry({
       attributes: { aPosition: { buffer: this.positions, format: 'float32x2' } },

@@ -1,37 +1,25 @@
 // Every image the renderer uses, drawn procedurally on 2D canvases from a seed (nothing is
 // fetched). Colours meant for `multiply` blending are transmissions: 1 = lets all light through,
 // so a texel darkens what lies under it the way a stained or refractive object absorbs light.
-// The images of objects share one atlas (atlas.ts) so whole layers batch into one draw call; the
-// slide's repeating tiles stay separate textures (they need repeat addressing).
-import { CanvasSource, Texture } from 'pixi.js';
+// The images of objects share one atlas (atlas_image.ts) so whole layers batch into one draw call;
+// the slide's repeating tiles stay separate textures (they need repeat addressing). No PixiJS
+// here: the drawing runs in a worker on OffscreenCanvas when it can (texture_images.ts), and
+// texture_source.ts makes the textures.
 import { createRng, gauss, range, type Rng } from './rng';
 
 type Rgb = readonly [number, number, number];
 
-export function canvas2d(w: number, h: number): [HTMLCanvasElement, CanvasRenderingContext2D] {
-  const c = document.createElement('canvas');
+/** A canvas on the page, or an OffscreenCanvas in a worker. */
+export type Canvas2D = HTMLCanvasElement | OffscreenCanvas;
+export type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
+
+export function canvas2d(w: number, h: number): [Canvas2D, Ctx2D] {
+  const c: Canvas2D = typeof document !== 'undefined' ? document.createElement('canvas') : new OffscreenCanvas(w, h);
   c.width = w;
   c.height = h;
-  const ctx = c.getContext('2d');
+  const ctx = c.getContext('2d') as Ctx2D | null;
   if (!ctx) throw new Error('2D canvas is unavailable, textures cannot be drawn');
   return [c, ctx];
-}
-
-interface TextureUse {
-  repeat?: boolean;
-  /** For textures shown much smaller than drawn (they would shimmer); trilinear sampling costs
-   * fill rate, which a software rasteriser feels, so textures that are magnified skip it. */
-  minified?: boolean;
-}
-
-export function toTexture(c: HTMLCanvasElement, use: TextureUse = {}): Texture {
-  const source = new CanvasSource({
-    resource: c,
-    autoGenerateMipmaps: !!use.minified,
-    scaleMode: 'linear',
-    addressMode: use.repeat ? 'repeat' : 'clamp-to-edge',
-  });
-  return new Texture({ source });
 }
 
 const smooth = (e0: number, e1: number, x: number): number => {
@@ -72,7 +60,7 @@ function wrapped(size: number, x: number, y: number, r: number, fn: (x: number, 
 }
 
 /** The slide itself: faint mottling of the mounting medium, dust specks and a few fibres. */
-export function slideTile(seed: number, size = 512): Texture {
+export function slideTile(seed: number, size = 512): Canvas2D {
   const rng = createRng(seed ^ 0x51d3);
   const [c, ctx] = canvas2d(size, size);
   const noise = tileNoise(size, [8, 16, 32, 64], rng);
@@ -130,11 +118,11 @@ export function slideTile(seed: number, size = 512): Texture {
     }
     ctx.stroke();
   }
-  return toTexture(c, { repeat: true });
+  return c;
 }
 
 /** Broad, very low-contrast unevenness of illumination and medium thickness (tiles too). */
-export function illuminationTile(seed: number, size = 256): Texture {
+export function illuminationTile(seed: number, size = 256): Canvas2D {
   const rng = createRng(seed ^ 0x77a1);
   const [c, ctx] = canvas2d(size, size);
   const noise = tileNoise(size, [2, 4, 8], rng);
@@ -145,11 +133,11 @@ export function illuminationTile(seed: number, size = 256): Texture {
     else img.data.set([120, 110, 92, Math.round(-n * 34)], i * 4);
   }
   ctx.putImageData(img, 0, 0);
-  return toTexture(c, { repeat: true });
+  return c;
 }
 
 /** Film grain: per-pixel random light and dark specks around mid alpha, shifted every frame. */
-export function grainTile(seed: number, size = 256): Texture {
+export function grainTile(seed: number, size = 256): Canvas2D {
   const rng = createRng(seed ^ 0x6a11);
   const [c, ctx] = canvas2d(size, size);
   const img = ctx.createImageData(size, size);
@@ -160,13 +148,13 @@ export function grainTile(seed: number, size = 256): Texture {
     img.data[i * 4 + 3] = Math.min(255, Math.round(Math.abs(n) * 22));
   }
   ctx.putImageData(img, 0, 0);
-  return toTexture(c, { repeat: true });
+  return c;
 }
 
 /** Four variants of a red blood cell (the thesis's "platelet"), 2 x 2 cells of `cell` px at
  * (ox, oy), each an inscribed disc: translucent amber-grey body, darker refractive rim, lighter
  * biconcave centre (stronger than the others: it follows the mobile kernel, the fan's centre). */
-export function drawPlatelets(ctx: CanvasRenderingContext2D, ox0: number, oy0: number, seed: number, cell = 256): void {
+export function drawPlatelets(ctx: Ctx2D, ox0: number, oy0: number, seed: number, cell = 256): void {
   const rng = createRng(seed ^ 0x9a7e);
   const img = ctx.createImageData(cell * 2, cell * 2);
   const grain = tileNoise(cell, [16, 32], rng);
@@ -210,7 +198,7 @@ export const COCCUS_DOT_FRACTION = 0.8;
 
 /** Agar as cocci: a single dark refractile dot at (ox, oy) and a pair (diplococcus) at (px, py),
  * `cell` px each, for multiply blending. */
-export function drawCocci(ctx: CanvasRenderingContext2D, ox: number, oy: number, px: number, py: number, cell = 64): void {
+export function drawCocci(ctx: Ctx2D, ox: number, oy: number, px: number, py: number, cell = 64): void {
   const dot = (x: number, y: number, r: number): void => {
     const g = ctx.createRadialGradient(x - r * 0.2, y - r * 0.2, 0, x, y, r);
     g.addColorStop(0, 'rgb(150,144,136)');
@@ -230,7 +218,7 @@ export function drawCocci(ctx: CanvasRenderingContext2D, ox: number, oy: number,
 }
 
 /** A soft round spot, white so a tint gives it any colour: nucleus lobes. */
-export function drawSoftDot(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 64, hardness = 0.35): void {
+export function drawSoftDot(ctx: Ctx2D, ox: number, oy: number, size = 64, hardness = 0.35): void {
   const h = size / 2;
   const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h);
   g.addColorStop(0, 'rgba(255,255,255,1)');
@@ -243,7 +231,7 @@ export function drawSoftDot(ctx: CanvasRenderingContext2D, ox: number, oy: numbe
 /** A Gaussian splat (alpha exp(-r²/2σ²), σ = a quarter of the half size, cut smoothly at the
  * edge), white: cytoplasm particles. Multiplied on, overlapping splats add their absorbance, so
  * the particles read as one continuous, blurred cytoplasm with no filter pass. */
-export function drawSplat(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 64): void {
+export function drawSplat(ctx: Ctx2D, ox: number, oy: number, size = 64): void {
   const img = ctx.createImageData(size, size);
   const h = size / 2;
   for (let y = 0; y < size; y++)
@@ -258,7 +246,7 @@ export function drawSplat(ctx: CanvasRenderingContext2D, ox: number, oy: number,
 }
 
 /** A crisp small granule with a lighter core (refractile), white for tinting. */
-export function drawGranule(ctx: CanvasRenderingContext2D, ox: number, oy: number, size = 32): void {
+export function drawGranule(ctx: Ctx2D, ox: number, oy: number, size = 32): void {
   const h = size / 2;
   const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h * 0.9);
   g.addColorStop(0, 'rgba(255,255,255,0.55)');
@@ -274,7 +262,7 @@ export const BLURRED_OBJECTS = 6;
 /** Out-of-focus objects for the depth layer, `size` px each, `step` px apart from (ox, oy):
  * defocused red cells, debris and small clusters. Drawn with normal blending, low contrast,
  * already soft (they are never in focus). */
-export function drawBlurredObjects(ctx: CanvasRenderingContext2D, ox: number, oy: number, step: number, seed: number, size = 128): void {
+export function drawBlurredObjects(ctx: Ctx2D, ox: number, oy: number, step: number, seed: number, size = 128): void {
   const rng = createRng(seed ^ 0x3b0f);
   const h = size / 2;
   for (let v = 0; v < BLURRED_OBJECTS; v++) {
@@ -322,7 +310,7 @@ export function drawBlurredObjects(ctx: CanvasRenderingContext2D, ox: number, oy
 
 /** Shading across the dish wall, from the wall face (u = 0) into the dish (u = 1), for multiply:
  * the dark edge of the chamber and a thin refractive line just inside it. */
-export function wallShade(width = 256): Texture {
+export function wallShade(width = 256): Canvas2D {
   const [c, ctx] = canvas2d(width, 4);
   const g = ctx.createLinearGradient(0, 0, width, 0);
   g.addColorStop(0, 'rgba(60,54,46,0.85)');
@@ -332,5 +320,5 @@ export function wallShade(width = 256): Texture {
   g.addColorStop(1, 'rgba(255,255,255,0)');
   ctx.fillStyle = g;
   ctx.fillRect(0, 0, width, 4);
-  return toTexture(c);
+  return c;
 }

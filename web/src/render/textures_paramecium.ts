@@ -7,6 +7,7 @@
 // (quads in the mesh), because they move or pulse.
 import { GROOVE_ANGLE, silhouette } from './paramecium';
 import { createRng, gauss, range, type Rng } from './rng';
+import type { Ctx2D } from './textures';
 
 type Rgb = readonly [number, number, number];
 
@@ -29,20 +30,33 @@ function valueNoise(w: number, h: number, cell: number, rng: Rng): (x: number, y
   };
 }
 
-/** Distance from p to the quadratic Bézier a-b-c (sampled), and the curve parameter there. */
-function bezierDistance(px: number, py: number, a: readonly number[], b: readonly number[], c: readonly number[]): [number, number] {
+const BEZIER_SAMPLES = 24;
+
+/** Points of the quadratic Bézier a-b-c at t = i / BEZIER_SAMPLES (sampled once per image, not
+ * per pixel), for bezierDistance. */
+function bezierSamples(a: readonly number[], b: readonly number[], c: readonly number[]): Float64Array {
+  const out = new Float64Array(2 * (BEZIER_SAMPLES + 1));
+  for (let i = 0; i <= BEZIER_SAMPLES; i++) {
+    const t = i / BEZIER_SAMPLES, u = 1 - t;
+    out[2 * i] = u * u * a[0]! + 2 * u * t * b[0]! + t * t * c[0]!;
+    out[2 * i + 1] = u * u * a[1]! + 2 * u * t * b[1]! + t * t * c[1]!;
+  }
+  return out;
+}
+
+/** Distance from p to the sampled curve (bezierSamples), and the curve parameter there; written
+ * to `out` (no allocation per pixel). */
+function bezierDistance(px: number, py: number, samples: Float64Array, out: Float64Array): void {
   let best = Infinity, bestT = 0;
-  for (let i = 0; i <= 24; i++) {
-    const t = i / 24, u = 1 - t;
-    const x = u * u * a[0]! + 2 * u * t * b[0]! + t * t * c[0]!;
-    const y = u * u * a[1]! + 2 * u * t * b[1]! + t * t * c[1]!;
-    const d = (x - px) ** 2 + (y - py) ** 2;
+  for (let i = 0; i <= BEZIER_SAMPLES; i++) {
+    const d = (samples[2 * i]! - px) ** 2 + (samples[2 * i + 1]! - py) ** 2;
     if (d < best) {
       best = d;
-      bestT = t;
+      bestT = i / BEZIER_SAMPLES;
     }
   }
-  return [Math.sqrt(best), bestT];
+  out[0] = Math.sqrt(best);
+  out[1] = bestT;
 }
 
 /** Layout of a body image: the inscribed ellipse's centre and semi-axes, pixels in its region. */
@@ -63,7 +77,7 @@ export function bodyLayout(width: number, height: number, margin = 5): BodyLayou
  * One paramecium body on `ctx` at (ox, oy) in a width × height region (the long axis across).
  * `variant` changes the seeded inclusions, not the anatomy.
  */
-export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy: number, L: BodyLayout, seed: number): void {
+export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLayout, seed: number): void {
   const rng = createRng(seed);
   const { width: W, height: H, cx, cy, a: A, b: B } = L;
   const img = ctx.createImageData(W, H);
@@ -78,6 +92,8 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
   const gBend = [0.36, 0.5];
   const gEnd = [0.04, 0.2];
   const perimeter = Math.PI * (3 * (A + B) - Math.sqrt((3 * A + B) * (A + 3 * B)));
+  const grooveCurve = bezierSamples([gStart[0]! * A, gStart[1]! * B], [gBend[0]! * A, gBend[1]! * B], [gEnd[0]! * A, gEnd[1]! * B]);
+  const nearest = new Float64Array(2);
   for (let y = 0; y < H; y++) {
     for (let x = 0; x < W; x++) {
       const ex = (x + 0.5 - cx) / A, ey = -(y + 0.5 - cy) / B; // ey toward the oral side (image top)
@@ -104,7 +120,8 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
       const palisade = Math.pow(0.5 + 0.5 * Math.cos((t / (Math.PI * 2)) * perimeter * (Math.PI * 2) / 3.2), 6);
       dark += 0.05 * palisade * bell(d, 9, 3.2);
       // Oral groove: a shallow shaded funnel, its ridge darker.
-      const [gd, gt] = bezierDistance(ex * A, ey * B, [gStart[0]! * A, gStart[1]! * B], [gBend[0]! * A, gBend[1]! * B], [gEnd[0]! * A, gEnd[1]! * B]);
+      bezierDistance(ex * A, ey * B, grooveCurve, nearest);
+      const gd = nearest[0]!, gt = nearest[1]!;
       const gw = mix(19, 6, gt);
       const gIn = bell(gd, 0, gw) * smooth(0, 6, d);
       for (let c = 0; c < 3; c++) rgb[c] = mix(rgb[c]!, groove[c]!, 0.85 * gIn);
@@ -213,7 +230,7 @@ export function drawParameciumBody(ctx: CanvasRenderingContext2D, ox: number, oy
 
 /** The macronucleus (with the micronucleus in its notch): a large bean of finely granular
  * chromatin, a warmer grey than the body, soft-edged. */
-export function drawNucleus(ctx: CanvasRenderingContext2D, ox: number, oy: number, w: number, h: number, seed: number): void {
+export function drawNucleus(ctx: Ctx2D, ox: number, oy: number, w: number, h: number, seed: number): void {
   const rng = createRng(seed ^ 0x2c1);
   const img = ctx.createImageData(w, h);
   const grain = valueNoise(w, h, 3, rng), blot = valueNoise(w, h, 12, rng);
@@ -252,7 +269,7 @@ export function drawNucleus(ctx: CanvasRenderingContext2D, ox: number, oy: numbe
 }
 
 /** The contractile vacuole itself: a clear vesicle with a crisp dark rim (scaled as it fills). */
-export function drawVacuole(ctx: CanvasRenderingContext2D, ox: number, oy: number, size: number): void {
+export function drawVacuole(ctx: Ctx2D, ox: number, oy: number, size: number): void {
   const h = size / 2, r = h - 4;
   const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h);
   const k = r / h;
@@ -267,7 +284,7 @@ export function drawVacuole(ctx: CanvasRenderingContext2D, ox: number, oy: numbe
 }
 
 /** The canal rosette around a contractile vacuole: radiating spindle-shaped collecting canals. */
-export function drawRosette(ctx: CanvasRenderingContext2D, ox: number, oy: number, size: number, seed: number): void {
+export function drawRosette(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number): void {
   const rng = createRng(seed ^ 0x51e);
   const h = size / 2;
   const canals = 8 + Math.floor(rng() * 4);
@@ -293,7 +310,7 @@ export function drawRosette(ctx: CanvasRenderingContext2D, ox: number, oy: numbe
 }
 
 /** A circulating food vacuole (cyclosis): like the static ones, drawn on its own. */
-export function drawFoodVacuole(ctx: CanvasRenderingContext2D, ox: number, oy: number, size: number, seed: number): void {
+export function drawFoodVacuole(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number): void {
   const rng = createRng(seed ^ 0xf00d);
   const h = size / 2, r = h - 3;
   const x = ox + h, y = oy + h;
@@ -317,7 +334,7 @@ export function drawFoodVacuole(ctx: CanvasRenderingContext2D, ox: number, oy: n
 }
 
 /** One cilium: a soft dark line, base at the bottom of the region, fading toward the tip. */
-export function drawCilium(ctx: CanvasRenderingContext2D, ox: number, oy: number, w: number, h: number): void {
+export function drawCilium(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {
   const img = ctx.createImageData(w, h);
   for (let y = 0; y < h; y++) {
     const along = 1 - (y + 0.5) / h; // 0 at the base (bottom), 1 at the tip (top)

@@ -1,0 +1,192 @@
+// The atlas image: every object image in one picture, so each layer is one draw call (atlas.ts
+// makes the texture and its frames). Pure drawing on a 2D canvas, no PixiJS, so it can run in a
+// worker on an OffscreenCanvas (texture_worker.ts). Regions are padded with transparent texels,
+// so mipmaps do not bleed between them.
+import { createRng } from './rng';
+import { membraneProfile } from './membrane';
+import {
+  canvas2d,
+  drawBlurredObjects,
+  drawCocci,
+  drawGranule,
+  drawPlatelets,
+  drawSoftDot,
+  drawSplat,
+  type Canvas2D,
+  type Ctx2D,
+} from './textures';
+import {
+  bodyLayout,
+  drawCilium,
+  drawFoodVacuole,
+  drawNucleus,
+  drawParameciumBody,
+  drawRosette,
+  drawVacuole,
+  type BodyLayout,
+} from './textures_paramecium';
+
+export const ATLAS_SIZE = 1024;
+
+/** Pixel rectangles of the atlas regions. */
+export const REGIONS = {
+  platelets: { x: 0, y: 0, w: 512, h: 512 },
+  paramecium0: { x: 512, y: 0, w: 512, h: 224 },
+  paramecium1: { x: 512, y: 232, w: 512, h: 224 },
+  nucleus: { x: 512, y: 472, w: 176, h: 112 },
+  vacuole: { x: 696, y: 472, w: 48, h: 48 },
+  rosette: { x: 752, y: 472, w: 112, h: 112 },
+  foodVacuole: { x: 872, y: 472, w: 48, h: 48 },
+  cilium: { x: 928, y: 472, w: 16, h: 64 },
+  white: { x: 952, y: 472, w: 16, h: 16 },
+  arrow: { x: 512, y: 600, w: 64, h: 72 },
+  chevron: { x: 584, y: 600, w: 64, h: 56 },
+  splat: { x: 0, y: 520, w: 64, h: 64 },
+  lobe: { x: 72, y: 520, w: 64, h: 64 },
+  granule: { x: 144, y: 520, w: 32, h: 32 },
+  coccus: { x: 184, y: 520, w: 64, h: 64 },
+  diplococcus: { x: 256, y: 520, w: 64, h: 64 },
+  ring: { x: 328, y: 520, w: 128, h: 128 },
+  puff: { x: 0, y: 656, w: 128, h: 128 },
+  membrane: { x: 136, y: 656, w: 256, h: 64 },
+  blurred: { x: 0, y: 792, w: 128, h: 128 },
+} as const;
+export type RegionName = keyof typeof REGIONS;
+/** Horizontal step between the out-of-focus object images, from REGIONS.blurred. */
+export const BLURRED_STEP = 136;
+export const PARAMECIUM_VARIANTS = 2;
+
+const smooth = (e0: number, e1: number, x: number): number => {
+  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
+  return t * t * (3 - 2 * t);
+};
+const bell = (x: number, c: number, w: number): number => Math.exp(-(((x - c) / w) ** 2));
+
+function drawMembrane(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {
+  const img = ctx.createImageData(w, h);
+  for (let x = 0; x < w; x++) {
+    const t = membraneProfile((x + 0.5) / w);
+    for (let y = 0; y < h; y++) {
+      const p = (y * w + x) * 4;
+      img.data[p] = Math.round(t[0] * 255);
+      img.data[p + 1] = Math.round(t[1] * 255);
+      img.data[p + 2] = Math.round(t[2] * 255);
+      img.data[p + 3] = 255;
+    }
+  }
+  ctx.putImageData(img, ox, oy);
+}
+
+/** The ripple of an absorption's start: a thin soft ring (white; tinted by its particle). */
+function drawRing(ctx: Ctx2D, ox: number, oy: number, size: number): void {
+  const img = ctx.createImageData(size, size);
+  const h = size / 2;
+  for (let y = 0; y < size; y++)
+    for (let x = 0; x < size; x++) {
+      const r = Math.hypot(x + 0.5 - h, y + 0.5 - h) / h;
+      const a = bell(r, 0.8, 0.07) + 0.25 * bell(r, 0.68, 0.1) * (1 - smooth(0.9, 1, r));
+      const p = (y * size + x) * 4;
+      img.data[p] = img.data[p + 1] = img.data[p + 2] = 255;
+      img.data[p + 3] = Math.round(Math.min(1, a) * 255 * (1 - smooth(0.94, 1, r)));
+    }
+  ctx.putImageData(img, ox, oy);
+}
+
+/** The dissolving puff when something is consumed: a soft, cloudy, uneven blob (white). */
+function drawPuff(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number): void {
+  const rng = createRng(seed ^ 0x9f2);
+  const img = ctx.createImageData(size, size);
+  const h = size / 2;
+  const lumps = Array.from({ length: 9 }, () => [(rng() - 0.5) * 0.9, (rng() - 0.5) * 0.9, 0.2 + rng() * 0.25]);
+  for (let y = 0; y < size; y++)
+    for (let x = 0; x < size; x++) {
+      const u = (x + 0.5 - h) / h, v = (y + 0.5 - h) / h;
+      const r = Math.hypot(u, v);
+      let a = 0.55 * Math.exp(-(r * r) / (2 * 0.3 * 0.3));
+      for (const [lx, ly, lr] of lumps) a += 0.3 * Math.exp(-((u - lx!) ** 2 + (v - ly!) ** 2) / (2 * lr! * lr!));
+      a *= 1 - smooth(0.75, 1, r);
+      const p = (y * size + x) * 4;
+      img.data[p] = img.data[p + 1] = img.data[p + 2] = 255;
+      img.data[p + 3] = Math.round(Math.min(1, a) * 255);
+    }
+  ctx.putImageData(img, ox, oy);
+}
+
+/** The green arrow over an absorbable rigid cell, pointing down, with a dark outline. */
+function drawArrow(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {
+  ctx.save();
+  ctx.translate(ox + w / 2, oy);
+  const path = new Path2D();
+  path.moveTo(-9, 6);
+  path.lineTo(9, 6);
+  path.lineTo(9, h * 0.5);
+  path.lineTo(20, h * 0.5);
+  path.lineTo(0, h - 6);
+  path.lineTo(-20, h * 0.5);
+  path.lineTo(-9, h * 0.5);
+  path.closePath();
+  ctx.lineJoin = 'round';
+  ctx.strokeStyle = 'rgba(8,40,16,0.9)';
+  ctx.lineWidth = 5;
+  ctx.stroke(path);
+  const g = ctx.createLinearGradient(0, 6, 0, h - 6);
+  g.addColorStop(0, '#7df08f');
+  g.addColorStop(1, '#1fae45');
+  ctx.fillStyle = g;
+  ctx.fill(path);
+  ctx.restore();
+}
+
+/** The consumption marker: an amber chevron pointing down at an absorbed object. */
+function drawChevron(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {
+  ctx.save();
+  ctx.translate(ox + w / 2, oy);
+  const path = new Path2D();
+  path.moveTo(-22, 8);
+  path.lineTo(0, h - 10);
+  path.lineTo(22, 8);
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = 'rgba(40,24,0,0.9)';
+  ctx.lineWidth = 11;
+  ctx.stroke(path);
+  ctx.strokeStyle = '#ffc93c';
+  ctx.lineWidth = 6;
+  ctx.stroke(path);
+  ctx.restore();
+}
+
+/** Draws every region of the atlas for `seed` on a new ATLAS_SIZE² canvas (an OffscreenCanvas in
+ * a worker). Pure drawing, no PixiJS: texture_worker.ts runs it off the main thread. */
+export function drawAtlasImage(seed: number): Canvas2D {
+  const [c, ctx] = canvas2d(ATLAS_SIZE, ATLAS_SIZE);
+  const R = REGIONS;
+  drawPlatelets(ctx, R.platelets.x, R.platelets.y, seed, R.platelets.w / 2);
+  const body = parameciumBody();
+  drawParameciumBody(ctx, R.paramecium0.x, R.paramecium0.y, body, seed ^ 0x9a1);
+  drawParameciumBody(ctx, R.paramecium1.x, R.paramecium1.y, body, seed ^ 0x3c7);
+  drawNucleus(ctx, R.nucleus.x, R.nucleus.y, R.nucleus.w, R.nucleus.h, seed);
+  drawVacuole(ctx, R.vacuole.x, R.vacuole.y, R.vacuole.w);
+  drawRosette(ctx, R.rosette.x, R.rosette.y, R.rosette.w, seed);
+  drawFoodVacuole(ctx, R.foodVacuole.x, R.foodVacuole.y, R.foodVacuole.w, seed);
+  drawCilium(ctx, R.cilium.x, R.cilium.y, R.cilium.w, R.cilium.h);
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(R.white.x, R.white.y, R.white.w, R.white.h);
+  drawArrow(ctx, R.arrow.x, R.arrow.y, R.arrow.w, R.arrow.h);
+  drawChevron(ctx, R.chevron.x, R.chevron.y, R.chevron.w, R.chevron.h);
+  drawSplat(ctx, R.splat.x, R.splat.y, R.splat.w);
+  drawSoftDot(ctx, R.lobe.x, R.lobe.y, R.lobe.w, 0.75);
+  drawGranule(ctx, R.granule.x, R.granule.y, R.granule.w);
+  drawCocci(ctx, R.coccus.x, R.coccus.y, R.diplococcus.x, R.diplococcus.y, R.coccus.w);
+  drawRing(ctx, R.ring.x, R.ring.y, R.ring.w);
+  drawPuff(ctx, R.puff.x, R.puff.y, R.puff.w, seed);
+  drawMembrane(ctx, R.membrane.x, R.membrane.y, R.membrane.w, R.membrane.h);
+  drawBlurredObjects(ctx, R.blurred.x, R.blurred.y, BLURRED_STEP, seed, R.blurred.w);
+
+  return c;
+}
+
+/** Layout of the paramecium body images in their regions. */
+export function parameciumBody(): BodyLayout {
+  return bodyLayout(REGIONS.paramecium0.w, REGIONS.paramecium0.h);
+}
