@@ -44,3 +44,28 @@ test('without WebGL the page says so instead of staying blank', async ({ page })
   await expect(page.getByText(/Phago cannot start/)).toBeVisible();
   expect((await snap(page)).error).toMatch(/WebGL/);
 });
+
+test('the start screen shows before the physics core has arrived, and a mode chosen then starts once it has', async ({ page }) => {
+  // Hold the wasm back until the choice is made: the start screen must not wait for it.
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  let wasmServed = false;
+  await page.route('**/*.wasm', async (route) => {
+    await held;
+    wasmServed = true;
+    await route.continue();
+  });
+  await page.goto('/?seed=1&scene=test-feed');
+  await expect(page.locator('#start-game')).toBeVisible();
+  await expect(page.locator('#loading')).toBeHidden();
+  expect(wasmServed).toBe(false);
+  await page.locator('#start-game').click();
+  release();
+  await expect.poll(async () => (await snap(page)).state, { timeout: 45_000 }).toBe('playing');
+  const s = await snap(page);
+  expect(s.mode).toBe('game');
+  expect(s.error).toBeNull();
+  // The renderer's images were drawn off the main thread.
+  const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
+  expect(scripts.some((n) => /texture_worker-[^/]*\.js$/.test(n))).toBe(true);
+});
