@@ -3,7 +3,8 @@ import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
 
 /** Writes build/bundle-stats.json: every emitted chunk, what it imports (statically and
- * dynamically) and its modules' rendered sizes, for the size budget (scripts/bench/sizes.mjs). */
+ * dynamically) and its modules' rendered sizes, and the worker scripts, for the size budget
+ * (scripts/bench/sizes.mjs). */
 function bundleStats(): Plugin {
   return {
     name: 'phago-bundle-stats',
@@ -15,8 +16,10 @@ function bundleStats(): Plugin {
           imports: c.imports, dynamicImports: c.dynamicImports,
           modules: Object.fromEntries(Object.entries(c.modules).map(([id, m]) => [id.replace(process.cwd() + '/', ''), m.renderedLength])),
         }]);
+      // Workers are built on their own and arrive here as assets.
+      const workers = Object.values(bundle).filter((a) => a.type === 'asset' && /worker-[^/]*\.js$/.test(a.fileName)).map((a) => a.fileName);
       mkdirSync('build', { recursive: true });
-      writeFileSync('build/bundle-stats.json', JSON.stringify({ chunks }, null, 1) + '\n');
+      writeFileSync('build/bundle-stats.json', JSON.stringify({ chunks, workers }, null, 1) + '\n');
     },
   };
 }

@@ -286,7 +286,7 @@ ${startupMarkdown(r, f, rows)}
 }
 
 function startupTargets(r, f) {
-  const st = r.startup, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
+  const st = r.startup.pages, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
   const by = (ms, limit) => (ms <= limit ? 'yes' : `no (${f(ms - limit, 0)} ms over)`);
   return [
     ['first frame within 1 s of navigation, simulation (median of five loads)', `${f(st.simulation.medianMs, 0)} ms`, by(st.simulation.medianMs, 1000)],
@@ -298,16 +298,19 @@ function startupTargets(r, f) {
 }
 
 function startupMarkdown(r, f, rows) {
-  const st = r.startup, sz = r.sizes, kb = (b) => (b / 1000).toFixed(1);
+  const st = r.startup.pages, sz = r.sizes, kb = (b) => (b / 1000).toFixed(1);
   const pages = Object.entries(st);
+  const load = r.startup.loadAverage.map((x) => x.toFixed(1)).join(' and ');
   const phaseNames = Object.keys(pages[0][1].phases);
   return `## Start-up (\`scripts/bench/startup.mjs\`)
 
 The built site on a local \`vite preview\`, headless Chromium (\`/usr/bin/chromium\`, SwiftShader, 1280 x 800),
 each page loaded ${pages[0][1].loads} time(s) in a fresh browser context (empty cache); medians, ms after navigation.
+The machine's 1-minute load average was ${load} (before and after; it has ${r.machine.cpus} cores and is shared), and wall
+times on it grow with the load.
 The split comes from the app's performance marks (\`phago:*\`, \`web/src/app/startup_marks.ts\`): each phase ends
-at its mark. The wasm is compiled while it streams in, so "network" ends when its last byte arrived and "wasm compile"
-is only what is left after that.
+at its mark. "network" ends when the wasm's last byte arrived (Resource Timing); it is compiled while it streams in, so
+"wasm compile" is only what is left after that, plus instantiation.
 
 ${rows(['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
     pages.map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}

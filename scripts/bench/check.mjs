@@ -27,10 +27,10 @@ for (const [i, p] of (r.page ?? []).entries()) {
 }
 for (const k of ['wasm', 'wasmGzip', 'firstFrameJs', 'firstFrameJsGzip', 'allJsGzip']) num(r.sizes?.[k], `sizes.${k}`);
 for (const page of ['simulation', 'game', 'start screen']) {
-  num(r.startup?.[page]?.medianMs, `startup.${page}.medianMs`);
-  num(r.startup?.[page]?.jsBeforeReadyGzip, `startup.${page}.jsBeforeReadyGzip`);
+  num(r.startup?.pages?.[page]?.medianMs, `startup.${page}.medianMs`);
+  num(r.startup?.pages?.[page]?.jsBeforeReadyGzip, `startup.${page}.jsBeforeReadyGzip`);
 }
-for (const page of ['simulation', 'game']) for (const k of ['network', 'wasm compile', 'world creation', 'renderer creation', 'first draw']) num(r.startup?.[page]?.phases?.[k], `startup.${page}.phases.${k}`);
+for (const page of ['simulation', 'game']) for (const k of ['network', 'wasm compile', 'world creation', 'renderer creation', 'first draw']) num(r.startup?.pages?.[page]?.phases?.[k], `startup.${page}.phases.${k}`);
 if (problems.length) {
   console.error(`bench result is missing fields:\n  ${problems.join('\n  ')}`);
   process.exit(1);

@@ -1,8 +1,8 @@
 // Download sizes of the built site (dist/), deterministic: the wasm core gzip, and the JavaScript
-// needed for the first frame gzip (the page's entry chunk, everything it imports statically, and
-// the dynamic imports made before the first frame: every dynamic import except the chunks
+// needed for the first frame gzip (the page's entry chunk, everything it imports statically, the
+// dynamic imports made before the first frame: every dynamic import except the chunks
 // scripts/bench/size_budget.json lists as loaded later or never, e.g. Pixi's WebGPU and Canvas
-// renderers), with a breakdown by module (build/bundle-stats.json, written by vite.config.ts) and
+// renderers, and the worker scripts the page starts at once), with a breakdown by module (build/bundle-stats.json, written by vite.config.ts) and
 // the wasm by section and by function origin (names from a --profiling-funcs build when present).
 //   node scripts/bench/sizes.mjs            prints the JSON on stdout
 //   node scripts/bench/sizes.mjs --check    fails when a size exceeds its budget (npm test)
@@ -33,14 +33,15 @@ export function sizes() {
     for (const f of c.dynamicImports) if (!later.some((r) => r.test(f))) visit(f);
   };
   visit(entryFile);
-  const chunks = [...needed].sort().map((file) => {
-    const c = byFile.get(file);
-    return { file, bytes: readFileSync(join(root, 'dist', file)).length, gzip: gz(readFileSync(join(root, 'dist', file))) };
+  const chunks = [...needed, ...(stats.workers ?? [])].sort().map((file) => {
+    const bytes = readFileSync(join(root, 'dist', file));
+    return { file, bytes: bytes.length, gzip: gz(bytes) };
   });
   // Modules by package (or our folder), shares of the rendered (pre-minification) code.
   const groups = {};
   let rendered = 0;
   for (const file of needed) {
+    // (Worker scripts have no module list; they count in the total only.)
     for (const [id, n] of Object.entries(byFile.get(file).modules)) {
       const k = id.includes('node_modules/')
         ? id.replace(/.*node_modules\/(pixi\.js\/lib\/[^/]+\/?[^/]*|[^/]+).*/, '$1').replace(/\.mjs$/, '')
@@ -50,8 +51,9 @@ export function sizes() {
     }
   }
   const jsGzip = chunks.reduce((s, c) => s + c.gzip, 0);
+  const moduleGzip = chunks.filter((c) => needed.has(c.file)).reduce((s, c) => s + c.gzip, 0);
   const modules = Object.entries(groups).sort((a, b) => b[1] - a[1])
-    .map(([name, n]) => ({ name, rendered: n, gzipShare: Math.round((n / rendered) * jsGzip) }));
+    .map(([name, n]) => ({ name, rendered: n, gzipShare: Math.round((n / rendered) * moduleGzip) }));
 
   const wasmFile = readdirSync(join(root, 'dist/assets')).find((f) => /^phago_core-.*\.wasm$/.test(f));
   const wasm = readFileSync(join(root, 'dist/assets', wasmFile));
@@ -71,7 +73,7 @@ export function sizes() {
     firstFrameJsGzip: jsGzip,
     firstFrameChunks: chunks,
     firstFrameModules: modules,
-    allJsGzip: stats.chunks.filter((c) => c.file.endsWith('.js')).reduce((s, c) => s + gz(readFileSync(join(root, 'dist', c.file))), 0),
+    allJsGzip: [...stats.chunks.map((c) => c.file), ...(stats.workers ?? [])].filter((f) => f.endsWith('.js')).reduce((s, f) => s + gz(readFileSync(join(root, 'dist', f))), 0),
   };
 }
 

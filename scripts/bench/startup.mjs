@@ -1,8 +1,9 @@
 // Start-up of the built page (dist/) in headless Chromium: how long after navigation the first
 // frame is drawn (simulation and game) and the start screen is visible, each the median of five
 // loads in fresh browser contexts (empty HTTP cache), with the split of the first frame read back
-// from the app's performance marks (`phago:*`, web/src/app/startup_marks.ts) and the JavaScript
-// the page fetched before its first frame.
+// from the app's performance marks (`phago:*`, web/src/app/startup_marks.ts; the network phase from
+// the wasm's Resource Timing entry), the JavaScript the page fetched before its first frame, and
+// the machine's load average (the machine is shared: wall times follow its load).
 //   node scripts/bench/startup.mjs [--loads 5] [--port 4216]   prints the JSON on stdout
 // scripts/bench.mjs runs it as part of `npm run bench`.
 import { spawn } from 'node:child_process';
@@ -22,8 +23,8 @@ export const STARTUP_PAGES = [
 
 /** The split of the first frame, in order: each phase ends at its mark (ms after navigation). */
 export const PHASES = [
-  ['network', 'phago:wasm-fetched', 'navigation until the wasm has arrived'],
-  ['wasm compile', 'phago:core-ready', 'compiling and instantiating the wasm'],
+  ['network', 'wasm responseEnd', 'navigation until the wasm has arrived (Resource Timing)'],
+  ['wasm compile', 'phago:core-ready', 'what is left of compiling it (it compiles as it streams in) and instantiating it'],
   ['world creation', 'phago:world-created', 'scene parsed, world built and stepped to frame 0'],
   ['renderer creation', 'phago:renderer-created', 'WebGL context, atlas and tiles, first shaders'],
   ['first draw', 'phago:first-frame', 'the first frame: state decoded, layers updated, rendered'],
@@ -63,6 +64,7 @@ async function loadOnce(browser, base, page) {
       .filter((e) => e.name.endsWith('.js') && e.responseEnd <= limit)
       .map((e) => new URL(e.name).pathname.replace(/^.*\//, ''));
     const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
+    if (wasm) marks['wasm responseEnd'] = wasm.responseEnd;
     return { firstFrameMs: frame, startScreenMs: window.__startScreenMs ?? null, marks, js, wasmResponseEnd: wasm?.responseEnd ?? null };
   });
   await context.close();
@@ -81,6 +83,8 @@ export async function startupBench({ loads = 5, port = 4216, say = () => {} } = 
       try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
       await new Promise((r) => setTimeout(r, 100));
     }
+    const { loadavg } = await import('node:os');
+    const loadBefore = loadavg()[0];
     const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--disable-gpu', '--enable-unsafe-swiftshader'] });
     const out = {};
     try {
@@ -109,7 +113,7 @@ export async function startupBench({ loads = 5, port = 4216, say = () => {} } = 
     } finally {
       await browser.close();
     }
-    return out;
+    return { pages: out, loadAverage: [loadBefore, loadavg()[0]] };
   } finally {
     server.kill();
   }

@@ -8,7 +8,7 @@ import type { Session, SessionStats } from '../app/session';
 import { browserStore, defaultSettings, loadSettings, type Settings } from '../app/settings';
 import { takeSnapshot, type Snapshot } from '../app/snapshot';
 import { markStartup } from '../app/startup_marks';
-import type { LaunchParams, Mode } from '../app/url_params';
+import { sceneFor, type LaunchParams, type Mode } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
 import { prepareTextureImages } from '../render/texture_images';
@@ -48,6 +48,8 @@ export class PhagoApp {
   private readonly resize: ResizeObserver | null;
   private readonly offFocus: () => void;
   private SessionClass: typeof Session | null = null;
+  /** The first scene, fetched with the core rather than after it (taken once by the session). */
+  private firstScene: { name: string; text: Promise<string> } | null = null;
   /** What the start screen was asked for before the session existed (it shows while loading). */
   private early: { mode: Mode | null; settings: Partial<Settings>[] } = { mode: null, settings: [] };
 
@@ -112,6 +114,9 @@ export class PhagoApp {
     }
     // The renderer's images take longest to make: they are drawn in a worker from now on.
     prepareTextureImages(params.seed);
+    const scene = sceneFor(params, params.mode ?? 'game'); // the scene Session.boot loads first
+    this.firstScene = { name: scene, text: this.fetchText(`scenes/${scene}.json`, `scene "${scene}"`) };
+    this.firstScene.text.catch(() => {}); // reported when the session asks for it
     // Without a mode the start screen is the first thing shown: at once, while the rest loads.
     const menuFirst = params.mode === null;
     if (menuFirst) {
@@ -157,12 +162,18 @@ export class PhagoApp {
       core, qualityDoc, params, store, settings,
       ui: this.ui,
       host: this.ui.view,
-      fetchScene: (name) => this.fetchText(`scenes/${name}.json`, `scene "${name}"`),
+      fetchScene: (name) => this.takeScene(name),
       fail: (e) => this.fail(e),
       keyTarget: this.config.windowKeys ? window : this.ui.box,
       updateUrl: !!this.config.updateUrl,
       emit: (type, detail) => this.events.emit(type, detail as never),
     });
+  }
+
+  private takeScene(name: string): Promise<string> {
+    const first = this.firstScene;
+    this.firstScene = null;
+    return first?.name === name ? first.text : this.fetchText(`scenes/${name}.json`, `scene "${name}"`);
   }
 
   private emitReady(): void {

@@ -122,6 +122,9 @@ export class SceneRenderer {
       // on every pointer move for nothing.
       eventMode: 'none',
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
+      // Not Pixi's browser extras (accessibility overlay, DOM pipe, event system, filters): none
+      // is used, and their two chunks (about 16 kB gzip) would load before the first frame.
+      manageImports: false,
     });
     options.host.appendChild(app.canvas);
     return new SceneRenderer(app, options, await images);
