@@ -13,7 +13,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 # The browser module's optimisation level (compile and link); the native build stays at -O3.
 set(PHAGO_WASM_OPT "-O3" CACHE STRING "optimisation flag of the Emscripten build")
 set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
-set(PHAGO_WASM_SIZE_SOURCES "" CACHE STRING "core sources compiled for size (-Oz) in the Emscripten build (experiments)")
+# Scene and quality parsing (mostly nlohmann/json) compiled for size: 9 kB less gzip, the same
+# step time and state hashes (docs/performance.md, start-up and sizes); the step stays at -O3.
+set(PHAGO_WASM_SIZE_SOURCES scene.cpp quality.cpp)
 if(EMSCRIPTEN)
   set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
 endif()
