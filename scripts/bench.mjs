@@ -120,12 +120,16 @@ result.page = await pageBench();
 // 7. Start-up: first frame and start screen after navigation, median of five loads (one in --quick).
 say('start-up: first frame (simulation, game) and start screen in Chromium');
 const { startupBench } = await import('./bench/startup.mjs');
-result.startup = await startupBench({ loads: quick ? 1 : 5, port: 4216, say });
+// `--baseline <checkout>`: the same pages of another built checkout (e.g. before a change),
+// alternating with this one so both see the same load.
+const baselineArg = process.argv.indexOf('--baseline');
+result.startup = await startupBench({ loads: quick ? 1 : 5, port: 4216, baseline: baselineArg > 0 ? process.argv[baselineArg + 1] : null, say });
 
 // 8. Sizes: wasm and first-frame JavaScript gzip, by function origin and by module. Function
 // names come from a side build with --profiling-funcs (build/wasm-names, same flags otherwise).
-say('sizes: wasm by function (side build with names), JavaScript by module');
-execFileSync('bash', ['-c', `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`], { stdio: 'inherit' });
+say(`sizes: wasm by ${quick ? 'section' : 'function (side build with names)'}, JavaScript by module`);
+// (--quick, as in npm test, skips the side build: a fresh one compiles and links the whole core again.)
+if (!quick) execFileSync('bash', ['-c', `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`], { stdio: 'inherit' });
 const { sizes, budget } = await import('./bench/sizes.mjs');
 result.sizes = sizes();
 result.sizeBudget = { wasmGzip: budget.wasmGzip, firstFrameJsGzip: budget.firstFrameJsGzip };
@@ -286,13 +290,15 @@ ${startupMarkdown(r, f, rows)}
 }
 
 // Start-up and sizes before issue 14's changes (measured once, docs/startup-before.json).
-const startupBefore = (() => {
+function startupBefore() {
   try { return JSON.parse(readFileSync(join(root, 'docs/startup-before.json'), 'utf8')); } catch { return null; }
-})();
+}
 
 function startupTargets(r, f) {
   const st = r.startup.pages, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
-  const b = startupBefore;
+  // Before: the baseline loaded in this same run if there is one (same machine load), else the saved figures.
+  const saved = startupBefore();
+  const b = r.startup.baseline ? { pages: r.startup.baseline, sizes: saved?.sizes } : saved;
   const was = (x, fmt) => (x === undefined || x === null ? '' : ` (before: ${fmt(x)})`);
   const ms = (x) => `${f(x, 0)} ms`;
   const by = (v, limit) => (v <= limit ? 'yes' : `no (${f(v - limit, 0)} ms over)`);
@@ -337,19 +343,27 @@ at its mark. "network" ends when the wasm's last byte arrived (Resource Timing);
 "wasm compile" is only what is left after that, plus instantiation.
 
 ${rows(['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
-    pages.map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}
+    [...pages, ...Object.entries(r.startup.baseline ?? {}).map(([name, p]) => [`${name}, before`, p])]
+      .map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}
+${r.startup.baseline ? `\nThe "before" rows are the site of the branch before issue 14 (commit 0562d37) in \`${r.startup.baselineRoot}\`, loaded
+alternately with the current one in the same run (\`node scripts/bench.mjs --startup --baseline <dir>\`), so both saw the
+same load. That directory was made with \`git archive 0562d37 index.html vite.config.ts tsconfig.json web public examples
+package.json | tar -x -C <dir>\`, this checkout's \`node_modules\` linked in, that commit's wasm core in
+\`web/src/core/generated/\`, and \`vite build\` run there. It has no \`phago:*\` marks, hence no split; its "network" is the
+wasm's arrival from Resource Timing.\n` : ''}
 
 "ready" is the first frame for the simulation and the game, and the start screen's buttons for \`?seed=1\`
 (the start screen shows before the physics and the renderer have loaded; they load behind it).
 
 What was done (issue 14), each measured before it was kept: the renderer's images (the 1024² atlas and
-the slide's tiles, about 0.35 s of CPU on a cold page, most of the renderer's creation before) are drawn in a
+the slide's tiles: about 0.35 s of CPU with cold functions, measured in Node, and most of the renderer's creation before) are drawn in a
 worker on \`OffscreenCanvas\` from the page's first script on, pixel-identical to drawing them on the page
 (checked by hashing every image for seeds 1 and 7); PixiJS and the renderer moved to a chunk of their own, so
 the start screen shows from the first, small chunk while the rest loads; the wasm is preloaded from the page's
 head and compiled as it streams in; the first scene is fetched with it; Pixi's unused browser extras
 (accessibility, DOM pipe, events, filters: two chunks, 16 kB gzip) are no longer loaded; the scene and quality
-parsing (mostly nlohmann/json) is compiled with \`-Oz\` (9 kB gzip less, step time and state hashes unchanged).
+parsing (mostly nlohmann/json) is compiled with \`-Oz\` (6 kB gzip less; the demo step time in Node and the replay hashes of
+a recorded demo and game session are unchanged).
 
 Why the first-frame targets are not met here: the machine has 2 cores shared by several sessions (load
 average above), so a page's wall time is several times its CPU time. What remains on the critical path is

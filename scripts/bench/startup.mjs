@@ -4,7 +4,8 @@
 // from the app's performance marks (`phago:*`, web/src/app/startup_marks.ts; the network phase from
 // the wasm's Resource Timing entry), the JavaScript the page fetched before its first frame, and
 // the machine's load average (the machine is shared: wall times follow its load).
-//   node scripts/bench/startup.mjs [--loads 5] [--port 4216]   prints the JSON on stdout
+//   node scripts/bench/startup.mjs [--loads 5] [--port 4216] [--baseline <checkout>]   prints JSON
+// --baseline: also the same pages of another checkout's built site, alternating load by load.
 // scripts/bench.mjs runs it as part of `npm run bench`.
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -71,56 +72,77 @@ async function loadOnce(browser, base, page) {
   return r;
 }
 
-/** Measures every page `loads` times against a `vite preview` of dist/ on `port`. */
-export async function startupBench({ loads = 5, port = 4216, say = () => {} } = {}) {
-  const { chromium } = await import('@playwright/test');
-  const server = spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: root, stdio: 'ignore',
+function preview(siteRoot, port) {
+  // The site root's own vite.config and dist/; vite itself from this checkout.
+  return spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
+    cwd: siteRoot, stdio: 'ignore',
   });
+}
+
+async function up(base) {
+  for (let i = 0; i < 100; i++) {
+    try { if ((await fetch(base)).ok) return; } catch { /* not up yet */ }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`no server at ${base}`);
+}
+
+function summarise(page, runs, loads, siteRoot) {
+  const readyMs = runs.map((r) => (page.until === 'frame' ? r.firstFrameMs : r.startScreenMs));
+  const phases = {};
+  let prev = 'navigation';
+  for (const [name, mark] of PHASES) {
+    phases[name] = median(runs.map((r) => (r.marks[mark] ?? NaN) - (prev === 'navigation' ? 0 : r.marks[prev] ?? NaN)).filter(Number.isFinite));
+    prev = mark;
+  }
+  const js = [...new Set(runs.flatMap((r) => r.js))].sort();
+  const jsGzip = js.reduce((s, f) => s + gzipSync(readFileSync(join(siteRoot, 'dist/assets', f)), { level: 9 }).length, 0);
+  return {
+    query: page.query, loads, medianMs: median(readyMs), runsMs: readyMs,
+    startScreenMs: median(runs.map((r) => r.startScreenMs)),
+    phases, marks: runs.map((r) => r.marks), wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),
+    jsBeforeReady: js, jsBeforeReadyGzip: jsGzip,
+  };
+}
+
+/** Measures every page `loads` times against a `vite preview` of dist/ on `port`. With
+ * `baseline` (the root of another checkout with its site built, e.g. the commit before a change)
+ * the same pages of that site are loaded too, alternating load by load with this one, so both
+ * see the same machine load: a fair before/after on a shared machine. */
+export async function startupBench({ loads = 5, port = 4216, baseline = null, say = () => {} } = {}) {
+  const { chromium } = await import('@playwright/test');
+  const sites = [{ name: 'current', root, port }, ...(baseline ? [{ name: 'baseline', root: baseline, port: port + 1 }] : [])];
+  const servers = sites.map((s) => preview(s.root, s.port));
   try {
-    const base = `http://127.0.0.1:${port}/`;
-    for (let i = 0; i < 100; i++) {
-      try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
-      await new Promise((r) => setTimeout(r, 100));
-    }
+    for (const s of sites) await up(`http://127.0.0.1:${s.port}/`);
     const { loadavg } = await import('node:os');
     const loadBefore = loadavg()[0];
     const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--disable-gpu', '--enable-unsafe-swiftshader'] });
-    const out = {};
+    const out = Object.fromEntries(sites.map((s) => [s.name, {}]));
     try {
-      // One unmeasured load first: the OS file cache and Chromium's own start-up are not the page's.
-      await loadOnce(browser, base, STARTUP_PAGES[0]);
+      // One unmeasured load of each first: the OS file cache and Chromium's own start-up are not the page's.
+      for (const s of sites) await loadOnce(browser, `http://127.0.0.1:${s.port}/`, STARTUP_PAGES[0]);
       for (const page of STARTUP_PAGES) {
-        const runs = [];
-        for (let i = 0; i < loads; i++) runs.push(await loadOnce(browser, base, page));
-        const readyMs = runs.map((r) => (page.until === 'frame' ? r.firstFrameMs : r.startScreenMs));
-        const phases = {};
-        let prev = 'navigation';
-        for (const [name, mark] of PHASES) {
-          phases[name] = median(runs.map((r) => (r.marks[mark] ?? NaN) - (prev === 'navigation' ? 0 : r.marks[prev] ?? NaN)).filter(Number.isFinite));
-          prev = mark;
+        const runs = Object.fromEntries(sites.map((s) => [s.name, []]));
+        for (let i = 0; i < loads; i++) for (const s of sites) runs[s.name].push(await loadOnce(browser, `http://127.0.0.1:${s.port}/`, page));
+        for (const s of sites) {
+          out[s.name][page.name] = summarise(page, runs[s.name], loads, s.root);
+          const p = out[s.name][page.name];
+          say(`startup${baseline ? ` (${s.name})` : ''}: ${page.name} median ${p.medianMs?.toFixed(0)} ms (${p.runsMs.map((x) => x?.toFixed(0)).join(', ')})`);
         }
-        const js = [...new Set(runs.flatMap((r) => r.js))].sort();
-        const jsGzip = js.reduce((s, f) => s + gzipSync(readFileSync(join(root, 'dist/assets', f)), { level: 9 }).length, 0);
-        out[page.name] = {
-          query: page.query, loads, medianMs: median(readyMs), runsMs: readyMs,
-          startScreenMs: median(runs.map((r) => r.startScreenMs)),
-          phases, marks: runs.map((r) => r.marks), wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),
-          jsBeforeReady: js, jsBeforeReadyGzip: jsGzip,
-        };
-        say(`startup: ${page.name} median ${out[page.name].medianMs?.toFixed(0)} ms (${readyMs.map((x) => x?.toFixed(0)).join(', ')})`);
       }
     } finally {
       await browser.close();
     }
-    return { pages: out, loadAverage: [loadBefore, loadavg()[0]] };
+    return { pages: out.current, ...(baseline ? { baseline: out.baseline, baselineRoot: baseline } : {}), loadAverage: [loadBefore, loadavg()[0]] };
   } finally {
-    server.kill();
+    for (const s of servers) s.kill();
   }
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const arg = (name, d) => { const i = process.argv.indexOf(name); return i > 0 ? Number(process.argv[i + 1]) : d; };
-  const r = await startupBench({ loads: arg('--loads', 5), port: arg('--port', 4216), say: (t) => process.stderr.write(`${t}\n`) });
+  const bi = process.argv.indexOf('--baseline');
+  const r = await startupBench({ loads: arg('--loads', 5), port: arg('--port', 4216), baseline: bi > 0 ? process.argv[bi + 1] : null, say: (t) => process.stderr.write(`${t}\n`) });
   process.stdout.write(JSON.stringify(r, null, 2) + '\n');
 }
