@@ -123,7 +123,9 @@ const { startupBench } = await import('./bench/startup.mjs');
 // `--baseline <checkout>`: the same pages of another built checkout (e.g. before a change),
 // alternating with this one so both see the same load.
 const baselineArg = process.argv.indexOf('--baseline');
-result.startup = await startupBench({ loads: quick ? 1 : 5, port: 4216, baseline: baselineArg > 0 ? process.argv[baselineArg + 1] : null, say });
+// Port: $PHAGO_BENCH_PORT (and the next one for a baseline), else a random one (runs may overlap).
+const startupPort = Number(process.env.PHAGO_BENCH_PORT) || 4300 + 2 * Math.floor(Math.random() * 40);
+result.startup = await startupBench({ loads: quick ? 1 : 5, port: startupPort, baseline: baselineArg > 0 ? process.argv[baselineArg + 1] : null, say });
 
 // 8. Sizes: wasm and first-frame JavaScript gzip, by function origin and by module. Function
 // names come from a side build with --profiling-funcs (build/wasm-names, same flags otherwise).
