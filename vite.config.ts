@@ -24,8 +24,13 @@ function bundleStats(): Plugin {
   };
 }
 
-/** A preload hint for the wasm core in the page's <head>: its download starts with the page's
- * scripts, not after they ran (web/src/embed/app.ts fetches the same URL and compiles it as it
+/** Chunks the first frame imports late (Pixi's WebGL renderer, asked for inside Application.init)
+ * or small (the wasm glue). The session chunk is not preloaded: the page imports it at once
+ * anyway, and preloading it too competed with the first chunk, delaying the start screen. */
+const FIRST_FRAME_DYNAMIC = /^assets\/(phago_core|WebGLRenderer|RenderTargetSystem|getTexelRangeRects|Filter)-[^/]*\.js$/;
+
+/** Preload hints in the page's <head> for the wasm core and the first frame's dynamic chunks:
+ * their downloads start with the page's scripts, not after they ran (web/src/embed/app.ts fetches the same URL and compiles it as it
  * streams in). */
 function preloadWasm(): Plugin {
   return {
@@ -34,9 +39,15 @@ function preloadWasm(): Plugin {
     transformIndexHtml: {
       order: 'post',
       handler(_html, ctx) {
-        const wasm = Object.keys(ctx.bundle ?? {}).find((f) => /phago_core-[^/]*\.wasm$/.test(f));
+        const files = Object.keys(ctx.bundle ?? {});
+        const wasm = files.find((f) => /phago_core-[^/]*\.wasm$/.test(f));
         if (!wasm) return [];
-        return [{ tag: 'link', attrs: { rel: 'preload', href: `./${wasm}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head-prepend' }];
+        // Fetched and compiled while the core downloads instead of when the renderer asks for them.
+        const chunks = files.filter((f) => FIRST_FRAME_DYNAMIC.test(f));
+        return [
+          { tag: 'link', attrs: { rel: 'preload', href: `./${wasm}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head-prepend' },
+          ...chunks.map((f) => ({ tag: 'link', attrs: { rel: 'modulepreload', href: `./${f}`, crossorigin: '' }, injectTo: 'head' as const })),
+        ];
       },
     },
   };

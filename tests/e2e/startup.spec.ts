@@ -6,9 +6,12 @@ import { snap } from './game_helpers';
 test.use({ viewport: { width: 480, height: 300 } });
 
 test('a loading indicator shows progress while the core loads, then goes away', async ({ page }) => {
-  // Slow the wasm download a little so the indicator can be seen.
+  // Hold the wasm back until the indicator has been seen (the page preloads it from its head, so
+  // a fixed delay can be over before the page's script shows anything).
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
   await page.route('**/*.wasm', async (route) => {
-    await new Promise((r) => setTimeout(r, 600));
+    await held;
     await route.continue();
   });
   await page.goto('/?mode=simulation&scene=test-feed');
@@ -16,6 +19,7 @@ test('a loading indicator shows progress while the core loads, then goes away', 
   await expect(loading).toBeVisible();
   await expect(loading).toContainText(/Loading/);
   await expect(loading).toContainText(/%/);
+  release();
   await expect(loading).toBeHidden({ timeout: 45_000 });
   expect((await snap(page)).error).toBeNull();
 });
