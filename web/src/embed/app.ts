@@ -112,17 +112,20 @@ export class PhagoApp {
           'or turn WebAssembly back on if a security setting disabled it, then reload.',
       );
     }
+    // Without a mode the start screen is the first thing shown: painted before anything else
+    // starts competing for the main thread, then the rest loads behind it.
+    const menuFirst = params.mode === null;
+    if (menuFirst) {
+      this.ui.loading.hide();
+      this.showStartScreen();
+      await afterPaint();
+      if (this.destroyed) return;
+    }
     // The renderer's images take longest to make: they are drawn in a worker from now on.
     prepareTextureImages(params.seed);
     const scene = sceneFor(params, params.mode ?? 'game'); // the scene Session.boot loads first
     this.firstScene = { name: scene, text: this.fetchText(`scenes/${scene}.json`, `scene "${scene}"`) };
     this.firstScene.text.catch(() => {}); // reported when the session asks for it
-    // Without a mode the start screen is the first thing shown: at once, while the rest loads.
-    const menuFirst = params.mode === null;
-    if (menuFirst) {
-      this.ui.loading.hide();
-      this.showStartScreen();
-    }
     const progress = (f: number, label: string) => { if (!menuFirst) this.ui.loading.progress(f, label); };
     progress(0.02, 'Loading the physics core…');
     const [core, qualityDoc, sessionModule] = await Promise.all([
@@ -246,6 +249,18 @@ function checkQuality(params: LaunchParams, doc: QualityDoc, lenient: boolean): 
   const q = params.quality;
   if (lenient || q === null || q === AUTO || findLevel(doc, q)) return;
   throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q)}: the levels are ${[AUTO, ...doc.levels.map((l) => l.name)].join(', ')}`);
+}
+
+/** Resolves after the next frame is painted (or after 100 ms where frames do not come, e.g. in a
+ * hidden tab). */
+function afterPaint(): Promise<void> {
+  return new Promise((resolve) => {
+    const timer = setTimeout(resolve, 100);
+    requestAnimationFrame(() => setTimeout(() => {
+      clearTimeout(timer);
+      resolve();
+    }, 0));
+  });
 }
 
 function webAssemblyAvailable(): boolean {
