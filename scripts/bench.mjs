@@ -368,7 +368,9 @@ parsing (mostly nlohmann/json) is compiled with \`-Oz\` (6 kB gzip less; the dem
 a recorded demo and game session are unchanged).
 
 Why the first-frame targets are not met here: the machine has 2 cores shared by several sessions (load
-average above), so a page's wall time is several times its CPU time. What remains on the critical path is
+average above), so a page's wall time is several times its CPU time, and at such a load the spread between
+the loads of one page (the "loads" column) is as large as the difference before/after in the first frame;
+only the start screen's difference lies far outside it. Compare the two alternating columns of one run, not runs. What remains on the critical path is
 CPU: parsing the session chunk, compiling the wasm, building the world (parsing the scene, creating and
 stepping it), creating the WebGL context and compiling the shaders on SwiftShader (software, on the CPU),
 uploading the textures and building their mipmaps (software too), and the texture worker, which competes
