@@ -1,4 +1,4 @@
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
@@ -21,13 +21,64 @@ function testScenes(): Plugin {
   };
 }
 
+/** Writes build/bundle-stats.json: every emitted chunk, what it imports (statically and
+ * dynamically) and its modules' rendered sizes, and the worker scripts, for the size budget
+ * (scripts/bench/sizes.mjs). */
+function bundleStats(): Plugin {
+  return {
+    name: 'phago-bundle-stats',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      const chunks = Object.values(bundle).flatMap((c) =>
+        c.type !== 'chunk' ? [] : [{
+          file: c.fileName, name: c.name, isEntry: c.isEntry, isDynamicEntry: c.isDynamicEntry,
+          imports: c.imports, dynamicImports: c.dynamicImports,
+          modules: Object.fromEntries(Object.entries(c.modules).map(([id, m]) => [id.replace(process.cwd() + '/', ''), m.renderedLength])),
+        }]);
+      // Workers are built on their own and arrive here as assets.
+      const workers = Object.values(bundle).filter((a) => a.type === 'asset' && /worker-[^/]*\.js$/.test(a.fileName)).map((a) => a.fileName);
+      mkdirSync('build', { recursive: true });
+      writeFileSync('build/bundle-stats.json', JSON.stringify({ chunks, workers }, null, 1) + '\n');
+    },
+  };
+}
+
+/** Chunks the first frame imports late (Pixi's WebGL renderer, asked for inside Application.init)
+ * or small (the wasm glue). The session chunk is not preloaded: the page imports it at once
+ * anyway, and preloading it too competed with the first chunk, delaying the start screen. */
+const FIRST_FRAME_DYNAMIC = /^assets\/(phago_core|WebGLRenderer|RenderTargetSystem|getTexelRangeRects|Filter)-[^/]*\.js$/;
+
+/** Preload hints in the page's <head> for the wasm core and the first frame's dynamic chunks:
+ * their downloads start with the page's scripts, not after they ran (web/src/embed/app.ts fetches the same URL and compiles it as it
+ * streams in). */
+function preloadWasm(): Plugin {
+  return {
+    name: 'phago-preload-wasm',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, ctx) {
+        const files = Object.keys(ctx.bundle ?? {});
+        const wasm = files.find((f) => /phago_core-[^/]*\.wasm$/.test(f));
+        if (!wasm) return [];
+        // Fetched and compiled while the core downloads instead of when the renderer asks for them.
+        const chunks = files.filter((f) => FIRST_FRAME_DYNAMIC.test(f));
+        return [
+          { tag: 'link', attrs: { rel: 'preload', href: `./${wasm}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head-prepend' },
+          ...chunks.map((f) => ({ tag: 'link', attrs: { rel: 'modulepreload', href: `./${f}`, crossorigin: '' }, injectTo: 'head' as const })),
+        ];
+      },
+    },
+  };
+}
+
 // The repo root is the Vite root: index.html lives here, static scene files in public/.
 export default defineConfig({
   root: '.',
-  plugins: process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [],
   // Relative base so dist/ can be served from any path; scene fetches use import.meta.env.BASE_URL.
   base: './',
   publicDir: 'public',
+  plugins: [bundleStats(), preloadWasm(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

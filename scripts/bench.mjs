@@ -4,19 +4,21 @@
 // and in headless Chromium on the real page; sizes; the thesis's Table 4.1 replicated.
 // Writes docs/performance.json, docs/performance.md and docs/performance-pareto.svg.
 // `--render` rewrites the Markdown and the plot from docs/performance.json without measuring;
-// `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`).
+// `--out <dir>` writes the three files there instead of docs/ (npm test runs `--quick --out`);
+// `--startup` re-measures only start-up and sizes, keeping the rest of docs/performance.json.
 /* global window -- inside page.evaluate() */
 import { execFileSync, spawn } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { gzipSync } from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { scenePath } from './scene_path.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const quick = process.argv.includes('--quick');
 const renderOnly = process.argv.includes('--render');
+// `--startup` measures only start-up and sizes (7, 8) and keeps the other figures of docs/performance.json.
+const startupOnly = process.argv.includes('--startup');
 const outArg = process.argv.indexOf('--out');
 const outDir = outArg > 0 ? process.argv[outArg + 1] : join(root, 'docs');
 const started = Date.now();
@@ -46,13 +48,14 @@ if (renderOnly) {
   writeFileSync(join(root, 'docs/performance.md'), markdown(saved));
   process.exit(0);
 }
-const result = {
+const result = startupOnly ? { ...JSON.parse(readFileSync(join(root, 'docs/performance.json'), 'utf8')), startupGenerated: new Date().toISOString() } : {
   generated: new Date().toISOString(),
   quick,
   machine: { cpus: (await import('node:os')).cpus().length, node: process.version },
   levels: levels.map((l) => l.name),
 };
 
+if (!startupOnly) {
 // 1. Accuracy per level, against the reference.
 say(`accuracy: ${levels.length} levels and the reference (${reference.substeps} substeps), ${seconds.accuracy} s sessions`);
 const ref = native('accuracy', scene('demo'), levelFile(reference), String(seconds.accuracy));
@@ -120,15 +123,26 @@ result.divergence = {
 // 6. The real page in headless Chromium.
 result.page = await pageBench();
 
-// 7. Sizes.
-const wasmBytes = readFileSync(join(root, 'web/src/core/generated/phago_core.wasm'));
-const jsBundle = execFileSync('bash', ['-c', `ls ${join(root, 'dist/assets')}/*.js`], { encoding: 'utf8' }).trim().split('\n');
-result.sizes = {
-  wasm: wasmBytes.length,
-  wasmGzip: gzipSync(wasmBytes, { level: 9 }).length,
-  js: jsBundle.reduce((s, f) => s + statSync(f).size, 0),
-  jsGzip: jsBundle.reduce((s, f) => s + gzipSync(readFileSync(f), { level: 9 }).length, 0),
-};
+}
+
+// 7. Start-up: first frame and start screen after navigation, median of five loads (one in --quick).
+say('start-up: first frame (simulation, game) and start screen in Chromium');
+const { startupBench } = await import('./bench/startup.mjs');
+// `--baseline <checkout>`: the same pages of another built checkout (e.g. before a change),
+// alternating with this one so both see the same load.
+const baselineArg = process.argv.indexOf('--baseline');
+// Port: $PHAGO_BENCH_PORT (and the next one for a baseline), else a random one (runs may overlap).
+const startupPort = Number(process.env.PHAGO_BENCH_PORT) || 4300 + 2 * Math.floor(Math.random() * 40);
+result.startup = await startupBench({ loads: quick ? 1 : 5, port: startupPort, baseline: baselineArg > 0 ? process.argv[baselineArg + 1] : null, say });
+
+// 8. Sizes: wasm and first-frame JavaScript gzip, by function origin and by module. Function
+// names come from a side build with --profiling-funcs (build/wasm-names, same flags otherwise).
+say(`sizes: wasm by ${quick ? 'section' : 'function (side build with names)'}, JavaScript by module`);
+// (--quick, as in npm test, skips the side build: a fresh one compiles and links the whole core again.)
+if (!quick) execFileSync('bash', ['-c', `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`], { stdio: 'inherit' });
+const { sizes, budget } = await import('./bench/sizes.mjs');
+result.sizes = sizes();
+result.sizeBudget = { wasmGzip: budget.wasmGzip, firstFrameJsGzip: budget.firstFrameJsGzip };
 
 mkdirSync(outDir, { recursive: true });
 writeFileSync(join(outDir, 'performance.json'), JSON.stringify(result, null, 2) + '\n');
@@ -217,10 +231,11 @@ function markdown(r) {
     ['at medium, 12,000 dynamic bodies step in at most 8 ms in Chromium', `table41-400 (12,047 bodies at full detail): ${f(perStep(p12k), 2)} ms/step in Chromium at medium (level of detail simulates ${p12k?.bodies ?? '–'}); at full detail ${f(t12k?.wasmMs, 2)} ms/step on the same wasm in Node (V8, as Chromium)`, (perStep(p12k) ?? 99) <= 8 && (t12k?.wasmMs ?? 99) <= 8 ? 'yes' : 'no'],
     ['3,000 platelets hold 60 Hz physics through level of detail', `${f(perStep(pBig), 2)} ms/step in Chromium at medium, ${pBig?.bodies ?? '–'} bodies simulated (16.7 ms per 60 Hz frame)`, (perStep(pBig) ?? 99) <= 16.7 ? 'yes' : 'no'],
     ['demo scene per-frame JS time (decode + draw calls) at most 4 ms', `${f(Math.min(...demoJs), 2)}–${f(Math.max(...demoJs), 2)} ms across levels`, Math.max(...demoJs) <= 4 ? 'yes' : 'no'],
+    ...startupTargets(r, f),
   ]);
   return `# Performance: speed versus accuracy
 
-Generated by \`npm run bench${r.quick ? ' -- --quick' : ''}\` on ${r.generated.slice(0, 10)} (${r.machine.cpus} cores, Node ${r.machine.node}).
+Generated by \`npm run bench${r.quick ? ' -- --quick' : ''}\` on ${r.generated.slice(0, 10)} (${r.machine.cpus} cores, Node ${r.machine.node})${r.startupGenerated ? `; start-up and sizes re-measured by \`node scripts/bench.mjs --startup\` on ${r.startupGenerated.slice(0, 10)}` : ''}.
 All figures of one run; the machine is shared and noisy, so compare ratios within this page, not with other runs.
 Levels are defined in \`public/quality.json\`. The reference is \`${reference.name}\`: the \`${top.name}\` level with
 ${reference.substeps} substeps. Every run uses seed 1 and the same recorded session (\`wasm/bench/scenario.h\`:
@@ -288,8 +303,107 @@ The builds share one portable sine, cosine and atan2, stable sorts in LiquidFun'
 \`-ffp-contract=off\` (\`docs/replay.md\`, "Native and wasm agree"); the golden logs (\`tests/golden\`)
 check the same on every \`npm test\`, natively, in Node, Chromium and Firefox.
 
-## Sizes
-
-wasm ${r.sizes.wasm} bytes (${r.sizes.wasmGzip} gzip); JavaScript ${r.sizes.js} bytes (${r.sizes.jsGzip} gzip).
+${startupMarkdown(r, f, rows)}
 `;
+}
+
+// Start-up and sizes before issue 14's changes (measured once, docs/startup-before.json).
+function startupBefore() {
+  try { return JSON.parse(readFileSync(join(root, 'docs/startup-before.json'), 'utf8')); } catch { return null; }
+}
+
+function startupTargets(r, f) {
+  const st = r.startup.pages, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
+  // Before: the baseline loaded in this same run if there is one (same machine load), else the saved figures.
+  const saved = startupBefore();
+  const b = r.startup.baseline ? { pages: r.startup.baseline, sizes: saved?.sizes } : saved;
+  const was = (x, fmt) => (x === undefined || x === null ? '' : ` (before: ${fmt(x)})`);
+  const ms = (x) => `${f(x, 0)} ms`;
+  const by = (v, limit) => (v <= limit ? 'yes' : `no (${f(v - limit, 0)} ms over)`);
+  return [
+    ['first frame within 1 s of navigation, simulation (median of five loads)', ms(st.simulation.medianMs) + was(b?.pages.simulation.medianMs, ms), by(st.simulation.medianMs, 1000)],
+    ['first frame within 1 s of navigation, game (median of five loads)', ms(st.game.medianMs) + was(b?.pages.game.medianMs, ms), by(st.game.medianMs, 1000)],
+    ['start screen visible within 0.3 s', ms(st['start screen'].medianMs) + was(b?.pages['start screen'].medianMs, ms), by(st['start screen'].medianMs, 300)],
+    ['wasm at most 100 kB gzip', kb(sz.wasmGzip) + was(b?.sizes.wasmGzip, kb), sz.wasmGzip <= 100000 ? 'yes' : `no (${kb(sz.wasmGzip - 100000)} over)`],
+    ['JavaScript needed for the first frame at most 120 kB gzip', kb(sz.firstFrameJsGzip) + was(b?.sizes.firstFrameJsGzip, kb), sz.firstFrameJsGzip <= 120000 ? 'yes' : `no (${kb(sz.firstFrameJsGzip - 120000)} over)`],
+  ];
+}
+
+function sizeReasons(r) {
+  const o = Object.fromEntries((r.sizes.wasmCodeByOrigin ?? []).map((x) => [x.name, x.bytes]));
+  const code = Object.values(o).reduce((a, b) => a + b, 0) || 1;
+  const pct = (name) => `${Math.round(((o[name] ?? 0) / code) * 100)} %`;
+  const pixi = r.sizes.firstFrameModules.filter((m) => m.name.startsWith('pixi.js')).reduce((a, m) => a + m.gzipShare, 0);
+  return `
+Why the size targets are not met: of the wasm's code, LiquidFun is ${pct('LiquidFun (Box2D + particles)')}, our core ${pct('Phago core')}
+(the API functions inline most of it, the scene reader included), nlohmann/json ${pct('nlohmann/json')} on its own and libc (dlmalloc,
+printf for the error messages' numbers) ${pct('libc (musl, dlmalloc)')}. \`-Os\` for the whole module gave 122 kB gzip but a demo step
+30 times slower in Node (34–36 ms against 1.1 ms at medium), \`-O2\` 143 kB; so the step stays at \`-O3\`. 100 kB needs a
+smaller JSON reader in place of nlohmann/json (a core change). Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
+importing from \`pixi.js\` brings its whole index (text, graphics, the renderer's systems) even though the renderer uses
+containers, meshes, particle containers, sprites and a bitmap font; 120 kB needs PixiJS without its index (its package
+exports only the index and a few extension bundles) or a smaller WebGL layer of our own.`;
+}
+
+function startupMarkdown(r, f, rows) {
+  const st = r.startup.pages, sz = r.sizes, kb = (b) => (b / 1000).toFixed(1);
+  const pages = Object.entries(st);
+  const load = r.startup.loadAverage.map((x) => x.toFixed(1)).join(' and ');
+  const phaseNames = Object.keys(pages[0][1].phases);
+  return `## Start-up (\`scripts/bench/startup.mjs\`)
+
+The built site on a local \`vite preview\`, headless Chromium (\`/usr/bin/chromium\`, SwiftShader, 1280 x 800),
+each page loaded ${pages[0][1].loads} time(s) in a fresh browser context (empty cache); medians, ms after navigation.
+The machine's 1-minute load average was ${load} (before and after; it has ${r.machine.cpus} cores and is shared), and wall
+times on it grow with the load.
+The split comes from the app's performance marks (\`phago:*\`, \`web/src/app/startup_marks.ts\`): each phase ends
+at its mark. "network" ends when the wasm's last byte arrived (Resource Timing); it is compiled while it streams in, so
+"wasm compile" is only what is left after that, plus instantiation.
+
+${rows(['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
+    [...pages, ...Object.entries(r.startup.baseline ?? {}).map(([name, p]) => [`${name}, before`, p])]
+      .map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}
+${r.startup.baseline ? `\nThe "before" rows are the site of the branch before issue 14 (commit 0562d37) in \`${r.startup.baselineRoot}\`, loaded
+alternately with the current one in the same run (\`node scripts/bench.mjs --startup --baseline <dir>\`), so both saw the
+same load. That directory was made with \`git archive 0562d37 index.html vite.config.ts tsconfig.json web public examples
+package.json | tar -x -C <dir>\`, this checkout's \`node_modules\` linked in, that commit's wasm core in
+\`web/src/core/generated/\`, and \`vite build\` run there. It has no \`phago:*\` marks, hence no split; its "network" is the
+wasm's arrival from Resource Timing.\n` : ''}
+
+"ready" is the first frame for the simulation and the game, and the start screen's buttons for \`?seed=1\`
+(the start screen shows before the physics and the renderer have loaded; they load behind it).
+
+What was done (issue 14), each measured before it was kept: the renderer's images (the 1024² atlas and
+the slide's tiles: about 0.35 s of CPU with cold functions, measured in Node, and most of the renderer's creation before) are drawn in a
+worker on \`OffscreenCanvas\` from the page's first script on, pixel-identical to drawing them on the page
+(checked by hashing every image for seeds 1 and 7); PixiJS and the renderer moved to a chunk of their own, so
+the start screen shows from the first, small chunk while the rest loads; the wasm is preloaded from the page's
+head and compiled as it streams in; the first scene is fetched with it; Pixi's unused browser extras
+(accessibility, DOM pipe, events, filters: two chunks, 16 kB gzip) are no longer loaded; the scene and quality
+parsing (mostly nlohmann/json) is compiled with \`-Oz\` (6 kB gzip less; the demo step time in Node and the replay hashes of
+a recorded demo and game session are unchanged).
+
+Why the first-frame targets are not met here: the machine has 2 cores shared by several sessions (load
+average above), so a page's wall time is several times its CPU time, and at such a load the spread between
+the loads of one page (the "loads" column) is as large as the difference before/after in the first frame;
+only the start screen's difference lies far outside it. Compare the two alternating columns of one run, not runs. What remains on the critical path is
+CPU: parsing the session chunk, compiling the wasm, building the world (parsing the scene, creating and
+stepping it), creating the WebGL context and compiling the shaders on SwiftShader (software, on the CPU),
+uploading the textures and building their mipmaps (software too), and the texture worker, which competes
+for the same two cores. Not yet tried: keeping the drawn images between visits (Cache Storage, keyed by seed
+and a version), fewer shader programs, creating the WebGL context before the world.
+${sizeReasons(r)}
+
+## Sizes (\`scripts/bench/sizes.mjs\`; \`npm test\` checks them against \`scripts/bench/size_budget.json\`)
+
+wasm ${sz.wasm} bytes, **${sz.wasmGzip} gzip** (budget ${r.sizeBudget.wasmGzip}); JavaScript needed for the first frame
+${sz.firstFrameJs} bytes, **${sz.firstFrameJsGzip} gzip** (budget ${r.sizeBudget.firstFrameJsGzip}); all JavaScript ${sz.allJsGzip} gzip.
+
+wasm by section: ${sz.wasmSections.map((s) => `${s.name} ${s.bytes}`).join(', ')} bytes.
+${sz.wasmCodeByOrigin ? `Code by origin (bytes, from a build with names): ${sz.wasmCodeByOrigin.map((o) => `${o.name} ${o.bytes}`).join(', ')}.
+Largest functions: ${sz.wasmLargestFunctions.map((o) => `\`${o.name.replace(/[(<].*$/, '')}\` ${o.bytes}`).join(', ')}.` : ''}
+
+First-frame chunks (gzip bytes): ${sz.firstFrameChunks.map((c) => `${c.file.replace(/^assets\//, '')} ${c.gzip}`).join(', ')}.
+
+${rows(['module (package or folder)', 'share of the first-frame gzip, bytes (by rendered size)'], sz.firstFrameModules.slice(0, 16).map((m) => [m.name, m.gzipShare]))}`;
 }

@@ -2,7 +2,8 @@
 # Runs every test suite in order and stops at the first failure:
 #   1. static checks: the state layout's generated files are current (scripts/gen-state-layout.mjs
 #      --check) and no numeric field offset is used elsewhere (scripts/check-offsets.mjs); the type
-#      checker (tsc --noEmit), typescript-eslint (eslint.config.js) and the formatter (prettier --check)
+#      checker (tsc --noEmit), typescript-eslint (eslint.config.js), the formatter (prettier --check)
+#      and the download sizes against their budget (scripts/bench/size_budget.json; bytes, not timings)
 #   2. native GoogleTest tests of the core (build/native, built by `scripts/setup.sh --test`)
 #   3. the fuzz seed corpus replayed under ASan and UBSan (scripts/fuzz.sh --replay)
 #   4. vitest: TypeScript unit tests and Node tests that load the real wasm build
@@ -33,6 +34,8 @@ node scripts/check-offsets.mjs
 node node_modules/typescript/bin/tsc --noEmit -p .
 node node_modules/eslint/bin/eslint.js .
 node node_modules/prettier/bin/prettier.cjs --check --log-level warn '**/*.{ts,mjs,js}'
+# The download sizes of the built page against their budget (bytes, not timings).
+node scripts/bench/sizes.mjs --check
 passed "static checks"
 
 # --- 2. native ----------------------------------------------------------------------------------

@@ -10,6 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
+# The browser module's optimisation level (compile and link); the native build stays at -O3.
+set(PHAGO_WASM_OPT "-O3" CACHE STRING "optimisation flag of the Emscripten build")
+set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
+# Scene and quality parsing (mostly nlohmann/json) compiled for size: 9 kB less gzip, the same
+# step time and state hashes (docs/performance.md, start-up and sizes); the step stays at -O3.
+set(PHAGO_WASM_SIZE_SOURCES scene.cpp quality.cpp)
+if(EMSCRIPTEN)
+  set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
+endif()
 
 set(LIQUIDFUN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../build/third_party/liquidfun-0.8.0/liquidfun-cpp"
     CACHE PATH "LiquidFun sources, fetched by scripts/fetch-liquidfun.sh")
@@ -55,12 +64,15 @@ if(EMSCRIPTEN)
   target_link_libraries(phago_core PRIVATE liquidfun)
   set_target_properties(phago_core PROPERTIES SUFFIX ".js")
   target_link_options(phago_core PRIVATE
-    -O3 -flto
+    ${PHAGO_WASM_OPT} -flto ${PHAGO_WASM_LINK_EXTRA}
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
     -sALLOW_MEMORY_GROWTH=1 -sABORTING_MALLOC=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
     "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"
     "-sEXPORTED_RUNTIME_METHODS=['HEAPU8','HEAPU32','HEAPF32','UTF8ToString','stringToUTF8','lengthBytesUTF8']")
   target_compile_options(phago PRIVATE -flto)
+  foreach(src IN LISTS PHAGO_WASM_SIZE_SOURCES)
+    set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/src/${src}" PROPERTIES COMPILE_OPTIONS "-Oz")
+  endforeach()
   target_compile_options(liquidfun PRIVATE -flto)
 elseif(PHAGO_TESTS)
   enable_testing()

@@ -6,9 +6,12 @@ import { snap } from './game_helpers';
 test.use({ viewport: { width: 480, height: 300 } });
 
 test('a loading indicator shows progress while the core loads, then goes away', async ({ page }) => {
-  // Slow the wasm download a little so the indicator can be seen.
+  // Hold the wasm back until the indicator has been seen (the page preloads it from its head, so
+  // a fixed delay can be over before the page's script shows anything).
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
   await page.route('**/*.wasm', async (route) => {
-    await new Promise((r) => setTimeout(r, 600));
+    await held;
     await route.continue();
   });
   await page.goto('/?mode=simulation&scene=test-feed');
@@ -16,6 +19,7 @@ test('a loading indicator shows progress while the core loads, then goes away', 
   await expect(loading).toBeVisible();
   await expect(loading).toContainText(/Loading/);
   await expect(loading).toContainText(/%/);
+  release();
   await expect(loading).toBeHidden({ timeout: 45_000 });
   expect((await snap(page)).error).toBeNull();
 });
@@ -44,4 +48,29 @@ test('without WebGL the page says so instead of staying blank', async ({ page })
   await expect(page.getByText(/WebGL/).first()).toBeVisible({ timeout: 30_000 });
   await expect(page.getByText(/Phago cannot start/)).toBeVisible();
   expect((await snap(page)).error).toMatch(/WebGL/);
+});
+
+test('the start screen shows before the physics core has arrived, and a mode chosen then starts once it has', async ({ page }) => {
+  // Hold the wasm back until the choice is made: the start screen must not wait for it.
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  let wasmServed = false;
+  await page.route('**/*.wasm', async (route) => {
+    await held;
+    wasmServed = true;
+    await route.continue();
+  });
+  await page.goto('/?seed=1&scene=test-feed');
+  await expect(page.locator('#start-game')).toBeVisible();
+  await expect(page.locator('#loading')).toBeHidden();
+  expect(wasmServed).toBe(false);
+  await page.locator('#start-game').click();
+  release();
+  await expect.poll(async () => (await snap(page)).state, { timeout: 45_000 }).toBe('playing');
+  const s = await snap(page);
+  expect(s.mode).toBe('game');
+  expect(s.error).toBeNull();
+  // The renderer's images were drawn off the main thread.
+  const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
+  expect(scripts.some((n) => /texture_worker-[^/]*\.js$/.test(n))).toBe(true);
 });

@@ -74,14 +74,9 @@ Amoeba::~Amoeba() {
 }
 
 void Amoeba::buildChain() {
-<<<<<<< HEAD
   const float reserve = spec_.chain.reserve;
   const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius * reserve / spec_.chain.linkSpacing)));
-  restLength_ = 2 * spec_.radius * std::sin(b2_pi / n) * reserve;
-=======
-  const int n = std::max(8, int(std::ceil(2 * b2_pi * spec_.radius / spec_.chain.linkSpacing)));
-  restLength_ = 2 * spec_.radius * phago_sinf(b2_pi / n);
->>>>>>> determinism
+  restLength_ = 2 * spec_.radius * phago_sinf(b2_pi / n) * reserve;
   for (int i = 0; i < n; ++i) {
     const float a = 2 * b2_pi * i / n;
     links_.push_back(createLink(b2Vec2(spec_.x + spec_.radius * phago_cosf(a), spec_.y + spec_.radius * phago_sinf(a))));

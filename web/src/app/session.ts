@@ -18,6 +18,7 @@ import { QualityControl } from './quality_control';
 import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type Snapshot } from './snapshot';
+import { markStartup } from './startup_marks';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 import { WorldLife, backgroundCount } from './world_life';
@@ -102,6 +103,7 @@ export class Session implements UiActions {
     progress(0.88, 'Building the world…');
     const world = life.replace(life.seed, this.quality.level);
     const s = world.state();
+    markStartup('world-created');
     progress(0.94, 'Preparing the microscope…');
     const r = await SceneRenderer.create({
       host: this.d.host,
@@ -113,6 +115,7 @@ export class Session implements UiActions {
       r.destroy();
       return;
     }
+    markStartup('renderer-created');
     this.renderer = r;
     this.camera.setViewport(r.width, r.height);
     this.initialZoom = this.camera.clampZoom(Math.min(r.width, r.height) / INITIAL_VIEW_SPAN);
