@@ -17,7 +17,8 @@ export function canvas2d(w: number, h: number): [Canvas2D, Ctx2D] {
   const c: Canvas2D = typeof document !== 'undefined' ? document.createElement('canvas') : new OffscreenCanvas(w, h);
   c.width = w;
   c.height = h;
-  const ctx = c.getContext('2d');
+  // eslint-disable-next-line @typescript-eslint/no-unnecessary-type-assertion -- on the union tsc sees RenderingContext
+  const ctx = c.getContext('2d') as Ctx2D | null;
   if (!ctx) throw new Error('2D canvas is unavailable, textures cannot be drawn');
   return [c, ctx];
 }
