@@ -29,6 +29,12 @@ try {
   initialError = e;
 }
 
+// ?muted=1 / ?muted=0 (the hosted page in an iframe): start muted or not, over the saved setting.
+const mutedParam = new URLSearchParams(location.search).get('muted');
+if (mutedParam !== null && mutedParam !== '0' && mutedParam !== '1' && initialError === undefined) {
+  initialError = new Error(`invalid ?muted=${JSON.stringify(mutedParam)}: expected 1 or 0`);
+}
+
 const app = new PhagoApp(document.getElementById('view')!, {
   params: params ?? { scene: null, seed: 1, mode: null, timeLimit: 90, quality: null },
   assetsUrl: defaultAssetsUrl(),
@@ -36,6 +42,7 @@ const app = new PhagoApp(document.getElementById('view')!, {
   updateUrl: true,
   lenientQuality: true,
   initialError,
+  muted: mutedParam === '1' ? true : mutedParam === '0' ? false : null,
 });
 
 (window as unknown as { phago: PhagoPage }).phago = {
@@ -57,6 +64,7 @@ if (embed) {
       await app.relaunch(validateOptions({ ...base, ...options }));
     },
     snapshot: () => app.snapshot(),
+    mute: (muted) => app.setMuted(muted),
     on: (type, fn) => app.events.on(type, fn),
   });
 }

@@ -2,6 +2,9 @@
 // settings, and the renderer's game hints. Its parts: the world's life (world_life.ts), the round
 // and its score and tips (round.ts), the quality level (quality_control.ts) and pausing when the
 // page is hidden (auto_pause.ts). The frame loop runs the frames; the UI only displays and forwards.
+// The instance's sound (web/src/audio) hears every running frame here, and only reads it.
+import type { GameSound } from '../audio/game_sound';
+import type { AudioState } from '../audio/sound_engine';
 import type { PhagoCore } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
 import { InputController } from '../input/input_controller';
@@ -43,6 +46,8 @@ export interface SessionDeps {
   emit?(type: 'score' | 'consume' | 'gameover', detail: object): void;
   /** Whether "New dish" writes the new seed into the page's URL (the standalone page only). */
   updateUrl?: boolean;
+  /** The instance's sound (it outlives a relaunch's session: one audio context per instance). */
+  sound?: GameSound;
 }
 
 export type SessionStats = FrameTimings & {
@@ -51,6 +56,9 @@ export type SessionStats = FrameTimings & {
   qualityAuto: boolean;
   /** wasm memory in bytes, for leak checks. */
   wasmBytes: number;
+  /** The audio context: 'none' before the first gesture, 'unavailable' without Web Audio. */
+  audio: AudioState;
+  muted: boolean;
 };
 
 export class Session implements UiActions {
@@ -162,6 +170,7 @@ export class Session implements UiActions {
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;
+    this.d.sound?.setPlaying(false);
     this.ui.dialogs.replace(this.ui.start);
     this.applyHints();
   }
@@ -211,6 +220,8 @@ export class Session implements UiActions {
     this.ui.simulationHelp = mode === 'simulation' && !this.touchUsed;
     this.ui.dialogs.replace(null);
     this.state = 'playing';
+    this.d.sound?.reset();
+    this.d.sound?.setPlaying(true);
     this.input?.releaseAll();
     this.loop?.resetClock();
     this.applyHints();
@@ -219,6 +230,7 @@ export class Session implements UiActions {
   pause(reason: PauseReason = 'user'): void {
     if (this.state !== 'playing') return;
     this.state = 'paused';
+    this.d.sound?.setPlaying(false);
     // Rewrite the buffer without stepping: the events of the last call have been read, and a
     // paused world's state (and hash) then holds the physics only, however the steps were grouped.
     this.life.world?.step(0);
@@ -232,6 +244,7 @@ export class Session implements UiActions {
     if (this.state !== 'paused') return;
     this.ui.dialogs.replace(null);
     this.state = 'playing';
+    this.d.sound?.setPlaying(true);
     this.input?.releaseAll();
     this.loop?.resetClock();
   }
@@ -281,6 +294,7 @@ export class Session implements UiActions {
   private endRound(round: Round): void {
     if (this.state === 'over') return;
     this.state = 'over';
+    this.d.sound?.setPlaying(false);
     this.input?.releaseAll();
     const result = round.finish();
     const seed = this.life.seed;
@@ -297,6 +311,8 @@ export class Session implements UiActions {
       else if (this.state === 'paused') this.resume();
     } else if (c === 'fps') {
       this.changeSettings({ showFps: !this.settings.showFps });
+    } else if (c === 'mute') {
+      this.toggleMute();
     } else if (c === 'help') {
       if (dialogs.top === this.ui.help) dialogs.pop();
       else {
@@ -318,6 +334,10 @@ export class Session implements UiActions {
     this.input?.setConsumeButton(held);
   }
 
+  toggleMute(): void {
+    this.changeSettings({ muted: !this.settings.muted });
+  }
+
   // ---- settings and quality ------------------------------------------------------------------------
 
   changeSettings(patch: Partial<Settings>): void {
@@ -331,6 +351,8 @@ export class Session implements UiActions {
     const s = this.settings;
     this.ui.box.classList.toggle('reduced-motion', s.reducedMotion);
     this.ui.fps.visible = s.showFps;
+    this.ui.hud.setMuted(s.muted);
+    this.d.sound?.setLevels({ volume: s.volume, effects: s.sounds, ambience: s.ambience, muted: s.muted });
     this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion });
     this.ui.settings.update(s, this.d.qualityDoc, this.quality.choice, this.quality.level.name);
   }
@@ -362,6 +384,7 @@ export class Session implements UiActions {
       round?.readEvents(s);
       this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
     }
+    this.d.sound?.frame(s, steps, round ? round.timeLeft(s) : null);
     if (round) {
       round.show(s, this.camera, this.touchUsed);
       if (round.isOver(s)) this.endRound(round);
@@ -427,6 +450,8 @@ export class Session implements UiActions {
       quality: this.quality.level.name,
       qualityAuto: this.quality.isAuto,
       wasmBytes: this.d.core.memoryBytes(),
+      audio: this.d.sound?.state ?? 'unavailable',
+      muted: this.settings.muted,
     };
   }
 
@@ -440,6 +465,7 @@ export class Session implements UiActions {
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
+    this.d.sound?.setPlaying(false);
     this.loop?.stop();
     this.loop = null;
     this.input?.dispose();

@@ -11,21 +11,29 @@ function memoryStore(): KeyValueStore & { data: Map<string, string> } {
 describe('settings', () => {
   it('round-trips through the store', () => {
     const store = memoryStore();
-    const s = { quality: 'low', effects: false, reducedMotion: true, showFps: true };
+    const s = { quality: 'low', effects: false, reducedMotion: true, showFps: true, volume: 0.35, sounds: false, ambience: true, muted: true };
     saveSettings(store, s);
     expect(loadSettings(store, defaultSettings())).toEqual(s);
   });
 
   it('falls back field by field on bad values, and on a store that throws', () => {
     const store = memoryStore();
-    store.setItem(SETTINGS_KEY, JSON.stringify({ quality: '../x', effects: 'yes', showFps: true }));
-    expect(loadSettings(store, defaultSettings(true))).toEqual({ quality: null, effects: true, reducedMotion: true, showFps: true });
+    store.setItem(SETTINGS_KEY, JSON.stringify({ quality: '../x', effects: 'yes', showFps: true, volume: 7, muted: 'no' }));
+    expect(loadSettings(store, defaultSettings(true))).toEqual({ ...defaultSettings(true), showFps: true });
     store.setItem(SETTINGS_KEY, '{not json');
     expect(loadSettings(store, defaultSettings())).toEqual(defaultSettings());
     const broken: KeyValueStore = { getItem: () => { throw new Error('denied'); }, setItem: () => { throw new Error('denied'); } };
     expect(loadSettings(broken, defaultSettings())).toEqual(defaultSettings());
     expect(() => saveSettings(broken, defaultSettings())).not.toThrow();
     expect(loadSettings(null, defaultSettings())).toEqual(defaultSettings());
+  });
+
+  it('keeps sound quiet-friendly by default: effects on, ambience off, not muted, whatever the motion preference', () => {
+    for (const reduced of [false, true]) {
+      const d = defaultSettings(reduced);
+      expect([d.sounds, d.ambience, d.muted]).toEqual([true, false, false]);
+      expect(d.volume).toBeGreaterThan(0);
+    }
   });
 });
 

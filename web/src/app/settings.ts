@@ -11,6 +11,14 @@ export interface Settings {
   reducedMotion: boolean;
   /** The FPS / physics-time overlay (also toggled with F). */
   showFps: boolean;
+  /** Master volume of the sound, 0 … 1. */
+  volume: number;
+  /** Sound effects (swallowing, digesting, score, the clock, UI clicks). */
+  sounds: boolean;
+  /** The quiet ambient bed (water, the lamp's hum); off by default. */
+  ambience: boolean;
+  /** All sound off (also toggled with M and the HUD's speaker button). */
+  muted: boolean;
 }
 
 export const SETTINGS_KEY = 'phago.settings.v1';
@@ -18,7 +26,7 @@ export const SETTINGS_KEY = 'phago.settings.v1';
 export type KeyValueStore = Pick<Storage, 'getItem' | 'setItem'>;
 
 export function defaultSettings(prefersReducedMotion = false): Settings {
-  return { quality: null, effects: true, reducedMotion: prefersReducedMotion, showFps: false };
+  return { quality: null, effects: true, reducedMotion: prefersReducedMotion, showFps: false, volume: 0.8, sounds: true, ambience: false, muted: false };
 }
 
 /** The page's localStorage, or null when it is unavailable. */
@@ -48,7 +56,8 @@ export function loadSettings(store: KeyValueStore | null, defaults: Settings): S
   }
   if (!j || typeof j !== 'object') return out;
   if (j.quality === null || (typeof j.quality === 'string' && /^[a-z0-9-]{1,32}$/.test(j.quality))) out.quality = j.quality;
-  for (const k of ['effects', 'reducedMotion', 'showFps'] as const) if (typeof j[k] === 'boolean') out[k] = j[k];
+  for (const k of ['effects', 'reducedMotion', 'showFps', 'sounds', 'ambience', 'muted'] as const) if (typeof j[k] === 'boolean') out[k] = j[k];
+  if (typeof j.volume === 'number' && j.volume >= 0 && j.volume <= 1) out.volume = j.volume;
   return out;
 }
 

@@ -2,6 +2,7 @@
 // listeners and session. Nothing module-level is shared between instances except the constructed
 // stylesheet (ui/styles.ts). mount() (mount.ts) wraps this in the public handle; the standalone
 // page (main.ts) uses it directly so it can report an error in its snapshot even when start-up fails.
+import { GameSound } from '../audio/game_sound';
 import type { InputLogDoc } from '../app/input_log';
 import { findLevel, parseQualityDoc, AUTO, type QualityDoc } from '../app/quality';
 import { Session, type SessionStats } from '../app/session';
@@ -28,6 +29,8 @@ export interface AppConfig {
   lenientQuality?: boolean;
   /** An error found before start (a bad URL parameter): shown instead of starting. */
   initialError?: unknown;
+  /** Start muted (true) or unmuted (false) whatever the saved setting; null/undefined: the setting. */
+  muted?: boolean | null;
 }
 
 /** The default base of scenes/ and quality.json: next to the library module, or the site's base. */
@@ -40,6 +43,8 @@ export function defaultAssetsUrl(): string {
 export class PhagoApp {
   readonly events = new Emitter();
   readonly ui: Ui;
+  /** The instance's sound: one audio context, kept across relaunches, closed on destroy. */
+  readonly sound: GameSound;
   readonly ready: Promise<void>;
   error: string | null = null;
   private session: Session | null = null;
@@ -62,10 +67,12 @@ export class PhagoApp {
         pause: () => this.session?.pause('user'),
         changeSettings: (p) => this.session?.changeSettings(p),
         consumeButton: (h) => this.session?.consumeButton(h),
+        toggleMute: () => this.session?.toggleMute(),
       },
       container,
     );
     const box = this.ui.box;
+    this.sound = new GameSound(box, config.windowKeys ? [box, window] : [box]);
     // A press on the view focuses the instance, so its keys (Q, Esc, …) reach it and no other.
     const focus = () => box.focus({ preventScroll: true });
     box.addEventListener('pointerdown', focus, true);
@@ -123,7 +130,9 @@ export class PhagoApp {
     progress(0.76, 'Loading the dish…');
     const store = browserStore();
     const prefersReduced = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-    this.session = this.newSession(core, qualityDoc, params, store, loadSettings(store, defaultSettings(prefersReduced)));
+    const settings = loadSettings(store, defaultSettings(prefersReduced));
+    if (typeof this.config.muted === 'boolean') settings.muted = this.config.muted;
+    this.session = this.newSession(core, qualityDoc, params, store, settings);
     this.qualityDoc = qualityDoc;
     await this.session.boot(progress);
     if (this.destroyed) return;
@@ -145,6 +154,7 @@ export class PhagoApp {
       },
       keyTarget: this.config.windowKeys ? window : this.ui.box,
       updateUrl: !!this.config.updateUrl,
+      sound: this.sound,
       emit: (type, detail) => this.events.emit(type, detail as never),
     });
     return session;
@@ -212,6 +222,12 @@ export class PhagoApp {
     return this.destroyed;
   }
 
+  /** Mutes or unmutes the sound (the same setting as M and the speaker button). */
+  setMuted(muted: boolean): void {
+    this.config.muted = muted;
+    this.session?.changeSettings({ muted });
+  }
+
   /** Frees the session (world, renderer, WebGL context, canvas, listeners), drops the wasm module
    * and removes the instance's DOM from the container. */
   destroy(): void {
@@ -219,6 +235,7 @@ export class PhagoApp {
     this.destroyed = true;
     this.session?.destroy();
     this.session = null;
+    this.sound.destroy();
     this.core = null;
     this.qualityDoc = null;
     this.resize?.disconnect();

@@ -8,7 +8,7 @@ import { mount, type PhagoHandle } from './mount';
 import type { PhagoOptions } from './options';
 
 const ATTRS: Record<string, keyof PhagoOptions> = {
-  mode: 'mode', scene: 'scene', quality: 'quality', seed: 'seed', 'time-limit': 'timeLimit', 'assets-url': 'assetsUrl',
+  mode: 'mode', scene: 'scene', quality: 'quality', seed: 'seed', 'time-limit': 'timeLimit', 'assets-url': 'assetsUrl', muted: 'muted',
 };
 
 export class PhagoGameElement extends HTMLElement {
@@ -61,6 +61,10 @@ export class PhagoGameElement extends HTMLElement {
 
   restart(options?: PhagoOptions): Promise<void> {
     return this.handle ? this.handle.restart(options) : Promise.resolve();
+  }
+
+  mute(muted = true): void {
+    this.handle?.mute(muted);
   }
 
   snapshot(): Snapshot | null {

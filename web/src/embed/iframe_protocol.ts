@@ -1,6 +1,6 @@
 // The hosted page in an iframe (docs/embedding.md): `?embed=1&allow=<origin>,<origin>` turns on a
 // postMessage protocol, version 1.
-//   parent → frame  { phago: 1, id?, command: 'pause'|'resume'|'restart'|'snapshot', options? }
+//   parent → frame  { phago: 1, id?, command: 'pause'|'resume'|'restart'|'snapshot'|'mute', options?, muted? }
 //   frame → parent  { phago: 1, reply: <command>, id, ok: true, result? } | { …, ok: false, error }
 //                   { phago: 1, event: 'ready'|'score'|'consume'|'gameover'|'error', detail }
 // Commands are taken only from the parent window and only from an allow-listed origin; anything
@@ -10,7 +10,7 @@ import { EVENT_NAMES, type PhagoEventName } from './events';
 import { OPTION_NAMES, type PhagoOptions } from './options';
 
 export const PROTOCOL_VERSION = 1;
-export const COMMANDS = ['pause', 'resume', 'restart', 'snapshot'] as const;
+export const COMMANDS = ['pause', 'resume', 'restart', 'snapshot', 'mute'] as const;
 type Command = (typeof COMMANDS)[number];
 
 export interface CommandMessage {
@@ -18,6 +18,8 @@ export interface CommandMessage {
   id: string | number | null;
   command: Command;
   options?: PhagoOptions;
+  /** `mute` only: true (the default) mutes, false unmutes. */
+  muted?: boolean;
 }
 
 /** The embed settings from the page's URL, or null when it is not embedded. */
@@ -56,14 +58,16 @@ export function parseCommand(data: unknown): CommandMessage | null {
     if (m.command !== 'restart' || typeof m.options !== 'object' || m.options === null || Array.isArray(m.options)) return null;
     const o: Record<string, string | number> = {};
     for (const [k, v] of Object.entries(m.options as Record<string, unknown>)) {
-      // assetsUrl is not accepted from outside: the frame fetches only its own files.
-      if (k === 'assetsUrl' || !(OPTION_NAMES as readonly string[]).includes(k)) return null;
+      // assetsUrl is not accepted from outside: the frame fetches only its own files; sound has its command.
+      if (k === 'assetsUrl' || k === 'muted' || !(OPTION_NAMES as readonly string[]).includes(k)) return null;
       if (typeof v !== 'string' && typeof v !== 'number') return null;
       o[k] = v;
     }
     options = o;
   }
-  return { phago: 1, id: (id as string | number | undefined) ?? null, command: m.command as Command, ...(options ? { options } : {}) };
+  if (m.muted !== undefined && (m.command !== 'mute' || typeof m.muted !== 'boolean')) return null;
+  const muted = m.command === 'mute' ? { muted: m.muted !== false } : {};
+  return { phago: 1, id: (id as string | number | undefined) ?? null, command: m.command as Command, ...(options ? { options } : {}), ...muted };
 }
 
 export interface ProtocolTarget {
@@ -71,6 +75,7 @@ export interface ProtocolTarget {
   resume(): void;
   restart(options?: PhagoOptions): Promise<void> | void;
   snapshot(): unknown;
+  mute(muted: boolean): void;
   on(type: PhagoEventName, fn: (detail: unknown) => void): unknown;
 }
 
@@ -98,6 +103,7 @@ export function listenForCommands(win: Window, allow: readonly string[], target:
       else if (cmd.command === 'resume') target.resume();
       else if (cmd.command === 'restart') await target.restart(cmd.options);
       else if (cmd.command === 'snapshot') result = target.snapshot();
+      else if (cmd.command === 'mute') target.mute(cmd.muted !== false);
       post({ ...reply, ok: true, ...(result !== undefined ? { result } : {}) }, e.origin);
     } catch (err) {
       post({ ...reply, ok: false, error: err instanceof Error ? err.message : String(err) }, e.origin);

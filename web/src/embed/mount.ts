@@ -3,7 +3,7 @@ import type { SessionStats } from '../app/session';
 import type { Snapshot } from '../app/snapshot';
 import { PhagoApp, defaultAssetsUrl } from './app';
 import type { PhagoEventName, PhagoListener } from './events';
-import { validateOptions, type PhagoOptions } from './options';
+import { mutedOption, validateOptions, type PhagoOptions } from './options';
 
 export interface PhagoHandle {
   /** Stops the physics and shows the pause menu (no-op unless playing). */
@@ -13,6 +13,8 @@ export interface PhagoHandle {
   /** A fresh round from the same seed; with options, a fresh instance state with these options
    * merged over the current ones (same wasm module, new world and renderer). */
   restart(options?: PhagoOptions): Promise<void>;
+  /** Mutes (true, the default) or unmutes (false) the sound; the player's setting, like M. */
+  mute(muted?: boolean): void;
   /** The stable JSON snapshot (docs/snapshot.md). */
   snapshot(): Snapshot;
   /** Diagnostic frame timings and wasm memory (not part of the stable snapshot); null before the first frame. */
@@ -38,8 +40,10 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
   let current: PhagoOptions = { ...(options ?? {}) };
   let initialError: unknown;
   let params;
+  let muted: boolean | null = null;
   try {
     params = validateOptions(options);
+    muted = mutedOption(options);
   } catch (e) {
     initialError = e;
   }
@@ -47,6 +51,7 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
     params: params ?? { scene: null, seed: 1, mode: null, timeLimit: 90, quality: null },
     assetsUrl: new URL(current.assetsUrl ?? defaultAssetsUrl(), document.baseURI).href,
     initialError,
+    muted,
   });
   const handle: PhagoHandle = {
     element,
@@ -61,9 +66,13 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
         return;
       }
       const merged = { ...current, ...next };
-      await app.relaunch(validateOptions(merged));
+      const params = validateOptions(merged);
+      const m = mutedOption(next);
+      await app.relaunch(params);
       current = merged;
+      if (m !== null) app.setMuted(m);
     },
+    mute: (muted = true) => app.setMuted(muted !== false),
     snapshot: () => app.snapshot(),
     stats: () => app.stats(),
     destroy: () => app.destroy(),

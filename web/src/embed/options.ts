@@ -17,12 +17,24 @@ export interface PhagoOptions {
   /** Where scenes/ and quality.json are fetched from (default: next to the module, or the
    * site's base on the hosted page). */
   assetsUrl?: string | null;
+  /** Start with the sound muted (true, or "true"/"" as an attribute; "false" unmutes). Default: the
+   * player's saved setting (unmuted). */
+  muted?: boolean | string | null;
 }
 
-export const OPTION_NAMES = ['mode', 'scene', 'quality', 'seed', 'timeLimit', 'assetsUrl'] as const;
+export const OPTION_NAMES = ['mode', 'scene', 'quality', 'seed', 'timeLimit', 'assetsUrl', 'muted'] as const;
 
 export class EmbedOptionError extends Error {
   override name = 'EmbedOptionError';
+}
+
+/** The `muted` option: true / false, or null when not given; throws EmbedOptionError. */
+export function mutedOption(options: { muted?: unknown } | null | undefined): boolean | null {
+  const v = options?.muted;
+  if (v === undefined || v === null) return null;
+  if (v === true || v === 'true' || v === '') return true;
+  if (v === false || v === 'false') return false;
+  throw new EmbedOptionError(`invalid Phago option muted=${JSON.stringify(v)}: expected true or false`);
 }
 
 /** Checked launch parameters from options; throws EmbedOptionError. */
@@ -35,10 +47,11 @@ export function validateOptions(options: unknown): LaunchParams {
     if (!(OPTION_NAMES as readonly string[]).includes(k)) {
       throw new EmbedOptionError(`unknown Phago option "${k}": the options are ${OPTION_NAMES.join(', ')}`);
     }
-    if (v === undefined || v === null || k === 'assetsUrl') continue;
+    if (v === undefined || v === null || k === 'assetsUrl' || k === 'muted') continue;
     if (typeof v !== 'string' && typeof v !== 'number') throw new EmbedOptionError(`invalid Phago option ${k}=${JSON.stringify(v)}: expected a string or a number`);
     q.set(k, String(v));
   }
+  mutedOption(o);
   if (o.assetsUrl !== undefined && o.assetsUrl !== null && typeof o.assetsUrl !== 'string') throw new EmbedOptionError('invalid Phago option assetsUrl: expected a URL string');
   if (q.get('quality') !== null && !/^[a-z0-9-]+$/.test(q.get('quality')!)) {
     throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q.get('quality'))}: a quality level name or "auto"`);

@@ -96,6 +96,7 @@ describe('page commands and touch', () => {
     expect(keyCommand('KeyP')).toBe('pause');
     expect(keyCommand('KeyF')).toBe('fps');
     expect(keyCommand('KeyH')).toBe('help');
+    expect(keyCommand('KeyM')).toBe('mute');
     expect(keyCommand('KeyQ')).toBeNull();
     expect(keyAction('KeyP')).toBeNull();
   });

@@ -3,7 +3,7 @@
 /** Held controls of the cell and the camera. */
 export type KeyAction = 'zoomIn' | 'zoomOut' | 'consume';
 /** One-shot commands of the page (pause menu, overlays). */
-export type KeyCommand = 'pause' | 'fps' | 'help';
+export type KeyCommand = 'pause' | 'fps' | 'help' | 'mute';
 
 const BINDINGS: Readonly<Record<string, KeyAction>> = {
   KeyA: 'zoomOut',
@@ -16,6 +16,7 @@ const COMMANDS: Readonly<Record<string, KeyCommand>> = {
   KeyP: 'pause',
   KeyF: 'fps',
   KeyH: 'help',
+  KeyM: 'mute',
 };
 
 export function keyAction(code: string): KeyAction | null {
@@ -35,6 +36,7 @@ export const KEY_HELP: readonly { keys: string[]; action: string }[] = [
   { keys: ['Esc', 'P'], action: 'Pause and resume' },
   { keys: ['F'], action: 'Show or hide the FPS and physics-time overlay' },
   { keys: ['H'], action: 'Show this help' },
+  { keys: ['M', 'Speaker button'], action: 'Mute or unmute the sound' },
   { keys: ['Tab', 'Enter'], action: 'Move between and press buttons in menus' },
 ];
 

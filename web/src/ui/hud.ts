@@ -1,5 +1,6 @@
 // The head-up display (thesis 3.3.2): score and time left over the microscope view, a line of
-// advice for newcomers (game mode), and a pause button (touch users have no Esc key).
+// advice for newcomers (game mode), a pause button (touch users have no Esc key) and a speaker
+// button that mutes the sound (also M).
 import { formatTimeLeft } from '../app/game_rules';
 import type { Mode } from '../app/url_params';
 import { h, setText } from './dom';
@@ -14,10 +15,11 @@ export class Hud {
   private readonly best: HTMLElement;
   private readonly tip: HTMLElement;
   private readonly simLabel: HTMLElement;
+  private readonly muteButton: HTMLButtonElement;
   private lastScore = -1;
   private gainTimer = 0;
 
-  constructor(pause: () => void) {
+  constructor(pause: () => void, toggleMute: () => void) {
     this.score = h('span', { class: 'hud-value', id: 'hud-score', 'aria-live': 'off' }, '0');
     this.gain = h('span', { class: 'hud-gain', id: 'hud-gain', 'aria-hidden': 'true' });
     this.time = h('span', { class: 'hud-value', id: 'hud-time' }, '1:30');
@@ -33,7 +35,9 @@ export class Hud {
     this.simLabel = h('div', { class: 'hud-sim', id: 'hud-sim' }, 'Simulation');
     const pauseButton = h('button', { class: 'hud-pause', id: 'hud-pause', title: 'Pause (Esc)', 'aria-label': 'Pause (Esc or P)', onclick: () => pause() },
       h('span', { class: 'pause-icon', 'aria-hidden': 'true' }));
-    this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, pauseButton);
+    this.muteButton = h('button', { class: 'hud-mute', id: 'hud-mute', title: 'Mute (M)', 'aria-label': 'Mute sound (M)', 'aria-pressed': 'false', onclick: () => toggleMute() },
+      h('span', { class: 'speaker-icon', 'aria-hidden': 'true' }));
+    this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, this.muteButton, pauseButton);
   }
 
   set visible(v: boolean) {
@@ -56,6 +60,13 @@ export class Hud {
     setText(this.time, formatTimeLeft(timeLeft));
     this.timeBox.classList.toggle('low', timeLeft < 10);
     setText(this.best, best > 0 ? `best ${best}` : '');
+  }
+
+  /** Shows whether the sound is muted on the speaker button. */
+  setMuted(muted: boolean): void {
+    this.muteButton.setAttribute('aria-pressed', String(muted));
+    this.muteButton.classList.toggle('muted', muted);
+    this.muteButton.title = muted ? 'Unmute (M)' : 'Mute (M)';
   }
 
   setTip(text: string): void {

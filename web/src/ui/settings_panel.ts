@@ -1,5 +1,5 @@
 // Settings, remembered in localStorage: quality (the levels of public/quality.json and auto),
-// effects on/off, reduced motion, the FPS overlay.
+// effects on/off, reduced motion, the FPS overlay, and the sound: volume, effects, ambience, mute.
 import { AUTO, type QualityDoc } from '../app/quality';
 import type { Settings } from '../app/settings';
 import type { Panel } from './dialogs';
@@ -13,6 +13,11 @@ export class SettingsPanel implements Panel {
   private readonly effects: HTMLInputElement;
   private readonly reducedMotion: HTMLInputElement;
   private readonly showFps: HTMLInputElement;
+  private readonly volume: HTMLInputElement;
+  private readonly volumeValue: HTMLElement;
+  private readonly sounds: HTMLInputElement;
+  private readonly ambience: HTMLInputElement;
+  private readonly muted: HTMLInputElement;
   private doc: QualityDoc | null = null;
   private active = '';
 
@@ -20,7 +25,7 @@ export class SettingsPanel implements Panel {
     this.quality = h('select', { id: 'setting-quality', 'aria-describedby': 'setting-quality-note' });
     this.quality.addEventListener('change', () => this.change({ quality: this.quality.value }));
     this.qualityNote = h('p', { class: 'setting-note', id: 'setting-quality-note' });
-    const check = (id: string, key: 'effects' | 'reducedMotion' | 'showFps') => {
+    const check = (id: string, key: 'effects' | 'reducedMotion' | 'showFps' | 'sounds' | 'ambience' | 'muted') => {
       const input = h('input', { type: 'checkbox', id });
       input.addEventListener('change', () => this.change({ [key]: input.checked }));
       return input;
@@ -28,6 +33,12 @@ export class SettingsPanel implements Panel {
     this.effects = check('setting-effects', 'effects');
     this.reducedMotion = check('setting-reduced-motion', 'reducedMotion');
     this.showFps = check('setting-fps', 'showFps');
+    this.sounds = check('setting-sounds', 'sounds');
+    this.ambience = check('setting-ambience', 'ambience');
+    this.muted = check('setting-muted', 'muted');
+    this.volume = h('input', { type: 'range', id: 'setting-volume', min: 0, max: 100, step: 5 });
+    this.volumeValue = h('output', { for: 'setting-volume', class: 'setting-note' });
+    this.volume.addEventListener('input', () => this.change({ volume: Number(this.volume.value) / 100 }));
     const toggle = (input: HTMLInputElement, label: string, note: string) =>
       h('label', { class: 'toggle', for: input.id }, input, h('span', {}, h('b', {}, label), h('small', {}, note)));
     this.el = h(
@@ -38,6 +49,10 @@ export class SettingsPanel implements Panel {
       toggle(this.effects, 'Effects', 'Blur, the out-of-focus background layer and film grain'),
       toggle(this.reducedMotion, 'Reduced motion', 'Still background, no flicker, no animated menus'),
       toggle(this.showFps, 'Show FPS', 'Frame rate and physics time overlay (also F)'),
+      h('div', { class: 'setting' }, h('label', { for: 'setting-volume' }, h('b', {}, 'Volume')), this.volume, this.volumeValue),
+      toggle(this.sounds, 'Sound effects', 'Swallowing, digesting, points, the last seconds, clicks'),
+      toggle(this.ambience, 'Ambience', 'A quiet bed of water and the lamp’s hum'),
+      toggle(this.muted, 'Mute', 'All sound off (also M and the speaker button)'),
       h('div', { class: 'row' }, h('button', { class: 'btn btn-primary', id: 'settings-close', onclick: () => close() }, 'Done')),
     );
   }
@@ -56,6 +71,11 @@ export class SettingsPanel implements Panel {
     this.effects.checked = settings.effects;
     this.reducedMotion.checked = settings.reducedMotion;
     this.showFps.checked = settings.showFps;
+    this.volume.value = String(Math.round(settings.volume * 100));
+    setText(this.volumeValue, `${Math.round(settings.volume * 100)} %`);
+    this.sounds.checked = settings.sounds;
+    this.ambience.checked = settings.ambience;
+    this.muted.checked = settings.muted;
     this.describe(choice);
   }
 

@@ -25,6 +25,7 @@ export interface UiActions {
   pause(): void;
   changeSettings(patch: Partial<Settings>): void;
   consumeButton(held: boolean): void;
+  toggleMute(): void;
 }
 
 export class Ui {
@@ -65,7 +66,7 @@ export class Ui {
         h('p', {}, 'Reload the page after fixing the problem. Nothing is sent anywhere: Phago runs entirely in this browser.')),
     );
     this.simHelp = h('div', { class: 'phago-help-line', id: 'help-line', hidden: true },
-      'hold left mouse: crawl · Q: consume · A / D or wheel: zoom · Esc: pause · F: FPS · H: help');
+      'hold left mouse: crawl · Q: consume · A / D or wheel: zoom · Esc: pause · M: mute · F: FPS · H: help');
     const loadingEl = h(
       'div',
       { class: 'phago-loading', id: 'loading', role: 'progressbar', 'aria-label': 'Loading Phago', 'aria-valuemin': 0, 'aria-valuemax': 100, 'aria-valuenow': 0 },
@@ -76,7 +77,7 @@ export class Ui {
     container.appendChild(this.box);
     this.loading = new LoadingView(loadingEl);
 
-    this.hud = new Hud(() => actions.pause());
+    this.hud = new Hud(() => actions.pause(), () => actions.toggleMute());
     this.fps = new FpsOverlay();
     this.touch = new TouchControls((held) => actions.consumeButton(held));
     this.noticeText = h('span', {});
