@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { embedConfig, normaliseOrigin, parseCommand } from './iframe_protocol';
-import { EmbedOptionError, validateOptions } from './options';
+import { EmbedOptionError, mutedOption, validateOptions } from './options';
 
 describe('embed options', () => {
   it('accepts the documented options, as numbers or strings', () => {
@@ -22,6 +22,14 @@ describe('embed options', () => {
     expect(() => validateOptions(o)).toThrow(EmbedOptionError);
     expect(() => validateOptions(o)).toThrow(text);
   });
+  it('takes muted as a boolean or an attribute string, and rejects anything else', () => {
+    expect(mutedOption({ muted: true })).toBe(true);
+    expect(mutedOption({ muted: '' })).toBe(true);
+    expect(mutedOption({ muted: 'false' })).toBe(false);
+    expect(mutedOption({})).toBeNull();
+    expect(() => validateOptions({ muted: 'loud' })).toThrow('muted="loud"');
+    expect(validateOptions({ muted: true, seed: 3 })).toMatchObject({ seed: 3 });
+  });
 });
 
 describe('iframe protocol', () => {
@@ -37,7 +45,11 @@ describe('iframe protocol', () => {
     expect(parseCommand({ phago: 1, command: 'restart', options: { seed: 3, mode: 'game' } })).toEqual({
       phago: 1, id: null, command: 'restart', options: { seed: 3, mode: 'game' },
     });
+    expect(parseCommand({ phago: 1, command: 'mute' })).toEqual({ phago: 1, id: null, command: 'mute', muted: true });
+    expect(parseCommand({ phago: 1, command: 'mute', muted: false })).toEqual({ phago: 1, id: null, command: 'mute', muted: false });
     for (const bad of [
+      { phago: 1, command: 'mute', muted: 'no' }, { phago: 1, command: 'pause', muted: true },
+      { phago: 1, command: 'restart', options: { muted: true } },
       'pause', null, [], { phago: 2, command: 'pause' }, { phago: '1', command: 'pause' }, { phago: 1, command: 'eval' },
       { phago: 1, command: 'pause', options: {} }, { phago: 1, command: 'restart', options: { assetsUrl: 'https://evil' } },
       { phago: 1, command: 'restart', options: { seed: { toString: 'x' } } }, { phago: 1, command: 'snapshot', id: {} },
