@@ -1,0 +1,83 @@
+// Sound in the real browser: no audio context before a user gesture, one running after a click,
+// M and the HUD's speaker button mute, reduced motion does not silence it, and a browser without
+// Web Audio still plays.
+import { expect, test, type Page } from '@playwright/test';
+import { collectErrors, mainCanvas, snapshot, waitForRunning, waitSimSeconds } from './helpers';
+
+/** Counts AudioContext constructions on the page (window.__audioContexts). */
+async function countContexts(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const Real = window.AudioContext;
+    const w = window as unknown as { __audioContexts: number };
+    w.__audioContexts = 0;
+    window.AudioContext = class extends Real {
+      constructor(options?: AudioContextOptions) {
+        super(options);
+        w.__audioContexts++;
+      }
+    };
+  });
+}
+
+const contexts = (page: Page) => page.evaluate(() => (window as unknown as { __audioContexts: number }).__audioContexts);
+const audio = (page: Page) => page.evaluate(() => window.phago!.stats()!);
+
+test('no audio context exists before a gesture; a click starts one that runs, even with reduced motion', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await countContexts(page);
+  await page.goto('/?mode=game');
+  await waitForRunning(page, 30);
+  expect(await contexts(page)).toBe(0);
+  expect((await audio(page)).audio).toBe('none');
+  const canvas = await mainCanvas(page);
+  await canvas.click({ position: { x: 40, y: 40 } });
+  await expect.poll(async () => (await audio(page)).audio, { timeout: 5000 }).toBe('running');
+  await canvas.click({ position: { x: 60, y: 60 } });
+  expect(await contexts(page), 'one context per instance').toBe(1);
+  expect(errors).toEqual([]);
+});
+
+test('M mutes and unmutes, the speaker button shows it and toggles it, and the setting is remembered', async ({ page }) => {
+  await page.goto('/?mode=game');
+  await waitForRunning(page, 10);
+  const button = page.getByRole('button', { name: /mute sound/i });
+  await expect(button).toBeVisible();
+  await expect(button).toHaveAttribute('aria-pressed', 'false');
+  await page.keyboard.press('m');
+  expect((await audio(page)).muted).toBe(true);
+  await expect(button).toHaveAttribute('aria-pressed', 'true');
+  await page.screenshot({ path: 'test-results/sound-muted-hud.png' });
+  await page.keyboard.press('m');
+  expect((await audio(page)).muted).toBe(false);
+  await button.click();
+  expect((await audio(page)).muted).toBe(true);
+  await expect(button).toHaveAttribute('aria-pressed', 'true');
+  // The pointer press on the button was a gesture: the context exists (and stays muted).
+  expect((await audio(page)).audio).toBe('running');
+  await page.reload();
+  await waitForRunning(page, 5);
+  expect((await audio(page)).muted, 'mute is remembered like the other settings').toBe(true);
+});
+
+test('without Web Audio the page still plays, with no errors', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.addInitScript(() => {
+    delete (window as unknown as { AudioContext?: unknown }).AudioContext;
+    delete (window as unknown as { webkitAudioContext?: unknown }).webkitAudioContext;
+  });
+  await page.goto('/?mode=game');
+  await waitForRunning(page, 10);
+  const canvas = await mainCanvas(page);
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width * 0.8, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.keyboard.press('m');
+  await waitSimSeconds(page, 1.5);
+  await page.mouse.up();
+  expect((await audio(page)).audio).toBe('unavailable');
+  const s = await snapshot(page);
+  expect(s.error).toBeNull();
+  expect(s.state).toBe('playing');
+  expect(errors).toEqual([]);
+});
