@@ -16,13 +16,17 @@ describe('sound cues', () => {
     expect(c.frame(frame({ events: [{ type: EventType.Absorbed, kind: ObjectKind.Agar, cell: PLAYER }] })).play).toEqual(['swallowAgar']);
     expect(c.frame(frame({ events: [{ type: EventType.Absorbed, kind: ObjectKind.RigidCell, cell: PLAYER }] })).play).toEqual(['swallowCell']);
     // Another cell's events, leaks and failures are silent.
-    expect(c.frame(frame({
-      events: [
-        { type: EventType.Absorbed, kind: ObjectKind.RigidCell, cell: PLAYER + 1 },
-        { type: EventType.ParticleLeaked, kind: ObjectKind.Particle, cell: PLAYER },
-        { type: EventType.AbsorptionFailed, kind: ObjectKind.Agar, cell: PLAYER },
-      ],
-    })).play).toEqual([]);
+    expect(
+      c.frame(
+        frame({
+          events: [
+            { type: EventType.Absorbed, kind: ObjectKind.RigidCell, cell: PLAYER + 1 },
+            { type: EventType.ParticleLeaked, kind: ObjectKind.Particle, cell: PLAYER },
+            { type: EventType.AbsorptionFailed, kind: ObjectKind.Agar, cell: PLAYER },
+          ],
+        }),
+      ).play,
+    ).toEqual([]);
   });
 
   it('plays each cue once a frame however many events there are', () => {

@@ -7,11 +7,29 @@ import type { CueName } from './sound_cues';
 class FakeParam {
   value = 0;
   readonly calls: string[] = [];
-  setValueAtTime(v: number) { this.calls.push('set'); this.value = v; return this; }
-  linearRampToValueAtTime(v: number) { this.calls.push('linear'); this.value = v; return this; }
-  exponentialRampToValueAtTime(v: number) { this.calls.push('exp'); this.value = v; return this; }
-  setTargetAtTime(v: number) { this.calls.push('target'); this.value = v; return this; }
-  cancelScheduledValues() { return this; }
+  setValueAtTime(v: number) {
+    this.calls.push('set');
+    this.value = v;
+    return this;
+  }
+  linearRampToValueAtTime(v: number) {
+    this.calls.push('linear');
+    this.value = v;
+    return this;
+  }
+  exponentialRampToValueAtTime(v: number) {
+    this.calls.push('exp');
+    this.value = v;
+    return this;
+  }
+  setTargetAtTime(v: number) {
+    this.calls.push('target');
+    this.value = v;
+    return this;
+  }
+  cancelScheduledValues() {
+    return this;
+  }
 }
 
 class FakeNode {
@@ -25,12 +43,27 @@ class FakeNode {
   readonly frequency = new FakeParam();
   readonly Q = new FakeParam();
   readonly playbackRate = new FakeParam();
-  constructor(readonly kind: string, private readonly ctx: FakeContext) { ctx.nodes.push(this); }
-  connect(n: FakeNode) { this.out.push(n); return n; }
-  start() { this.started++; this.ctx.starts.push(this); }
-  stop() { this.stopped++; }
+  constructor(
+    readonly kind: string,
+    private readonly ctx: FakeContext,
+  ) {
+    ctx.nodes.push(this);
+  }
+  connect(n: FakeNode) {
+    this.out.push(n);
+    return n;
+  }
+  start() {
+    this.started++;
+    this.ctx.starts.push(this);
+  }
+  stop() {
+    this.stopped++;
+  }
   /** Whether a path leads from this node to the destination. */
-  reaches(target: FakeNode): boolean { return this === target || this.out.some((n) => n.reaches(target)); }
+  reaches(target: FakeNode): boolean {
+    return this === target || this.out.some((n) => n.reaches(target));
+  }
 }
 
 class FakeContext {
@@ -40,15 +73,37 @@ class FakeContext {
   currentTime = 1;
   sampleRate = 8000;
   readonly destination = new FakeNode('destination', this);
-  createGain() { return new FakeNode('gain', this); }
-  createOscillator() { return new FakeNode('oscillator', this); }
-  createBiquadFilter() { return new FakeNode('filter', this); }
-  createBufferSource() { return new FakeNode('buffer', this); }
-  createBuffer(_ch: number, n: number) { const d = new Float32Array(n); return { getChannelData: () => d, data: d }; }
-  resume() { this.state = 'running'; return Promise.resolve(); }
-  suspend() { this.state = 'suspended'; return Promise.resolve(); }
-  close() { this.state = 'closed'; return Promise.resolve(); }
-  sources() { return this.nodes.filter((n) => n.kind === 'oscillator' || n.kind === 'buffer'); }
+  createGain() {
+    return new FakeNode('gain', this);
+  }
+  createOscillator() {
+    return new FakeNode('oscillator', this);
+  }
+  createBiquadFilter() {
+    return new FakeNode('filter', this);
+  }
+  createBufferSource() {
+    return new FakeNode('buffer', this);
+  }
+  createBuffer(_ch: number, n: number) {
+    const d = new Float32Array(n);
+    return { getChannelData: () => d, data: d };
+  }
+  resume() {
+    this.state = 'running';
+    return Promise.resolve();
+  }
+  suspend() {
+    this.state = 'suspended';
+    return Promise.resolve();
+  }
+  close() {
+    this.state = 'closed';
+    return Promise.resolve();
+  }
+  sources() {
+    return this.nodes.filter((n) => n.kind === 'oscillator' || n.kind === 'buffer');
+  }
 }
 
 const LEVELS: SoundLevels = { volume: 0.8, effects: true, ambience: false, muted: false };
@@ -56,7 +111,10 @@ const LEVELS: SoundLevels = { volume: 0.8, effects: true, ambience: false, muted
 async function running(levels: SoundLevels = LEVELS): Promise<{ engine: SoundEngine; ctx: FakeContext; created: () => number }> {
   let made = 0;
   const ctx = new FakeContext();
-  const engine = new SoundEngine(() => { made++; return ctx as unknown as AudioContext; });
+  const engine = new SoundEngine(() => {
+    made++;
+    return ctx as unknown as AudioContext;
+  });
   engine.setLevels(levels);
   engine.unlock();
   await Promise.resolve();
@@ -66,7 +124,10 @@ async function running(levels: SoundLevels = LEVELS): Promise<{ engine: SoundEng
 describe('sound engine', () => {
   it('creates no context and plays nothing before the first gesture', () => {
     let made = 0;
-    const engine = new SoundEngine(() => { made++; return new FakeContext() as unknown as AudioContext; });
+    const engine = new SoundEngine(() => {
+      made++;
+      return new FakeContext() as unknown as AudioContext;
+    });
     engine.setLevels(LEVELS);
     engine.setPlaying(true);
     expect(engine.play('score')).toBe(false);
@@ -166,6 +227,10 @@ describe('sound engine', () => {
     expect(() => engine.unlock()).not.toThrow();
     expect(engine.state).toBe('unavailable');
     expect(engine.play('end')).toBe(false);
-    expect(() => { engine.setDigest(true); engine.setHidden(true); engine.close(); }).not.toThrow();
+    expect(() => {
+      engine.setDigest(true);
+      engine.setHidden(true);
+      engine.close();
+    }).not.toThrow();
   });
 });
