@@ -137,6 +137,41 @@ window.send = (msg) => document.getElementById('f').contentWindow.postMessage(ms
   await page.goto(`${origin}/parent.html`);
   return origin;
 }
+test('sound: each instance makes its own audio context on its first click; the muted option and mute() mute it; destroy() closes it', async ({ page }) => {
+  test.setTimeout(150_000);
+  await page.addInitScript(() => {
+    const Real = window.AudioContext;
+    const made: AudioContext[] = ((window as any).contexts = []);
+    window.AudioContext = class extends Real {
+      constructor(options?: AudioContextOptions) {
+        super(options);
+        made.push(this);
+      }
+    };
+  });
+  await libraryPage(page);
+  const ok = await page.evaluate(() => Promise.all([
+    (window as any).mountAt('a', { mode: 'simulation', seed: 3, quality: 'low' }),
+    (window as any).mountAt('b', { mode: 'simulation', seed: 4, quality: 'low', muted: true }),
+  ]));
+  expect(ok).toEqual([true, true]);
+  await page.waitForFunction(() => ['a', 'b'].every((i) => (window as any).games[i].stats()), null, { timeout: 60_000 });
+  const sound = () => page.evaluate(() => ({
+    a: (window as any).games.a.stats(), b: (window as any).games.b.stats(), made: (window as any).contexts.length as number,
+  }));
+  expect(await sound()).toMatchObject({ a: { audio: 'none', muted: false }, b: { audio: 'none', muted: true }, made: 0 });
+  await page.locator('#a canvas').click({ position: { x: 20, y: 20 } });
+  await expect.poll(async () => (await sound()).a.audio, { timeout: 5000 }).toBe('running');
+  expect(await sound()).toMatchObject({ b: { audio: 'none' }, made: 1 });
+  await page.locator('#b canvas').click({ position: { x: 20, y: 20 } });
+  await expect.poll(async () => (await sound()).made, { timeout: 5000 }).toBe(2);
+  await page.evaluate(() => (window as any).games.a.mute());
+  expect(await sound()).toMatchObject({ a: { muted: true }, b: { muted: true } });
+  await page.evaluate(() => (window as any).games.b.mute(false));
+  expect(await sound()).toMatchObject({ a: { muted: true }, b: { muted: false } });
+  await page.evaluate(() => (window as any).games.a.destroy());
+  await expect.poll(() => page.evaluate(() => (window as any).contexts.map((c: AudioContext) => c.state)), { timeout: 5000 }).toEqual(['closed', 'running']);
+});
 
 const servers: http.Server[] = [];
 test.afterEach(() => {
@@ -178,6 +213,12 @@ test('iframe protocol: commands from an allow-listed origin work and events arri
   await expect.poll(async () => (await frameSnap(page)).state, { timeout: 20_000 }).toBe('paused');
   replies = await page.evaluate(() => (window as any).received.filter((m: any) => m.data?.id === 'p').map((m: any) => m.data));
   expect(replies).toEqual([{ phago: 1, reply: 'pause', id: 'p', ok: true }]);
+
+  // mute: the frame's sound setting follows it.
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'm', command: 'mute' }));
+  await expect.poll(() => frame(page).evaluate(() => (window as any).phago.stats().muted), { timeout: 20_000 }).toBe(true);
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'u', command: 'mute', muted: false }));
+  await expect.poll(() => frame(page).evaluate(() => (window as any).phago.stats().muted), { timeout: 20_000 }).toBe(false);
 });
 
 test('iframe protocol: a command from an origin not on the allow-list is ignored, and nothing is posted to it', async ({ page }) => {
