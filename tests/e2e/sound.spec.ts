@@ -1,7 +1,8 @@
 // Sound in the real browser: no audio context before a user gesture, one running after a click,
 // M and the HUD's speaker button mute, reduced motion does not silence it, and a browser without
-// Web Audio still plays.
+// Web Audio still plays; a real round schedules the sounds of what happens in it.
 import { expect, test, type Page } from '@playwright/test';
+import { canvasBox, holdKey, openAt, pastTarget, steer, until } from './game_helpers';
 import { collectErrors, mainCanvas, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
 /** Counts AudioContext constructions on the page (window.__audioContexts). */
@@ -80,4 +81,30 @@ test('without Web Audio the page still plays, with no errors', async ({ page }) 
   expect(s.error).toBeNull();
   expect(s.state).toBe('playing');
   expect(errors).toEqual([]);
+});
+
+test('a real round sounds: contact and the agar swallow, the digest tone while Q is held, the score, ten last-second ticks, the end', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.setViewportSize({ width: 640, height: 400 });
+  // 20 s: the ticks of the last 10 s all come after the gesture (before it nothing can sound).
+  const s0 = await openAt(page, '/?mode=game&scene=test-feed&timeLimit=20');
+  expect(s0.score).toBe(0);
+  const box = await canvasBox(page);
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2); // the gesture
+  await expect.poll(async () => (await audio(page)).audio, { timeout: 5000 }).toBe('running');
+  await steer(
+    page,
+    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
+    (s) => s.absorbed.agar >= 1 || s.state === 'over',
+    60_000,
+    'absorbing agar',
+  );
+  await holdKey(page, 'q', (s) => s.consumed.agar >= 1 || s.state === 'over', 45_000, 'consuming agar');
+  const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');
+  expect(over.consumed.agar, 'the round ate agar (else the cues below are not reached)').toBeGreaterThanOrEqual(1);
+  const sounds = (await audio(page)).sounds;
+  expect(sounds).toMatchObject({ contact: expect.any(Number), swallowAgar: expect.any(Number), digest: expect.any(Number), score: expect.any(Number) });
+  expect(sounds.swallowCell ?? 0, 'no paramecium was swallowed').toBe(0);
+  expect(sounds.tick).toBe(10);
+  expect(sounds.end).toBe(1);
 });

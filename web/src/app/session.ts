@@ -59,6 +59,8 @@ export type SessionStats = FrameTimings & {
   /** The audio context: 'none' before the first gesture, 'unavailable' without Web Audio. */
   audio: AudioState;
   muted: boolean;
+  /** Sounds scheduled since the instance began, by cue (and 'digest' tones started). */
+  sounds: Record<string, number>;
 };
 
 export class Session implements UiActions {
@@ -452,6 +454,7 @@ export class Session implements UiActions {
       wasmBytes: this.d.core.memoryBytes(),
       audio: this.d.sound?.state ?? 'unavailable',
       muted: this.settings.muted,
+      sounds: { ...this.d.sound?.played },
     };
   }
 

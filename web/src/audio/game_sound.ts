@@ -14,6 +14,9 @@ export class GameSound {
   private readonly unlisten: (() => void)[] = [];
   /** The player's area at the start of the world, from its first frame. */
   private startArea = 0;
+  /** Cues the engine scheduled (and digest tones started) since the instance began: diagnostics
+   * for stats() and the e2e tests. */
+  readonly played: Partial<Record<CueName | 'digest', number>> = {};
 
   /** `gestureTargets`: where a pointer or key press unlocks audio (the instance's box, and the
    * window on the standalone page); `box`: where button clicks sound. */
@@ -28,7 +31,7 @@ export class GameSound {
     }
     const click = (e: Event) => {
       const el = e.target as Element | null;
-      if (el?.closest?.('button, select, input')) this.engine.play('click');
+      if (el?.closest?.('button, select, input')) this.count('click', this.engine.play('click'));
     };
     box.addEventListener('click', click);
     this.unlisten.push(() => box.removeEventListener('click', click));
@@ -74,9 +77,15 @@ export class GameSound {
       scored: timeLeft !== null,
       timeLeft: timeLeft ?? 0,
     });
-    for (const c of out.play) this.engine.play(c);
+    for (const c of out.play) this.count(c, this.engine.play(c));
+    const was = this.engine.digesting;
     this.engine.setDigest(out.digest);
+    this.count('digest', !was && this.engine.digesting);
     return out.play;
+  }
+
+  private count(what: CueName | 'digest', sounded: boolean): void {
+    if (sounded) this.played[what] = (this.played[what] ?? 0) + 1;
   }
 
   /** Stops listening and closes the audio context. */
