@@ -46,11 +46,19 @@ test('touch and hold makes the cell crawl toward the finger; EAT consumes; text 
   const pause = (await page.locator('#hud-pause').boundingBox())!;
   expect(pause.height).toBeGreaterThanOrEqual(44);
   // The HUD fits on the screen.
-  for (const sel of ['#hud-game', '#hud-tip', '#hud-pause', '#touch-eat']) {
+  for (const sel of ['#hud-game', '#hud-tip', '#hud-pause', '#hud-mute', '#touch-eat']) {
     const b = (await page.locator(sel).boundingBox())!;
     expect(b.x, `${sel} left`).toBeGreaterThanOrEqual(0);
     expect(b.x + b.width, `${sel} right`).toBeLessThanOrEqual(320);
   }
+  // The speaker button is finger-sized and clear of the pause button, the score and the clock.
+  const mute = (await page.locator('#hud-mute').boundingBox())!;
+  expect(mute.height).toBeGreaterThanOrEqual(44);
+  type Box = { x: number; y: number; width: number; height: number };
+  const apart = (a: Box, b: Box) => a.x >= b.x + b.width || b.x >= a.x + a.width || a.y >= b.y + b.height || b.y >= a.y + a.height;
+  expect(apart(mute, pause), 'speaker clear of pause').toBe(true);
+  expect(apart(mute, (await page.locator('#hud-game').boundingBox())!), 'speaker clear of the score and clock').toBe(true);
+  await page.screenshot({ path: test.info().outputPath('phone-hud.png') });
 
   // The pause button works by touch; the pause panel's buttons are finger-sized.
   await page.locator('#hud-pause').tap();
