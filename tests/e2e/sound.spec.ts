@@ -108,3 +108,13 @@ test('a real round sounds: contact and the agar swallow, the digest tone while Q
   expect(sounds.tick).toBe(10);
   expect(sounds.end).toBe(1);
 });
+
+test('?muted=1 starts muted over the saved setting; a bad ?muted= is an error naming the value', async ({ page }) => {
+  await page.goto('/?mode=simulation&muted=1');
+  await waitForRunning(page, 3);
+  expect((await audio(page)).muted).toBe(true);
+  await page.goto('/?mode=simulation&muted=loud');
+  await page.waitForFunction(() => !!window.phago?.snapshot().error, null, { timeout: 30_000 });
+  expect((await snapshot(page)).error).toContain('muted="loud"');
+  await expect(page.locator('#error')).toContainText('muted');
+});
