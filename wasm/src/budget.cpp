@@ -52,9 +52,10 @@ double cellParticles(const AmoebaSpec& a, const QualitySpec& q) {
 Estimate amoeba(const AmoebaSpec& a, const QualitySpec& q) {
   Estimate e;
   const double spacing = double(a.chain.linkSpacing) * q.linkScale;
-  const double links = std::max(8.0, std::ceil(2 * kPi * a.radius / spacing));
+  // As Amoeba::buildChain: the chain's rest length carries the membrane reserve.
+  const double links = std::max(8.0, std::ceil(2 * kPi * a.radius * a.chain.reserve / spacing));
   e.bodies = e.fixtures = links;
-  e.joints = 2 * links;
+  e.joints = 2 * links + (a.area.hold ? 1 : 0); // distance + rope per link, the area joint
   addRing(e, links, 2 * kPi * a.radius, a.chain.linkRadius);
   e.particles = cellParticles(a, q);
   e.contacts += 3 * e.particles; // particle pairs and particle-link contacts
