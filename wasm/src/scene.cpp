@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "budget.h"
+#include "json_reader.h"
 #include "positions.h"
 
 namespace phago {
@@ -14,131 +15,8 @@ namespace {
 
 using json = nlohmann::json;
 
-// Thrown-free validation: the first failure is recorded and every later read is a no-op.
-class Reader {
-public:
-  explicit Reader(SceneResult& out) : out_(out) {}
 
-  bool failed() const { return !out_.error.empty(); }
-
-  void fail(const std::string& path, const std::string& reason, bool limit = false) {
-    if (failed()) return;
-    out_.error = "scene: " + path + ": " + reason;
-    out_.limit = limit;
-  }
-
-  // An object whose keys must all be known: typos are errors, not silently ignored.
-  bool object(const json& j, const std::string& path, std::initializer_list<const char*> keys) {
-    if (failed()) return false;
-    if (!j.is_object()) {
-      fail(path, "must be an object");
-      return false;
-    }
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
-      if (!known) {
-        fail(path.empty() ? it.key() : path + "." + it.key(), "unknown field");
-        return false;
-      }
-    }
-    return true;
-  }
-
-  // A nested object with known keys, or null if absent or invalid (then the failure is recorded).
-  const json* child(const json& j, const char* key, const std::string& path, std::initializer_list<const char*> keys) {
-    if (failed() || !j.contains(key)) return nullptr;
-    return object(j[key], join(path, key), keys) ? &j[key] : nullptr;
-  }
-
-  // Objects of a group are given by count (seeded placement) or by explicit centres, not both.
-  void countOrAt(int count, size_t at, const std::string& path) {
-    if (!failed() && count > 0 && at > 0) fail(path, "give either count or at, not both");
-  }
-
-  void number(const json& j, const char* key, const std::string& path, float& v, float lo, float hi) {
-    if (failed() || !j.contains(key)) return;
-    const json& x = j[key];
-    const std::string p = join(path, key);
-    if (!x.is_number()) return fail(p, "must be a number");
-    // Compared in the precision the value is kept in, so a documented bound (0.05) is accepted.
-    const double d = x.get<double>();
-    const float f = float(d);
-    if (!std::isfinite(d) || !std::isfinite(f) || f < lo || f > hi)
-      return fail(p, "must be between " + fmt(lo) + " and " + fmt(hi));
-    v = f;
-  }
-
-  void integer(const json& j, const char* key, const std::string& path, int& v, int lo, int hi,
-               bool limit = false) {
-    if (failed() || !j.contains(key)) return;
-    const json& x = j[key];
-    const std::string p = join(path, key);
-    if (!x.is_number_integer() && !(x.is_number_float() && std::floor(x.get<double>()) == x.get<double>()))
-      return fail(p, "must be an integer");
-    double d = x.get<double>();
-    if (d < lo) return fail(p, "must be an integer between " + std::to_string(lo) + " and " + std::to_string(hi));
-    if (d > hi)
-      return fail(p, "must be an integer between " + std::to_string(lo) + " and " + std::to_string(hi), limit);
-    v = int(d);
-  }
-
-  void boolean(const json& j, const char* key, const std::string& path, bool& v) {
-    if (failed() || !j.contains(key)) return;
-    if (!j[key].is_boolean()) return fail(join(path, key), "must be true or false");
-    v = j[key].get<bool>();
-  }
-
-  void range(const json& j, const char* key, const std::string& path, Range& r, float lo, float hi) {
-    if (failed() || !j.contains(key)) return;
-    const json& x = j[key];
-    const std::string p = join(path, key);
-    if (x.is_number()) {
-      float v = 0;
-      number(j, key, path, v, lo, hi);
-      r = {v, v};
-      return;
-    }
-    if (!x.is_array() || x.size() != 2 || !x[0].is_number() || !x[1].is_number())
-      return fail(p, "must be a number or [min, max]");
-    const double a = x[0].get<double>(), b = x[1].get<double>();
-    const float fa = float(a), fb = float(b);
-    if (!std::isfinite(a) || !std::isfinite(b) || fa < lo || fb > hi || fa > fb)
-      return fail(p, "must be [min, max] with " + fmt(lo) + " <= min <= max <= " + fmt(hi));
-    r = {fa, fb};
-  }
-
-  void points(const json& j, const char* key, const std::string& path, std::vector<std::pair<float, float>>& v,
-              int maxCount) {
-    if (failed() || !j.contains(key)) return;
-    const json& x = j[key];
-    const std::string p = join(path, key);
-    if (!x.is_array()) return fail(p, "must be an array of [x, y]");
-    if (int(x.size()) > maxCount) return fail(p, "more than " + std::to_string(maxCount) + " points", true);
-    for (size_t i = 0; i < x.size(); ++i) {
-      const json& e = x[i];
-      const std::string ep = p + "[" + std::to_string(i) + "]";
-      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
-        return fail(ep, "must be [x, y]");
-      double a = e[0].get<double>(), b = e[1].get<double>();
-      if (!std::isfinite(a) || !std::isfinite(b) || std::fabs(a) > 1e5 || std::fabs(b) > 1e5)
-        return fail(ep, "coordinates must be finite and within 100000");
-      v.emplace_back(float(a), float(b));
-    }
-  }
-
-  static std::string join(const std::string& path, const char* key) { return path.empty() ? key : path + "." + key; }
-
-private:
-  static std::string fmt(float f) {
-    char buf[32];
-    snprintf(buf, sizeof buf, "%g", double(f));
-    return buf;
-  }
-  SceneResult& out_;
-};
-
-void readPhysics(Reader& r, const json& j, PhysicsSpec& s) {
+void readPhysics(JsonReader& r, const json& j, PhysicsSpec& s) {
   const std::string p = "physics";
   if (!r.object(j, p, {"timeStep", "velocityIterations", "positionIterations", "particleIterations", "linearDamping"}))
     return;
@@ -149,7 +27,7 @@ void readPhysics(Reader& r, const json& j, PhysicsSpec& s) {
   r.number(j, "linearDamping", p, s.linearDamping, 0, 100);
 }
 
-void readDish(Reader& r, const json& j, DishSpec& s) {
+void readDish(JsonReader& r, const json& j, DishSpec& s) {
   if (!r.object(j, "dish", {"x", "y", "width", "height", "wallThickness", "friction"})) return;
   r.number(j, "x", "dish", s.x, -1e5f, 1e5f);
   r.number(j, "y", "dish", s.y, -1e5f, 1e5f);
@@ -159,7 +37,7 @@ void readDish(Reader& r, const json& j, DishSpec& s) {
   r.number(j, "friction", "dish", s.friction, 0, 10);
 }
 
-void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
+void readAmoeba(JsonReader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chain", "cytoplasm", "partition", "area"}))
     return;
   r.number(j, "x", p, a.x, -1e5f, 1e5f);
@@ -204,14 +82,14 @@ void readAmoeba(Reader& r, const json& j, const std::string& p, AmoebaSpec& a) {
   if (inner < 4 * a.cytoplasm.particleRadius) return r.fail(p + ".radius", "too small for its chain and particles");
 }
 
-void readSpring(Reader& r, const json& j, const std::string& p, SpringSpec& s) {
+void readSpring(JsonReader& r, const json& j, const std::string& p, SpringSpec& s) {
   if (const json* sp = r.child(j, "spring", p, {"frequencyHz", "dampingRatio"})) {
     r.number(*sp, "frequencyHz", p + ".spring", s.frequencyHz, 0, 60);
     r.number(*sp, "dampingRatio", p + ".spring", s.dampingRatio, 0, 10);
   }
 }
 
-void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroupSpec& g) {
+void readPlatelets(JsonReader& r, const json& j, const std::string& p, PlateletGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "radius", "clearance", "keepClear", "satellites", "satelliteRadius",
                        "kernelRadius", "interlayer", "density", "kernelDensity", "friction", "spring", "anchor"}))
     return;
@@ -238,7 +116,7 @@ void readPlatelets(Reader& r, const json& j, const std::string& p, PlateletGroup
     return r.fail(p + ".kernelRadius", "kernel and satellite must fit inside the smallest radius");
 }
 
-void readAgar(Reader& r, const json& j, const std::string& p, AgarGroupSpec& g) {
+void readAgar(JsonReader& r, const json& j, const std::string& p, AgarGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "radius", "density", "friction"})) return;
   r.integer(j, "count", p, g.count, 0, SceneLimits::maxAgar, true);
   r.points(j, "at", p, g.at, SceneLimits::maxAgar);
@@ -248,7 +126,7 @@ void readAgar(Reader& r, const json& j, const std::string& p, AgarGroupSpec& g) 
   r.countOrAt(g.count, g.at.size(), p);
 }
 
-void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGroupSpec& g) {
+void readRigidCells(JsonReader& r, const json& j, const std::string& p, RigidCellGroupSpec& g) {
   if (!r.object(j, p, {"count", "at", "length", "aspect", "satelliteSpacing", "satelliteRadius", "innerRing",
                        "kernel", "density", "kernelDensity", "friction", "spring", "speed", "clearance"}))
     return;
@@ -274,7 +152,7 @@ void readRigidCells(Reader& r, const json& j, const std::string& p, RigidCellGro
     return r.fail(p + ".length", "the narrowest cell must be wider than its two rings of satellites");
 }
 
-void readAbsorption(Reader& r, const json& j, AbsorptionSpec& a) {
+void readAbsorption(JsonReader& r, const json& j, AbsorptionSpec& a) {
   const std::string p = "absorption";
   if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "rigidPullRate", "ratio",
                        "fit", "consumeTime", "minScale", "consumeSlowdown", "growth"}))
@@ -293,14 +171,14 @@ void readAbsorption(Reader& r, const json& j, AbsorptionSpec& a) {
   r.number(j, "growth", p, a.growth, 0, 100);
 }
 
-void readWander(Reader& r, const json& j, WanderSpec& w) {
+void readWander(JsonReader& r, const json& j, WanderSpec& w) {
   if (!r.object(j, "wander", {"interval", "arrival"})) return;
   r.range(j, "interval", "wander", w.interval, 0.05f, 600);
   r.number(j, "arrival", "wander", w.arrival, 0, 1000);
 }
 
 template <typename Spec, typename Read>
-void readList(Reader& r, const json& root, const char* key, std::vector<Spec>& out, int maxItems, Read read) {
+void readList(JsonReader& r, const json& root, const char* key, std::vector<Spec>& out, int maxItems, Read read) {
   if (r.failed() || !root.contains(key)) return;
   const json& list = root[key];
   if (!list.is_array()) return r.fail(key, "must be an array");
@@ -335,7 +213,7 @@ int nestingDepth(const char* text, uint32_t length) {
 
 SceneResult parseScene(const char* text, uint32_t length) {
   SceneResult out;
-  Reader r(out);
+  JsonReader r("scene", out.error, &out.limit);
   if (!text) {
     r.fail("(document)", "no scene text");
     return out;

@@ -159,5 +159,5 @@ TEST(Scene, TunablesAreRangeChecked) {
   EXPECT_EQ(error(R"("absorption":{"rigidPullRate":0})"), "scene: absorption.rigidPullRate: must be between 0.1 and 100");
   const std::string level = R"({"name":"x","detailHysteresis":0.5})";
   EXPECT_EQ(parseQuality(level.data(), uint32_t(level.size())).error,
-            "quality: detailHysteresis: must be a number between 1 and 4");
+            "quality: detailHysteresis: must be between 1 and 4");
 }
