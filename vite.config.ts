@@ -30,13 +30,24 @@ function bundleStats(): Plugin {
     apply: 'build',
     generateBundle(_options, bundle) {
       const chunks = Object.values(bundle).flatMap((c) =>
-        c.type !== 'chunk' ? [] : [{
-          file: c.fileName, name: c.name, isEntry: c.isEntry, isDynamicEntry: c.isDynamicEntry,
-          imports: c.imports, dynamicImports: c.dynamicImports,
-          modules: Object.fromEntries(Object.entries(c.modules).map(([id, m]) => [id.replace(process.cwd() + '/', ''), m.renderedLength])),
-        }]);
+        c.type !== 'chunk'
+          ? []
+          : [
+              {
+                file: c.fileName,
+                name: c.name,
+                isEntry: c.isEntry,
+                isDynamicEntry: c.isDynamicEntry,
+                imports: c.imports,
+                dynamicImports: c.dynamicImports,
+                modules: Object.fromEntries(Object.entries(c.modules).map(([id, m]) => [id.replace(process.cwd() + '/', ''), m.renderedLength])),
+              },
+            ],
+      );
       // Workers are built on their own and arrive here as assets.
-      const workers = Object.values(bundle).filter((a) => a.type === 'asset' && /worker-[^/]*\.js$/.test(a.fileName)).map((a) => a.fileName);
+      const workers = Object.values(bundle)
+        .filter((a) => a.type === 'asset' && /worker-[^/]*\.js$/.test(a.fileName))
+        .map((a) => a.fileName);
       mkdirSync('build', { recursive: true });
       writeFileSync('build/bundle-stats.json', JSON.stringify({ chunks, workers }, null, 1) + '\n');
     },

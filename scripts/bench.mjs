@@ -38,8 +38,7 @@ const levelFile = (level) => {
 const scene = scenePath;
 const nativeBench = join(root, 'build/native/phago_bench');
 const native = (...args) => JSON.parse(execFileSync(nativeBench, args, { encoding: 'utf8' }));
-const wasm = (...args) =>
-  JSON.parse(execFileSync(process.execPath, [join(root, 'scripts/bench/wasm_cost.mjs'), ...args], { encoding: 'utf8' }));
+const wasm = (...args) => JSON.parse(execFileSync(process.execPath, [join(root, 'scripts/bench/wasm_cost.mjs'), ...args], { encoding: 'utf8' }));
 
 const seconds = { accuracy: quick ? 11 : 60, cost: quick ? 2 : 20, table: quick ? 1 : 8, page: quick ? 4 : 15 };
 if (renderOnly) {
@@ -48,81 +47,85 @@ if (renderOnly) {
   writeFileSync(join(root, 'docs/performance.md'), markdown(saved));
   process.exit(0);
 }
-const result = startupOnly ? { ...JSON.parse(readFileSync(join(root, 'docs/performance.json'), 'utf8')), startupGenerated: new Date().toISOString() } : {
-  generated: new Date().toISOString(),
-  quick,
-  machine: { cpus: (await import('node:os')).cpus().length, node: process.version },
-  levels: levels.map((l) => l.name),
-};
+const result = startupOnly
+  ? { ...JSON.parse(readFileSync(join(root, 'docs/performance.json'), 'utf8')), startupGenerated: new Date().toISOString() }
+  : {
+      generated: new Date().toISOString(),
+      quick,
+      machine: { cpus: (await import('node:os')).cpus().length, node: process.version },
+      levels: levels.map((l) => l.name),
+    };
 
 if (!startupOnly) {
-// 1. Accuracy per level, against the reference.
-say(`accuracy: ${levels.length} levels and the reference (${reference.substeps} substeps), ${seconds.accuracy} s sessions`);
-const ref = native('accuracy', scene('demo'), levelFile(reference), String(seconds.accuracy));
-result.reference = { level: reference, ...ref };
-result.accuracy = {};
-for (const level of levels) {
-  const a = native('accuracy', scene('demo'), levelFile(level), String(seconds.accuracy));
-  result.accuracy[level.name] = {
-    areaDrift: a.areaDrift,
-    maxStretch: a.maxStretch,
-    leaksPerMinute: a.leaksPerMinute,
-    returnError: a.returnError,
-    pathDeviation: Math.hypot(a.x10 - ref.x10, a.y10 - ref.y10),
-    energyDrift: Math.abs(a.energyRatio - ref.energyRatio),
-    roundness: a.roundness,
-    squeezeGap: a.squeezeGap,
-    squeezePassed: a.squeezePassed,
-    squeezeSeconds: a.squeezeSeconds,
-    squeezeAreaDrift: a.squeezeAreaDrift,
-    squeezeElongation: a.squeezeElongation,
-    squeezeOutside: a.squeezeOutside,
+  // 1. Accuracy per level, against the reference.
+  say(`accuracy: ${levels.length} levels and the reference (${reference.substeps} substeps), ${seconds.accuracy} s sessions`);
+  const ref = native('accuracy', scene('demo'), levelFile(reference), String(seconds.accuracy));
+  result.reference = { level: reference, ...ref };
+  result.accuracy = {};
+  for (const level of levels) {
+    const a = native('accuracy', scene('demo'), levelFile(level), String(seconds.accuracy));
+    result.accuracy[level.name] = {
+      areaDrift: a.areaDrift,
+      maxStretch: a.maxStretch,
+      leaksPerMinute: a.leaksPerMinute,
+      returnError: a.returnError,
+      pathDeviation: Math.hypot(a.x10 - ref.x10, a.y10 - ref.y10),
+      energyDrift: Math.abs(a.energyRatio - ref.energyRatio),
+      roundness: a.roundness,
+      squeezeGap: a.squeezeGap,
+      squeezePassed: a.squeezePassed,
+      squeezeSeconds: a.squeezeSeconds,
+      squeezeAreaDrift: a.squeezeAreaDrift,
+      squeezeElongation: a.squeezeElongation,
+      squeezeOutside: a.squeezeOutside,
+    };
+    say(`  ${level.name}: path deviation ${result.accuracy[level.name].pathDeviation.toFixed(2)} units after 10 s`);
+  }
+
+  // 2. Cost of each level on the demo scene, natively and in wasm (same session).
+  result.cost = {};
+  for (const level of levels) {
+    say(`cost: ${level.name} natively and in wasm (${seconds.cost} s)`);
+    const n = native('cost', scene('demo'), levelFile(level), String(seconds.cost));
+    const w = wasm(scene('demo'), levelFile(level), String(seconds.cost));
+    result.cost[level.name] = { native: n, wasm: w, wasmOverNative: w.medianMs / n.medianMs };
+  }
+
+  // 3. The thesis's Table 4.1: platelets of ~30 bodies and the amoeba, everything at full detail.
+  const tableCounts = quick ? [90, 400] : [90, 120, 150, 200, 400, 800];
+  result.table41 = [];
+  for (const count of tableCounts) {
+    say(`Table 4.1: ${count} platelets natively and in wasm`);
+    const n = native('cost', scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
+    const w = wasm(scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
+    result.table41.push({ platelets: count, dynamicBodies: n.dynamicBodies, nativeMs: n.medianMs, wasmMs: w.medianMs });
+  }
+
+  // 4. Level of detail on a big dish.
+  say('big dish: 3,000 platelets at medium, with level of detail, natively and in wasm');
+  const medium = levels.find((l) => l.name === 'medium');
+  result.bigDish = {
+    native: native('cost', scene('dish-3000'), levelFile(medium), String(seconds.table)),
+    wasm: wasm(scene('dish-3000'), levelFile(medium), String(seconds.table)),
   };
-  say(`  ${level.name}: path deviation ${result.accuracy[level.name].pathDeviation.toFixed(2)} units after 10 s`);
-}
 
-// 2. Cost of each level on the demo scene, natively and in wasm (same session).
-result.cost = {};
-for (const level of levels) {
-  say(`cost: ${level.name} natively and in wasm (${seconds.cost} s)`);
-  const n = native('cost', scene('demo'), levelFile(level), String(seconds.cost));
-  const w = wasm(scene('demo'), levelFile(level), String(seconds.cost));
-  result.cost[level.name] = { native: n, wasm: w, wasmOverNative: w.medianMs / n.medianMs };
-}
+  // 5. Native against wasm on one recorded log (reported, not required to match).
+  say('divergence: a 10 s session recorded in wasm, replayed natively');
+  const logPath = join(tmp, 'session.json');
+  execFileSync(process.execPath, [join(root, 'scripts/bench/record_session.mjs'), 'demo', '10', logPath]);
+  const { replay } = await import('./replay.mjs');
+  const viaWasm = await replay(JSON.parse(readFileSync(logPath, 'utf8')));
+  const viaNative = native('replay', logPath, join(root, 'public/scenes'));
+  result.divergence = {
+    seconds: 10,
+    wasmHash: viaWasm.hash,
+    nativeHash: viaNative.hash,
+    sameHash: viaWasm.hash === viaNative.hash,
+    playerDistance: Math.hypot(viaWasm.playerX - viaNative.playerX, viaWasm.playerY - viaNative.playerY),
+  };
 
-// 3. The thesis's Table 4.1: platelets of ~30 bodies and the amoeba, everything at full detail.
-const tableCounts = quick ? [90, 400] : [90, 120, 150, 200, 400, 800];
-result.table41 = [];
-for (const count of tableCounts) {
-  say(`Table 4.1: ${count} platelets natively and in wasm`);
-  const n = native('cost', scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
-  const w = wasm(scene(`table41-${count}`), levelFile(fullDetail), String(seconds.table));
-  result.table41.push({ platelets: count, dynamicBodies: n.dynamicBodies, nativeMs: n.medianMs, wasmMs: w.medianMs });
-}
-
-// 4. Level of detail on a big dish.
-say('big dish: 3,000 platelets at medium, with level of detail, natively and in wasm');
-const medium = levels.find((l) => l.name === 'medium');
-result.bigDish = {
-  native: native('cost', scene('dish-3000'), levelFile(medium), String(seconds.table)),
-  wasm: wasm(scene('dish-3000'), levelFile(medium), String(seconds.table)),
-};
-
-// 5. Native against wasm on one recorded log (reported, not required to match).
-say('divergence: a 10 s session recorded in wasm, replayed natively');
-const logPath = join(tmp, 'session.json');
-execFileSync(process.execPath, [join(root, 'scripts/bench/record_session.mjs'), 'demo', '10', logPath]);
-const { replay } = await import('./replay.mjs');
-const viaWasm = await replay(JSON.parse(readFileSync(logPath, 'utf8')));
-const viaNative = native('replay', logPath, join(root, 'public/scenes'));
-result.divergence = {
-  seconds: 10, wasmHash: viaWasm.hash, nativeHash: viaNative.hash, sameHash: viaWasm.hash === viaNative.hash,
-  playerDistance: Math.hypot(viaWasm.playerX - viaNative.playerX, viaWasm.playerY - viaNative.playerY),
-};
-
-// 6. The real page in headless Chromium.
-result.page = await pageBench();
-
+  // 6. The real page in headless Chromium.
+  result.page = await pageBench();
 }
 
 // 7. Start-up: first frame and start screen after navigation, median of five loads (one in --quick).
@@ -139,7 +142,15 @@ result.startup = await startupBench({ loads: quick ? 1 : 5, port: startupPort, b
 // names come from a side build with --profiling-funcs (build/wasm-names, same flags otherwise).
 say(`sizes: wasm by ${quick ? 'section' : 'function (side build with names)'}, JavaScript by module`);
 // (--quick, as in npm test, skips the side build: a fresh one compiles and links the whole core again.)
-if (!quick) execFileSync('bash', ['-c', `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`], { stdio: 'inherit' });
+if (!quick)
+  execFileSync(
+    'bash',
+    [
+      '-c',
+      `cd ${root} && { [ -f build/wasm-names/CMakeCache.txt ] || emcmake cmake -S wasm -B build/wasm-names -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHAGO_WASM_LINK_EXTRA=--profiling-funcs >/dev/null; } && cmake --build build/wasm-names --target phago_core -j2 >/dev/null`,
+    ],
+    { stdio: 'inherit' },
+  );
 const { sizes, budget } = await import('./bench/sizes.mjs');
 result.sizes = sizes();
 result.sizeBudget = { wasmGzip: budget.wasmGzip, firstFrameJsGzip: budget.firstFrameJsGzip };
@@ -154,22 +165,27 @@ async function pageBench() {
   const { chromium } = await import('@playwright/test');
   const port = 4390 + Math.floor(Math.random() * 100);
   const server = spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: root, stdio: 'ignore', env: { ...process.env, PHAGO_TEST_SCENES: '1' }, // the page runs load the Table 4.1 and big-dish fixtures
+    cwd: root,
+    stdio: 'ignore',
+    env: { ...process.env, PHAGO_TEST_SCENES: '1' }, // the page runs load the Table 4.1 and big-dish fixtures
   });
   try {
     const base = `http://127.0.0.1:${port}/`;
     for (let i = 0; i < 50; i++) {
-      try { if ((await fetch(base)).ok) break; } catch { /* not up yet */ }
+      try {
+        if ((await fetch(base)).ok) break;
+      } catch {
+        /* not up yet */
+      }
       await new Promise((r) => setTimeout(r, 200));
     }
     const browser = await chromium.launch({ executablePath: '/usr/bin/chromium' });
     const runs = quick
-      ? [{ scene: 'demo', quality: 'high' }, { scene: 'table41-400', quality: 'medium' }]
-      : [
-          ...levels.map((l) => ({ scene: 'demo', quality: l.name })),
+      ? [
+          { scene: 'demo', quality: 'high' },
           { scene: 'table41-400', quality: 'medium' },
-          { scene: 'dish-3000', quality: 'medium' },
-        ];
+        ]
+      : [...levels.map((l) => ({ scene: 'demo', quality: l.name })), { scene: 'table41-400', quality: 'medium' }, { scene: 'dish-3000', quality: 'medium' }];
     const out = [];
     for (const run of runs) {
       say(`page: ${run.scene} at ${run.quality} in Chromium (${seconds.page} s)`);
@@ -195,12 +211,21 @@ async function pageBench() {
 }
 
 function pareto(r) {
-  const w = 560, h = 360, pad = 56;
+  const w = 560,
+    h = 360,
+    pad = 56;
   const pts = levels.map((l) => ({ name: l.name, x: r.cost[l.name].native.msPerFrame, y: r.accuracy[l.name].pathDeviation }));
-  const maxX = Math.max(...pts.map((p) => p.x)) * 1.15, maxY = Math.max(...pts.map((p) => p.y)) * 1.15 || 1;
-  const sx = (x) => pad + (x / maxX) * (w - 2 * pad), sy = (y) => h - pad - (y / maxY) * (h - 2 * pad);
-  const dots = pts.map((p) => `<circle cx="${sx(p.x).toFixed(1)}" cy="${sy(p.y).toFixed(1)}" r="5" fill="#5b4a36"/>` +
-    `<text x="${(sx(p.x) + 8).toFixed(1)}" y="${(sy(p.y) - 8).toFixed(1)}" font-size="13">${p.name}</text>`).join('');
+  const maxX = Math.max(...pts.map((p) => p.x)) * 1.15,
+    maxY = Math.max(...pts.map((p) => p.y)) * 1.15 || 1;
+  const sx = (x) => pad + (x / maxX) * (w - 2 * pad),
+    sy = (y) => h - pad - (y / maxY) * (h - 2 * pad);
+  const dots = pts
+    .map(
+      (p) =>
+        `<circle cx="${sx(p.x).toFixed(1)}" cy="${sy(p.y).toFixed(1)}" r="5" fill="#5b4a36"/>` +
+        `<text x="${(sx(p.x) + 8).toFixed(1)}" y="${(sy(p.y) - 8).toFixed(1)}" font-size="13">${p.name}</text>`,
+    )
+    .join('');
   const line = pts.map((p, i) => `${i ? 'L' : 'M'}${sx(p.x).toFixed(1)},${sy(p.y).toFixed(1)}`).join(' ');
   return `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" font-family="sans-serif" fill="#333">
 <rect width="${w}" height="${h}" fill="#f6f2ea"/>
@@ -220,19 +245,39 @@ function markdown(r) {
   const hex = (h) => (h >>> 0).toString(16).padStart(8, '0');
   const rows = (head, body) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...body.map((b) => `| ${b.join(' | ')} |`)].join('\n');
   const page = (scene, q) => r.page.find((p) => p.scene === scene && p.quality === q);
-  const perStep = (p) => (p?.stats ? p.stats.stepMsPerStep ?? null : null);
+  const perStep = (p) => (p?.stats ? (p.stats.stepMsPerStep ?? null) : null);
   const jsMs = (p) => (p?.stats ? p.stats.updateMs + p.stats.renderMs : null);
   const wasmRatios = levels.map((l) => r.cost[l.name].wasmOverNative);
-  const p12k = page('table41-400', 'medium'), pBig = page('dish-3000', 'medium');
+  const p12k = page('table41-400', 'medium'),
+    pBig = page('dish-3000', 'medium');
   const t12k = r.table41.find((t) => t.platelets === 400);
   const demoJs = levels.map((l) => jsMs(page('demo', l.name))).filter((x) => x !== null);
-  const targets = rows(['target', 'measured', 'met'], [
-    ['wasm step time at most 1.3x native (same scene, same session)', `${f(Math.min(...wasmRatios), 2)}–${f(Math.max(...wasmRatios), 2)}x`, Math.max(...wasmRatios) <= 1.3 ? 'yes' : 'not at every level (see below)'],
-    ['at medium, 12,000 dynamic bodies step in at most 8 ms in Chromium', `table41-400 (12,047 bodies at full detail): ${f(perStep(p12k), 2)} ms/step in Chromium at medium (level of detail simulates ${p12k?.bodies ?? '–'}); at full detail ${f(t12k?.wasmMs, 2)} ms/step on the same wasm in Node (V8, as Chromium)`, (perStep(p12k) ?? 99) <= 8 && (t12k?.wasmMs ?? 99) <= 8 ? 'yes' : 'no'],
-    ['3,000 platelets hold 60 Hz physics through level of detail', `${f(perStep(pBig), 2)} ms/step in Chromium at medium, ${pBig?.bodies ?? '–'} bodies simulated (16.7 ms per 60 Hz frame)`, (perStep(pBig) ?? 99) <= 16.7 ? 'yes' : 'no'],
-    ['demo scene per-frame JS time (decode + draw calls) at most 4 ms', `${f(Math.min(...demoJs), 2)}–${f(Math.max(...demoJs), 2)} ms across levels`, Math.max(...demoJs) <= 4 ? 'yes' : 'no'],
-    ...startupTargets(r, f),
-  ]);
+  const targets = rows(
+    ['target', 'measured', 'met'],
+    [
+      [
+        'wasm step time at most 1.3x native (same scene, same session)',
+        `${f(Math.min(...wasmRatios), 2)}–${f(Math.max(...wasmRatios), 2)}x`,
+        Math.max(...wasmRatios) <= 1.3 ? 'yes' : 'not at every level (see below)',
+      ],
+      [
+        'at medium, 12,000 dynamic bodies step in at most 8 ms in Chromium',
+        `table41-400 (12,047 bodies at full detail): ${f(perStep(p12k), 2)} ms/step in Chromium at medium (level of detail simulates ${p12k?.bodies ?? '–'}); at full detail ${f(t12k?.wasmMs, 2)} ms/step on the same wasm in Node (V8, as Chromium)`,
+        (perStep(p12k) ?? 99) <= 8 && (t12k?.wasmMs ?? 99) <= 8 ? 'yes' : 'no',
+      ],
+      [
+        '3,000 platelets hold 60 Hz physics through level of detail',
+        `${f(perStep(pBig), 2)} ms/step in Chromium at medium, ${pBig?.bodies ?? '–'} bodies simulated (16.7 ms per 60 Hz frame)`,
+        (perStep(pBig) ?? 99) <= 16.7 ? 'yes' : 'no',
+      ],
+      [
+        'demo scene per-frame JS time (decode + draw calls) at most 4 ms',
+        `${f(Math.min(...demoJs), 2)}–${f(Math.max(...demoJs), 2)} ms across levels`,
+        Math.max(...demoJs) <= 4 ? 'yes' : 'no',
+      ],
+      ...startupTargets(r, f),
+    ],
+  );
   return `# Performance: speed versus accuracy
 
 Generated by \`npm run bench${r.quick ? ' -- --quick' : ''}\` on ${r.generated.slice(0, 10)} (${r.machine.cpus} cores, Node ${r.machine.node})${r.startupGenerated ? `; start-up and sizes re-measured by \`node scripts/bench.mjs --startup\` on ${r.startupGenerated.slice(0, 10)}` : ''}.
@@ -254,9 +299,55 @@ tried: profile-guided flags, \`-sMALLOC=emmalloc\`, a smaller state buffer per s
 
 ## Accuracy (demo scene, ${seconds.accuracy} s sessions)
 
-${rows(['level', 'area drift', 'roundness', 'largest link stretch', 'leaks / min', 'platelet return error', 'path deviation at 10 s', 'energy drift', 'gap squeeze: passed in s', 'squeeze area drift', 'squeeze elongation', 'squeeze particles outside'],
-    [...levels.map((l) => { const a = r.accuracy[l.name]; return [l.name, f(a.areaDrift), f(a.roundness), f(a.maxStretch), f(a.leaksPerMinute, 1), f(a.returnError, 4), f(a.pathDeviation, 2), f(a.energyDrift, 4), squeezed(a), f(a.squeezeAreaDrift), f(a.squeezeElongation, 2), a.squeezeOutside]; }),
-      ['reference', f(r.reference.areaDrift), f(r.reference.roundness), f(r.reference.maxStretch), f(r.reference.leaksPerMinute, 1), f(r.reference.returnError, 4), '0', '0', squeezed(r.reference), f(r.reference.squeezeAreaDrift), f(r.reference.squeezeElongation, 2), r.reference.squeezeOutside]])}
+${rows(
+  [
+    'level',
+    'area drift',
+    'roundness',
+    'largest link stretch',
+    'leaks / min',
+    'platelet return error',
+    'path deviation at 10 s',
+    'energy drift',
+    'gap squeeze: passed in s',
+    'squeeze area drift',
+    'squeeze elongation',
+    'squeeze particles outside',
+  ],
+  [
+    ...levels.map((l) => {
+      const a = r.accuracy[l.name];
+      return [
+        l.name,
+        f(a.areaDrift),
+        f(a.roundness),
+        f(a.maxStretch),
+        f(a.leaksPerMinute, 1),
+        f(a.returnError, 4),
+        f(a.pathDeviation, 2),
+        f(a.energyDrift, 4),
+        squeezed(a),
+        f(a.squeezeAreaDrift),
+        f(a.squeezeElongation, 2),
+        a.squeezeOutside,
+      ];
+    }),
+    [
+      'reference',
+      f(r.reference.areaDrift),
+      f(r.reference.roundness),
+      f(r.reference.maxStretch),
+      f(r.reference.leaksPerMinute, 1),
+      f(r.reference.returnError, 4),
+      '0',
+      '0',
+      squeezed(r.reference),
+      f(r.reference.squeezeAreaDrift),
+      f(r.reference.squeezeElongation, 2),
+      r.reference.squeezeOutside,
+    ],
+  ],
+)}
 
 - area drift: largest |polygon area − initial| / initial of the player's chain over the session;
 - link stretch: largest link length / rest length (the rope cap is ${JSON.parse(readFileSync(scene('demo'), 'utf8')).amoebas[0].chain.maxStretch});
@@ -271,15 +362,47 @@ ${rows(['level', 'area drift', 'roundness', 'largest link stretch', 'leaks / min
 
 ## Cost per level (demo scene)
 
-${rows(['level', 'native median ms/step', 'native p95', 'wasm (Node) median', 'wasm p95', 'wasm / native', 'steps per frame', 'native ms per frame', 'bodies simulated', 'Chromium ms/step', 'Chromium JS ms/frame (decode + draw calls)'],
-    levels.map((l) => { const c = r.cost[l.name], p = page('demo', l.name); return [l.name, f(c.native.medianMs), f(c.native.p95Ms), f(c.wasm.medianMs), f(c.wasm.p95Ms), f(c.wasmOverNative, 2), l.substeps, f(c.native.msPerFrame), c.native.dynamicBodies, f(perStep(p)), f(jsMs(p), 2)]; }))}
+${rows(
+  [
+    'level',
+    'native median ms/step',
+    'native p95',
+    'wasm (Node) median',
+    'wasm p95',
+    'wasm / native',
+    'steps per frame',
+    'native ms per frame',
+    'bodies simulated',
+    'Chromium ms/step',
+    'Chromium JS ms/frame (decode + draw calls)',
+  ],
+  levels.map((l) => {
+    const c = r.cost[l.name],
+      p = page('demo', l.name);
+    return [
+      l.name,
+      f(c.native.medianMs),
+      f(c.native.p95Ms),
+      f(c.wasm.medianMs),
+      f(c.wasm.p95Ms),
+      f(c.wasmOverNative, 2),
+      l.substeps,
+      f(c.native.msPerFrame),
+      c.native.dynamicBodies,
+      f(perStep(p)),
+      f(jsMs(p), 2),
+    ];
+  }),
+)}
 
 wasm / native ranges from ${f(Math.min(...wasmRatios), 2)} to ${f(Math.max(...wasmRatios), 2)} (target: at most 1.3).
 
 ## The thesis's Table 4.1, replicated (full detail, no level of detail)
 
-${rows(['platelets', 'dynamic bodies', 'native ms/step', 'wasm (Node) ms/step', 'thesis (Java, 2018): fps'],
-    r.table41.map((t) => [t.platelets, t.dynamicBodies, f(t.nativeMs, 2), f(t.wasmMs, 2), { 90: '60', 120: '60', 150: '50', 200: '30' }[t.platelets] ?? '–']))}
+${rows(
+  ['platelets', 'dynamic bodies', 'native ms/step', 'wasm (Node) ms/step', 'thesis (Java, 2018): fps'],
+  r.table41.map((t) => [t.platelets, t.dynamicBodies, f(t.nativeMs, 2), f(t.wasmMs, 2), { 90: '60', 120: '60', 150: '50', 200: '30' }[t.platelets] ?? '–']),
+)}
 
 ## Level of detail on a big dish (3,000 platelets, about 90,000 bodies at full detail)
 
@@ -289,8 +412,10 @@ native median ${f(r.bigDish.native.medianMs, 2)} ms/step (p95 ${f(r.bigDish.nati
 
 ## The page in headless Chromium
 
-${rows(['scene', 'quality', 'bodies', 'ms per physics step', 'JS ms per frame (decode + draw calls)', 'first frame after navigation, ms'],
-    r.page.map((p) => [p.scene, p.quality, p.bodies, f(perStep(p)), f(jsMs(p), 2), f(p.loadToFirstFrameMs, 0)]))}
+${rows(
+  ['scene', 'quality', 'bodies', 'ms per physics step', 'JS ms per frame (decode + draw calls)', 'first frame after navigation, ms'],
+  r.page.map((p) => [p.scene, p.quality, p.bodies, f(perStep(p)), f(jsMs(p), 2), f(p.loadToFirstFrameMs, 0)]),
+)}
 
 Rendering here is software WebGL (SwiftShader), so GPU time says nothing about a real machine; the
 JS column is CPU time spent decoding the state buffer and issuing draw calls.
@@ -309,11 +434,17 @@ ${startupMarkdown(r, f, rows)}
 
 // Start-up and sizes before issue 14's changes (measured once, docs/startup-before.json).
 function startupBefore() {
-  try { return JSON.parse(readFileSync(join(root, 'docs/startup-before.json'), 'utf8')); } catch { return null; }
+  try {
+    return JSON.parse(readFileSync(join(root, 'docs/startup-before.json'), 'utf8'));
+  } catch {
+    return null;
+  }
 }
 
 function startupTargets(r, f) {
-  const st = r.startup.pages, sz = r.sizes, kb = (b) => `${(b / 1000).toFixed(1)} kB`;
+  const st = r.startup.pages,
+    sz = r.sizes,
+    kb = (b) => `${(b / 1000).toFixed(1)} kB`;
   // Before: the baseline loaded in this same run if there is one (same machine load), else the saved figures.
   const saved = startupBefore();
   const b = r.startup.baseline ? { pages: r.startup.baseline, sizes: saved?.sizes } : saved;
@@ -321,11 +452,19 @@ function startupTargets(r, f) {
   const ms = (x) => `${f(x, 0)} ms`;
   const by = (v, limit) => (v <= limit ? 'yes' : `no (${f(v - limit, 0)} ms over)`);
   return [
-    ['first frame within 1 s of navigation, simulation (median of five loads)', ms(st.simulation.medianMs) + was(b?.pages.simulation.medianMs, ms), by(st.simulation.medianMs, 1000)],
+    [
+      'first frame within 1 s of navigation, simulation (median of five loads)',
+      ms(st.simulation.medianMs) + was(b?.pages.simulation.medianMs, ms),
+      by(st.simulation.medianMs, 1000),
+    ],
     ['first frame within 1 s of navigation, game (median of five loads)', ms(st.game.medianMs) + was(b?.pages.game.medianMs, ms), by(st.game.medianMs, 1000)],
     ['start screen visible within 0.3 s', ms(st['start screen'].medianMs) + was(b?.pages['start screen'].medianMs, ms), by(st['start screen'].medianMs, 300)],
     ['wasm at most 100 kB gzip', kb(sz.wasmGzip) + was(b?.sizes.wasmGzip, kb), sz.wasmGzip <= 100000 ? 'yes' : `no (${kb(sz.wasmGzip - 100000)} over)`],
-    ['JavaScript needed for the first frame at most 120 kB gzip', kb(sz.firstFrameJsGzip) + was(b?.sizes.firstFrameJsGzip, kb), sz.firstFrameJsGzip <= 120000 ? 'yes' : `no (${kb(sz.firstFrameJsGzip - 120000)} over)`],
+    [
+      'JavaScript needed for the first frame at most 120 kB gzip',
+      kb(sz.firstFrameJsGzip) + was(b?.sizes.firstFrameJsGzip, kb),
+      sz.firstFrameJsGzip <= 120000 ? 'yes' : `no (${kb(sz.firstFrameJsGzip - 120000)} over)`,
+    ],
   ];
 }
 
@@ -346,7 +485,9 @@ exports only the index and a few extension bundles) or a smaller WebGL layer of 
 }
 
 function startupMarkdown(r, f, rows) {
-  const st = r.startup.pages, sz = r.sizes, kb = (b) => (b / 1000).toFixed(1);
+  const st = r.startup.pages,
+    sz = r.sizes,
+    kb = (b) => (b / 1000).toFixed(1);
   const pages = Object.entries(st);
   const load = r.startup.loadAverage.map((x) => x.toFixed(1)).join(' and ');
   const phaseNames = Object.keys(pages[0][1].phases);
@@ -360,15 +501,26 @@ The split comes from the app's performance marks (\`phago:*\`, \`web/src/app/sta
 at its mark. "network" ends when the wasm's last byte arrived (Resource Timing); it is compiled while it streams in, so
 "wasm compile" is only what is left after that, plus instantiation.
 
-${rows(['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
-    [...pages, ...Object.entries(r.startup.baseline ?? {}).map(([name, p]) => [`${name}, before`, p])]
-      .map(([name, p]) => [`${name} (\`${p.query}\`)`, f(p.medianMs, 0), p.runsMs.map((x) => f(x, 0)).join(', '), ...phaseNames.map((k) => f(p.phases[k], 0)), `${kb(p.jsBeforeReadyGzip)} kB`]))}
-${r.startup.baseline ? `\nThe "before" rows are the site of the branch before issue 14 (commit 0562d37) in \`${r.startup.baselineRoot}\`, loaded
+${rows(
+  ['page', 'ready (median)', 'loads', ...phaseNames, 'JavaScript fetched before ready (gzip)'],
+  [...pages, ...Object.entries(r.startup.baseline ?? {}).map(([name, p]) => [`${name}, before`, p])].map(([name, p]) => [
+    `${name} (\`${p.query}\`)`,
+    f(p.medianMs, 0),
+    p.runsMs.map((x) => f(x, 0)).join(', '),
+    ...phaseNames.map((k) => f(p.phases[k], 0)),
+    `${kb(p.jsBeforeReadyGzip)} kB`,
+  ]),
+)}
+${
+  r.startup.baseline
+    ? `\nThe "before" rows are the site of the branch before issue 14 (commit 0562d37) in \`${r.startup.baselineRoot}\`, loaded
 alternately with the current one in the same run (\`node scripts/bench.mjs --startup --baseline <dir>\`), so both saw the
 same load. That directory was made with \`git archive 0562d37 index.html vite.config.ts tsconfig.json web public examples
 package.json | tar -x -C <dir>\`, this checkout's \`node_modules\` linked in, that commit's wasm core in
 \`web/src/core/generated/\`, and \`vite build\` run there. It has no \`phago:*\` marks, hence no split; its "network" is the
-wasm's arrival from Resource Timing.\n` : ''}
+wasm's arrival from Resource Timing.\n`
+    : ''
+}
 
 "ready" is the first frame for the simulation and the game, and the start screen's buttons for \`?seed=1\`
 (the start screen shows before the physics and the renderer have loaded; they load behind it).
@@ -400,10 +552,17 @@ wasm ${sz.wasm} bytes, **${sz.wasmGzip} gzip** (budget ${r.sizeBudget.wasmGzip})
 ${sz.firstFrameJs} bytes, **${sz.firstFrameJsGzip} gzip** (budget ${r.sizeBudget.firstFrameJsGzip}); all JavaScript ${sz.allJsGzip} gzip.
 
 wasm by section: ${sz.wasmSections.map((s) => `${s.name} ${s.bytes}`).join(', ')} bytes.
-${sz.wasmCodeByOrigin ? `Code by origin (bytes, from a build with names): ${sz.wasmCodeByOrigin.map((o) => `${o.name} ${o.bytes}`).join(', ')}.
-Largest functions: ${sz.wasmLargestFunctions.map((o) => `\`${o.name.replace(/[(<].*$/, '')}\` ${o.bytes}`).join(', ')}.` : ''}
+${
+  sz.wasmCodeByOrigin
+    ? `Code by origin (bytes, from a build with names): ${sz.wasmCodeByOrigin.map((o) => `${o.name} ${o.bytes}`).join(', ')}.
+Largest functions: ${sz.wasmLargestFunctions.map((o) => `\`${o.name.replace(/[(<].*$/, '')}\` ${o.bytes}`).join(', ')}.`
+    : ''
+}
 
 First-frame chunks (gzip bytes): ${sz.firstFrameChunks.map((c) => `${c.file.replace(/^assets\//, '')} ${c.gzip}`).join(', ')}.
 
-${rows(['module (package or folder)', 'share of the first-frame gzip, bytes (by rendered size)'], sz.firstFrameModules.slice(0, 16).map((m) => [m.name, m.gzipShare]))}`;
+${rows(
+  ['module (package or folder)', 'share of the first-frame gzip, bytes (by rendered size)'],
+  sz.firstFrameModules.slice(0, 16).map((m) => [m.name, m.gzipShare]),
+)}`;
 }

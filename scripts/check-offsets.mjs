@@ -27,7 +27,8 @@ const ROOTS = ['web/src', 'wasm/src', 'wasm/tests', 'tests', 'scripts', 'example
 const JS_VIEWS = String.raw`(?:HEAPU32|HEAPF32|HEAP32|u32|f32|i32|u|f|h)`;
 const CPP_VIEWS = String.raw`(?:r|e|table|entry|words_|words|s)`;
 // `…](?!\.)`: not a member access on the element (`e[0].is_number()` is JSON, not the buffer).
-const literalOffset = (views) => new RegExp(String.raw`(?<![\w$])${views}\[[^\][]*(?:\+\s*\d+(?![\w$.])|(?<![\w$.])\d+\s*\+)[^\][]*\](?!\.)|(?<![\w])${views}\[\s*\d+\s*\](?!\.)`);
+const literalOffset = (views) =>
+  new RegExp(String.raw`(?<![\w$])${views}\[[^\][]*(?:\+\s*\d+(?![\w$.])|(?<![\w$.])\d+\s*\+)[^\][]*\](?!\.)|(?<![\w])${views}\[\s*\d+\s*\](?!\.)`);
 const JS_RULES = [
   [literalOffset(JS_VIEWS), 'a view indexed by a literal word'],
   [new RegExp(String.raw`(?<![\w$])${JS_VIEWS}\[\s*(?:r|rec|b|base|h)\s*\]`), 'a record or header read at its implied word 0'],
@@ -85,7 +86,9 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   for (const h of hits) console.error(`${h.file}:${h.line}: ${h.why}: ${h.text}`);
   const files = new Set(hits.map((h) => h.file)).size;
   if (hits.length) {
-    console.error(`${hits.length} numeric state-buffer offsets in ${files} files: read and write fields by name (web/src/core/state_layout.ts, scripts/state_layout.mjs, wasm/src/state_layout.h)`);
+    console.error(
+      `${hits.length} numeric state-buffer offsets in ${files} files: read and write fields by name (web/src/core/state_layout.ts, scripts/state_layout.mjs, wasm/src/state_layout.h)`,
+    );
     process.exit(1);
   }
   console.log('state buffer offsets: none outside the schema and its generated files');

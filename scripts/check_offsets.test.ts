@@ -22,9 +22,16 @@ describe('numeric state-buffer offsets', () => {
       'const amoebas = b + 16 + 4;',
       'const kernel = m.HEAPF32[base + 4];',
       's.stride(Section.Particles) > 4 ? s.u32[record + 4]! : i',
-      "export const softStage = (s: StateBuffer, i: number): number => word(s, Section.SoftBodies, i, 13);",
-    ]) expect(hits(code), code).toBe(1);
-    for (const code of ['r[14] = absorbedAgar;', 'StateBuffer::put(r + 5, a.centroid().x);', 'StateBuffer::put(r, v.x);', 'if (e[0] + uint64_t(e[1]) * e[2] > s.size())', 'words_[entry + 2] = kStride[s];']) {
+      'export const softStage = (s: StateBuffer, i: number): number => word(s, Section.SoftBodies, i, 13);',
+    ])
+      expect(hits(code), code).toBe(1);
+    for (const code of [
+      'r[14] = absorbedAgar;',
+      'StateBuffer::put(r + 5, a.centroid().x);',
+      'StateBuffer::put(r, v.x);',
+      'if (e[0] + uint64_t(e[1]) * e[2] > s.size())',
+      'words_[entry + 2] = kStride[s];',
+    ]) {
       expect(hits(code, 'wasm/src/x.cpp'), code).toBe(1);
     }
   });
@@ -40,7 +47,8 @@ describe('numeric state-buffer offsets', () => {
       'ring[4 * i + 1] = f[w + VertexWord.y]! - tx * out;',
       'const r = data[i], g = data[i + 1];',
       '// header word 51 is the hash',
-    ]) expect(hits(code), code).toBe(0);
+    ])
+      expect(hits(code), code).toBe(0);
     for (const code of ['if (!e[0].is_number()) return false;', 'L::amoeba::setArea(r, a.area());', 'entry(s)[L::table::kCount] = ++counts_[open_];']) {
       expect(hits(code, 'wasm/src/x.cpp'), code).toBe(0);
     }

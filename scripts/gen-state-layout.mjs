@@ -20,7 +20,9 @@ const kName = (s) => `k${pascal(s)}`;
 
 /** Throws with the schema path of the first inconsistency: the generated code relies on these. */
 export function validate(schema) {
-  const fail = (where, what) => { throw new Error(`state_layout.json: ${where}: ${what}`); };
+  const fail = (where, what) => {
+    throw new Error(`state_layout.json: ${where}: ${what}`);
+  };
   const names = (list, where) => {
     const seen = new Set();
     for (const x of list) {
@@ -47,7 +49,10 @@ export function validate(schema) {
   if (tableEnd > schema.header.words) fail('sectionTable', 'runs past the header');
   fields(schema.header.fields, schema.header.words, 'header', (w) => w >= t.word && w < tableEnd);
   names(schema.sections, 'sections');
-  names(schema.sections.map((s) => ({ name: s.record })), 'sections[].record');
+  names(
+    schema.sections.map((s) => ({ name: s.record })),
+    'sections[].record',
+  );
   const indices = new Set();
   for (const s of schema.sections) {
     if (!Number.isInteger(s.index) || s.index < 0 || s.index >= t.entries || indices.has(s.index)) fail(`sections.${s.name}`, `bad index ${s.index}`);
@@ -57,7 +62,8 @@ export function validate(schema) {
   }
   for (const [name, bits] of Object.entries(schema.flags)) {
     names(bits, `flags.${name}`);
-    if (new Set(bits.map((b) => b.bit)).size !== bits.length || bits.some((b) => !(b.bit >= 0 && b.bit < 32))) fail(`flags.${name}`, 'bits repeat or exceed 31');
+    if (new Set(bits.map((b) => b.bit)).size !== bits.length || bits.some((b) => !(b.bit >= 0 && b.bit < 32)))
+      fail(`flags.${name}`, 'bits repeat or exceed 31');
   }
   for (const [name, values] of Object.entries(schema.enums)) {
     names(values, `enums.${name}`);
@@ -114,10 +120,20 @@ function cppHeader(schema) {
     record(snake(s.record), s.fields, `Section ${s.index}, ${s.name}: words of one record.`);
   }
   for (const [name, bits] of Object.entries(schema.flags)) {
-    out.push(`namespace ${snake(name)} {`, ...bits.map((b) => `constexpr uint32_t ${kName(b.name)} = 1u << ${b.bit}; // ${b.doc}`), `} // namespace ${snake(name)}`, '');
+    out.push(
+      `namespace ${snake(name)} {`,
+      ...bits.map((b) => `constexpr uint32_t ${kName(b.name)} = 1u << ${b.bit}; // ${b.doc}`),
+      `} // namespace ${snake(name)}`,
+      '',
+    );
   }
   for (const [name, values] of Object.entries(schema.enums)) {
-    out.push(`namespace ${snake(name)} {`, ...values.map((v) => `constexpr uint32_t ${kName(v.name)} = ${v.value}; // ${v.doc}`), `} // namespace ${snake(name)}`, '');
+    out.push(
+      `namespace ${snake(name)} {`,
+      ...values.map((v) => `constexpr uint32_t ${kName(v.name)} = ${v.value}; // ${v.doc}`),
+      `} // namespace ${snake(name)}`,
+      '',
+    );
   }
   out.push('} // namespace phago::layout', '');
   return out.join('\n');
@@ -127,7 +143,14 @@ function cppHeader(schema) {
 function constants(schema, typed) {
   const t = schema.sectionTable;
   const asConst = typed ? ' as const' : '';
-  const obj = (name, doc, entries) => [`/** ${doc} */`, `export const ${name} = {`, ...entries.map(([k, v, d]) => `  ${k}: ${v},${d ? ` // ${d}` : ''}`), `}${asConst};`, ...(typed ? [`export type ${name} = (typeof ${name})[keyof typeof ${name}];`] : []), ''];
+  const obj = (name, doc, entries) => [
+    `/** ${doc} */`,
+    `export const ${name} = {`,
+    ...entries.map(([k, v, d]) => `  ${k}: ${v},${d ? ` // ${d}` : ''}`),
+    `}${asConst};`,
+    ...(typed ? [`export type ${name} = (typeof ${name})[keyof typeof ${name}];`] : []),
+    '',
+  ];
   const out = [
     `export const STATE_MAGIC = ${schema.magic}; // "PHAG" as little-endian bytes`,
     `export const STATE_VERSION = ${schema.version};`,
@@ -136,16 +159,49 @@ function constants(schema, typed) {
     `export const SECTION_COUNT = ${t.entries};`,
     `export const TABLE_ENTRY_WORDS = ${t.entryWords};`,
     '',
-    ...obj('TableEntry', 'Words of one section-table entry.', t.entry.map((e, i) => [e.name, i, e.doc])),
-    ...obj('Section', 'Section indices in the section table.', schema.sections.map((s) => [pascal(s.name), s.index])),
+    ...obj(
+      'TableEntry',
+      'Words of one section-table entry.',
+      t.entry.map((e, i) => [e.name, i, e.doc]),
+    ),
+    ...obj(
+      'Section',
+      'Section indices in the section table.',
+      schema.sections.map((s) => [pascal(s.name), s.index]),
+    ),
     '/** Words per record now, by section index (0: unused section). */',
     `export const STRIDE${typed ? ': readonly number[]' : ''} = [${Array.from({ length: t.entries }, (_, i) => schema.sections.find((s) => s.index === i)?.stride ?? 0).join(', ')}];`,
     '',
-    ...obj('HeaderWord', 'Header words.', schema.header.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`])),
+    ...obj(
+      'HeaderWord',
+      'Header words.',
+      schema.header.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`]),
+    ),
   ];
-  for (const s of schema.sections) out.push(...obj(`${pascal(s.record)}Word`, `Words of a ${s.name} record (section ${s.index}), from the record's first word.`, s.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`])));
-  for (const [name, bits] of Object.entries(schema.flags)) out.push(...obj(pascal(name).replace(/s$/, ''), `Bits of the ${name} word.`, bits.map((b) => [pascal(b.name), `${1 << b.bit}`, b.doc])));
-  for (const [name, values] of Object.entries(schema.enums)) out.push(...obj(pascal(name), `Values of ${name}.`, values.map((v) => [pascal(v.name), v.value, v.doc])));
+  for (const s of schema.sections)
+    out.push(
+      ...obj(
+        `${pascal(s.record)}Word`,
+        `Words of a ${s.name} record (section ${s.index}), from the record's first word.`,
+        s.fields.map((f) => [f.name, f.word, `${f.type}${f.unit ? ` (${f.unit})` : ''}`]),
+      ),
+    );
+  for (const [name, bits] of Object.entries(schema.flags))
+    out.push(
+      ...obj(
+        pascal(name).replace(/s$/, ''),
+        `Bits of the ${name} word.`,
+        bits.map((b) => [pascal(b.name), `${1 << b.bit}`, b.doc]),
+      ),
+    );
+  for (const [name, values] of Object.entries(schema.enums))
+    out.push(
+      ...obj(
+        pascal(name),
+        `Values of ${name}.`,
+        values.map((v) => [pascal(v.name), v.value, v.doc]),
+      ),
+    );
   return out;
 }
 
@@ -171,12 +227,17 @@ function tsModule(schema) {
     '',
     '  // Header',
   ];
-  for (const f of schema.header.fields) out.push(`  /** ${f.doc}${f.unit ? ` (${f.unit})` : ''} */`, `  get ${f.name}(): number { return this.${view[f.type]}[this.base + ${f.word}]!; }`);
+  for (const f of schema.header.fields)
+    out.push(`  /** ${f.doc}${f.unit ? ` (${f.unit})` : ''} */`, `  get ${f.name}(): number { return this.${view[f.type]}[this.base + ${f.word}]!; }`);
   for (const s of schema.sections) {
-    const r = s.record, i = s.index;
+    const r = s.record,
+      i = s.index;
     out.push('', `  // ${i} ${s.name}`, `  get ${r}Count(): number { return this.cnt[${i}]!; }`);
     for (const f of s.fields) {
-      out.push(`  /** ${f.doc}${f.unit ? ` (${f.unit})` : ''} */`, `  ${r}${pascal(f.name)}(i: number): number { return this.${view[f.type]}[this.off[${i}]! + i * this.str[${i}]! + ${f.word}]!; }`);
+      out.push(
+        `  /** ${f.doc}${f.unit ? ` (${f.unit})` : ''} */`,
+        `  ${r}${pascal(f.name)}(i: number): number { return this.${view[f.type]}[this.off[${i}]! + i * this.str[${i}]! + ${f.word}]!; }`,
+      );
     }
   }
   out.push('}', '');
@@ -206,10 +267,23 @@ function docTables(schema) {
   const added = (x) => (x.added ? ` *(${x.added})*` : '');
   const unit = (f) => (f.unit ? ` (${f.unit})` : '');
   const rows = (head, list) => [head, head.replace(/[^|]+/g, '---'), ...list].join('\n');
-  tables.set('header', rows('| word | type | field |', schema.header.fields.map((f) => `| ${f.word} | ${f.type} | \`${f.name}\`: ${f.doc}${unit(f)}${added(f)} |`)));
+  tables.set(
+    'header',
+    rows(
+      '| word | type | field |',
+      schema.header.fields.map((f) => `| ${f.word} | ${f.type} | \`${f.name}\`: ${f.doc}${unit(f)}${added(f)} |`),
+    ),
+  );
   const t = schema.sectionTable;
-  tables.set('sections', rows('| index | section | stride now | smallest stride a v1 decoder may meet |',
-    [...schema.sections.map((s) => `| ${s.index} | ${s.name} | ${s.stride} | ${s.minStride} |`), `| ${Array.from({ length: t.entries }, (_, i) => i).filter((i) => !schema.sections.some((s) => s.index === i)).join(', ')} | reserved | – | – |`]));
+  tables.set(
+    'sections',
+    rows('| index | section | stride now | smallest stride a v1 decoder may meet |', [
+      ...schema.sections.map((s) => `| ${s.index} | ${s.name} | ${s.stride} | ${s.minStride} |`),
+      `| ${Array.from({ length: t.entries }, (_, i) => i)
+        .filter((i) => !schema.sections.some((s) => s.index === i))
+        .join(', ')} | reserved | – | – |`,
+    ]),
+  );
   for (const s of schema.sections) {
     const list = s.fields.map((f) => `| ${f.word} | ${f.type} | \`${f.name}\`: ${f.doc}${unit(f)}${added(f)} |`);
     const used = new Set(s.fields.map((f) => f.word));
@@ -217,8 +291,22 @@ function docTables(schema) {
     list.sort((a, b) => Number(a.split('|')[1]) - Number(b.split('|')[1]));
     tables.set(`record:${s.name}`, rows('| word | type | field |', list));
   }
-  for (const [name, bits] of Object.entries(schema.flags)) tables.set(`flags:${name}`, rows('| bit | value | name | meaning |', bits.map((b) => `| ${b.bit} | ${1 << b.bit} | \`${b.name}\` | ${b.doc}${added(b)} |`)));
-  for (const [name, values] of Object.entries(schema.enums)) tables.set(`enum:${name}`, rows('| value | name | meaning |', values.map((v) => `| ${v.value} | \`${v.name}\` | ${v.doc}${added(v)} |`)));
+  for (const [name, bits] of Object.entries(schema.flags))
+    tables.set(
+      `flags:${name}`,
+      rows(
+        '| bit | value | name | meaning |',
+        bits.map((b) => `| ${b.bit} | ${1 << b.bit} | \`${b.name}\` | ${b.doc}${added(b)} |`),
+      ),
+    );
+  for (const [name, values] of Object.entries(schema.enums))
+    tables.set(
+      `enum:${name}`,
+      rows(
+        '| value | name | meaning |',
+        values.map((v) => `| ${v.value} | \`${v.name}\` | ${v.doc}${added(v)} |`),
+      ),
+    );
   return tables;
 }
 
@@ -256,7 +344,11 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   let stale = 0;
   for (const [path, text] of generate(root)) {
     let now = null;
-    try { now = readFileSync(join(root, path), 'utf8'); } catch { /* missing: stale */ }
+    try {
+      now = readFileSync(join(root, path), 'utf8');
+    } catch {
+      /* missing: stale */
+    }
     if (now === text) continue;
     if (check) {
       console.error(`${path} is stale: run 'node scripts/gen-state-layout.mjs' and commit the result`);

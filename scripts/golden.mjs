@@ -30,7 +30,8 @@ export const CASES = [
 ];
 
 /** The view's half extents (an 800 x 500 page at the start zoom) and the grid the page snaps to. */
-const VIEW_HALF = [42.5, 26.5], VIEW_GRID = 16;
+const VIEW_HALF = [42.5, 26.5],
+  VIEW_GRID = 16;
 
 function record(m, c) {
   const quality = JSON.parse(readFileSync(`${root}public/quality.json`, 'utf8'));
@@ -38,19 +39,29 @@ function record(m, c) {
   if (!level) throw new Error(`no quality level ${c.level}`);
   const scene = readFileSync(`${root}public/scenes/${c.scene}.json`, 'utf8');
   const withString = (text, f) => {
-    const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+    const n = m.lengthBytesUTF8(text),
+      p = m._malloc(n + 1);
     m.stringToUTF8(text, p, n + 1);
-    try { return f(p, n); } finally { m._free(p); }
+    try {
+      return f(p, n);
+    } finally {
+      m._free(p);
+    }
   };
-  const ok = (rc, what) => { if (rc < 0) throw new Error(`${c.name}: ${what}: ${m.UTF8ToString(m._phago_last_error())}`); };
+  const ok = (rc, what) => {
+    if (rc < 0) throw new Error(`${c.name}: ${what}: ${m.UTF8ToString(m._phago_last_error())}`);
+  };
   const w = withString(scene, (p, n) => m._phago_world_create(p, n, c.seed));
   ok(w, 'create');
   const entries = [];
-  ok(withString(JSON.stringify(level), (p, n) => m._phago_world_set_quality(w, p, n)), 'quality');
+  ok(
+    withString(JSON.stringify(level), (p, n) => m._phago_world_set_quality(w, p, n)),
+    'quality',
+  );
   entries.push(['q', 0, level]);
   const f = Math.fround;
   let s = c.seed >>> 0;
-  const rand = () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  const rand = () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32;
   const last = {};
   const call = (kind, step, args, fn) => {
     const key = args.join(',');
@@ -63,11 +74,15 @@ function record(m, c) {
     const b = m._phago_world_state(w) >>> 2;
     const p = playerCentroid(m, b);
     if (step % 30 === 0) {
-      const angle = rand() * 2 * Math.PI, reach = 6 + rand() * 14, buttons = rand() < 0.75 ? 1 : 3;
+      const angle = rand() * 2 * Math.PI,
+        reach = 6 + rand() * 14,
+        buttons = rand() < 0.75 ? 1 : 3;
       call('i', step, [f(p.x + reach * Math.cos(angle)), f(p.y + reach * Math.sin(angle)), buttons], (x, y, bt) => m._phago_world_set_input(w, x, y, bt));
     }
     const g = VIEW_GRID;
-    call('v', step, [f(Math.round(p.x / g) * g), f(Math.round(p.y / g) * g), VIEW_HALF[0], VIEW_HALF[1]], (x, y, hw, hh) => m._phago_world_set_view(w, x, y, hw, hh));
+    call('v', step, [f(Math.round(p.x / g) * g), f(Math.round(p.y / g) * g), VIEW_HALF[0], VIEW_HALF[1]], (x, y, hw, hh) =>
+      m._phago_world_set_view(w, x, y, hw, hh),
+    );
     ok(m._phago_world_step(w, 1), `step ${step}`);
   }
   ok(m._phago_world_step(w, 0), 'final step(0)');
@@ -85,7 +100,9 @@ export function checkpointSteps(finalStep) {
 
 /** Every golden file, parsed, with its name. */
 export function readGolden() {
-  return readdirSync(GOLDEN_DIR).filter((n) => n.endsWith('.json')).sort()
+  return readdirSync(GOLDEN_DIR)
+    .filter((n) => n.endsWith('.json'))
+    .sort()
     .map((n) => ({ name: n.replace(/\.json$/, ''), log: JSON.parse(readFileSync(`${GOLDEN_DIR}${n}`, 'utf8')) }));
 }
 
@@ -96,9 +113,11 @@ export function mismatch(name, log, got, engine) {
   if (got.hash === log.final.hash && got.step === log.final.step && !firstBad) return null;
   const hex = (h) => (h >>> 0).toString(16).padStart(8, '0');
   const where = firstBad ? `first at checkpoint step ${firstBad[0]}` : `only at the final step ${log.final.step}`;
-  return `golden ${name} (${engine}): hash after ${log.final.step} steps is ${hex(got.hash)} at step ${got.step}, `
-    + `expected ${hex(log.final.hash)}; differs ${where}. If the physics changed on purpose, regenerate the golden `
-    + `hashes with \`${REGENERATE}\` and commit tests/golden/; otherwise this build is not deterministic.`;
+  return (
+    `golden ${name} (${engine}): hash after ${log.final.step} steps is ${hex(got.hash)} at step ${got.step}, ` +
+    `expected ${hex(log.final.hash)}; differs ${where}. If the physics changed on purpose, regenerate the golden ` +
+    `hashes with \`${REGENERATE}\` and commit tests/golden/; otherwise this build is not deterministic.`
+  );
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
@@ -106,7 +125,10 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   let bad = 0;
   if (checkOnly) {
     for (const { name, log } of readGolden()) {
-      const got = await replay(log, log.checkpoints.map(([step]) => step));
+      const got = await replay(
+        log,
+        log.checkpoints.map(([step]) => step),
+      );
       const msg = mismatch(name, log, got, 'Node');
       console.log(msg ?? `golden ${name}: ok (${log.final.hash.toString(16).padStart(8, '0')} after ${log.final.step} steps)`);
       if (msg) bad++;
@@ -118,7 +140,11 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     // Replayed from the log alone, one step per call, it must end on the recorded hash.
     const got = await replay(log, checkpointSteps(log.final.step));
     if (got.hash !== log.final.hash) throw new Error(`${c.name}: the replay ends on ${got.hash}, the recording on ${log.final.hash}`);
-    const doc = { about: `Golden input log (docs/replay.md): ${c.level} quality, scene ${c.scene}, seed ${c.seed}. Regenerate with \`${REGENERATE}\`.`, ...log, checkpoints: got.checkpoints };
+    const doc = {
+      about: `Golden input log (docs/replay.md): ${c.level} quality, scene ${c.scene}, seed ${c.seed}. Regenerate with \`${REGENERATE}\`.`,
+      ...log,
+      checkpoints: got.checkpoints,
+    };
     writeFileSync(`${GOLDEN_DIR}${c.name}.json`, `${JSON.stringify(doc)}\n`);
     console.log(`golden ${c.name}: ${log.final.hash.toString(16).padStart(8, '0')} after ${log.final.step} steps (${log.entries.length} entries)`);
   }

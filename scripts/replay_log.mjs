@@ -22,15 +22,23 @@ export function checkLog(log) {
 export function replayLog(m, sceneText, log, checkpoints = []) {
   checkLog(log);
   const withString = (text, f) => {
-    const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+    const n = m.lengthBytesUTF8(text),
+      p = m._malloc(n + 1);
     m.stringToUTF8(text, p, n + 1);
-    try { return f(p, n); } finally { m._free(p); }
+    try {
+      return f(p, n);
+    } finally {
+      m._free(p);
+    }
   };
   const check = (rc, what) => {
     if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
     return rc;
   };
-  const world = check(withString(sceneText, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)), 'create');
+  const world = check(
+    withString(sceneText, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)),
+    'create',
+  );
   const header = () => m._phago_world_state(world) >>> 2;
   // A zero-step call rewrites the state without the last call's events, so how the recorder
   // grouped steps into calls does not show in the hash (the recorder ends the same way).
@@ -41,7 +49,11 @@ export function replayLog(m, sceneText, log, checkpoints = []) {
   const apply = (e) => {
     if (e[0] === 'i') check(m._phago_world_set_input(world, e[2], e[3], e[4]), `input at step ${e[1]}`);
     else if (e[0] === 'v') check(m._phago_world_set_view(world, e[2], e[3], e[4], e[5]), `view at step ${e[1]}`);
-    else if (e[0] === 'q') check(withString(JSON.stringify(e[2]), (p, n) => m._phago_world_set_quality(world, p, n)), `quality at step ${e[1]}`);
+    else if (e[0] === 'q')
+      check(
+        withString(JSON.stringify(e[2]), (p, n) => m._phago_world_set_quality(world, p, n)),
+        `quality at step ${e[1]}`,
+      );
     else throw new Error(`unknown entry ${JSON.stringify(e)}`);
   };
   const wanted = new Set(checkpoints);
@@ -56,7 +68,8 @@ export function replayLog(m, sceneText, log, checkpoints = []) {
       check(m._phago_world_step(world, 1), `step ${step}`);
     }
     const hash = hashNow('final step(0)');
-    const b = header(), p = playerCentroid(m, b);
+    const b = header(),
+      p = playerCentroid(m, b);
     return { step: m.HEAPU32[b + HeaderWord.frame], hash, playerX: p.x, playerY: p.y, checkpoints: hashes };
   } finally {
     m._phago_world_destroy(world);

@@ -48,7 +48,10 @@ function waitForListening(port, child, timeoutMs = 30000) {
     const attempt = () => {
       if (child.exitCode !== null || child.signalCode !== null) return reject(new Error('vite preview exited'));
       const socket = net.connect(port, host);
-      socket.once('connect', () => { socket.destroy(); resolve(); });
+      socket.once('connect', () => {
+        socket.destroy();
+        resolve();
+      });
       socket.once('error', () => {
         socket.destroy();
         if (Date.now() - start > timeoutMs) reject(new Error(`nothing listening on ${host}:${port} after ${timeoutMs} ms`));
@@ -60,11 +63,10 @@ function waitForListening(port, child, timeoutMs = 30000) {
 }
 
 const port = await choosePort();
-const child = spawn(
-  process.execPath,
-  [vite, 'preview', '--host', host, '--port', String(port), '--strictPort', '--bypass-lock', '--logLevel', 'warn'],
-  { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] },
-);
+const child = spawn(process.execPath, [vite, 'preview', '--host', host, '--port', String(port), '--strictPort', '--bypass-lock', '--logLevel', 'warn'], {
+  cwd: root,
+  stdio: ['ignore', 'inherit', 'inherit'],
+});
 
 let stopping = false;
 function stop(reason, signal = 'SIGTERM') {
@@ -73,7 +75,9 @@ function stop(reason, signal = 'SIGTERM') {
   console.log(`\n[serve] ${reason}: stopping the server`);
   if (child.exitCode === null && child.signalCode === null) child.kill(signal);
   // If vite ignores the signal, do not hang forever.
-  setTimeout(() => { child.kill('SIGKILL'); }, 5000).unref();
+  setTimeout(() => {
+    child.kill('SIGKILL');
+  }, 5000).unref();
 }
 for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(signal, () => stop(signal, signal));
 
@@ -81,7 +85,9 @@ for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(signal, () => s
 // ends npm and sh but is not passed on. Stop too when the parent process goes away.
 const parent = process.ppid;
 if (parent > 1) {
-  setInterval(() => { if (process.ppid !== parent) stop('parent process exited'); }, 500).unref();
+  setInterval(() => {
+    if (process.ppid !== parent) stop('parent process exited');
+  }, 500).unref();
 }
 
 child.on('exit', (code, signal) => {

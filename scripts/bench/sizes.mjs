@@ -52,7 +52,8 @@ export function sizes() {
   }
   const jsGzip = chunks.reduce((s, c) => s + c.gzip, 0);
   const moduleGzip = chunks.filter((c) => needed.has(c.file)).reduce((s, c) => s + c.gzip, 0);
-  const modules = Object.entries(groups).sort((a, b) => b[1] - a[1])
+  const modules = Object.entries(groups)
+    .sort((a, b) => b[1] - a[1])
     .map(([name, n]) => ({ name, rendered: n, gzipShare: Math.round((n / rendered) * moduleGzip) }));
 
   const wasmFile = readdirSync(join(root, 'dist/assets')).find((f) => /^phago_core-.*\.wasm$/.test(f));
@@ -67,13 +68,24 @@ export function sizes() {
     wasm: wasm.length,
     wasmGzip: gz(wasm),
     wasmSections: w.sections.map((s) => ({ name: s.name, bytes: s.size })),
-    wasmCodeByOrigin: namedFns ? Object.entries(byOrigin).sort((a, b) => b[1] - a[1]).map(([name, bytes]) => ({ name, bytes })) : null,
-    wasmLargestFunctions: namedFns ? [...namedFns].sort((a, b) => b.size - a.size).slice(0, 12).map((f) => ({ name: f.name, bytes: f.size })) : null,
+    wasmCodeByOrigin: namedFns
+      ? Object.entries(byOrigin)
+          .sort((a, b) => b[1] - a[1])
+          .map(([name, bytes]) => ({ name, bytes }))
+      : null,
+    wasmLargestFunctions: namedFns
+      ? [...namedFns]
+          .sort((a, b) => b.size - a.size)
+          .slice(0, 12)
+          .map((f) => ({ name: f.name, bytes: f.size }))
+      : null,
     firstFrameJs: chunks.reduce((s, c) => s + c.bytes, 0),
     firstFrameJsGzip: jsGzip,
     firstFrameChunks: chunks,
     firstFrameModules: modules,
-    allJsGzip: [...stats.chunks.map((c) => c.file), ...(stats.workers ?? [])].filter((f) => f.endsWith('.js')).reduce((s, f) => s + gz(readFileSync(join(root, 'dist', f))), 0),
+    allJsGzip: [...stats.chunks.map((c) => c.file), ...(stats.workers ?? [])]
+      .filter((f) => f.endsWith('.js'))
+      .reduce((s, f) => s + gz(readFileSync(join(root, 'dist', f))), 0),
   };
 }
 
@@ -84,11 +96,16 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   } else {
     const over = [];
     if (s.wasmGzip > budget.wasmGzip) over.push(`wasm ${s.wasmGzip} bytes gzip > budget ${budget.wasmGzip}`);
-    if (s.firstFrameJsGzip > budget.firstFrameJsGzip) over.push(`first-frame JavaScript ${s.firstFrameJsGzip} bytes gzip > budget ${budget.firstFrameJsGzip} (${s.firstFrameChunks.map((c) => c.file).join(', ')})`);
+    if (s.firstFrameJsGzip > budget.firstFrameJsGzip)
+      over.push(
+        `first-frame JavaScript ${s.firstFrameJsGzip} bytes gzip > budget ${budget.firstFrameJsGzip} (${s.firstFrameChunks.map((c) => c.file).join(', ')})`,
+      );
     if (over.length) {
       console.error(`size budget exceeded (scripts/bench/size_budget.json):\n  ${over.join('\n  ')}`);
       process.exit(1);
     }
-    console.log(`sizes within budget: wasm ${s.wasmGzip} / ${budget.wasmGzip} bytes gzip, first-frame JavaScript ${s.firstFrameJsGzip} / ${budget.firstFrameJsGzip} bytes gzip (${s.firstFrameChunks.length} chunks)`);
+    console.log(
+      `sizes within budget: wasm ${s.wasmGzip} / ${budget.wasmGzip} bytes gzip, first-frame JavaScript ${s.firstFrameJsGzip} / ${budget.firstFrameJsGzip} bytes gzip (${s.firstFrameChunks.length} chunks)`,
+    );
   }
 }

@@ -48,7 +48,9 @@ function watchStartScreen() {
     }
     return false;
   };
-  new MutationObserver((_, o) => { if (seen()) o.disconnect(); }).observe(document, { subtree: true, childList: true, attributes: true });
+  new MutationObserver((_, o) => {
+    if (seen()) o.disconnect();
+  }).observe(document, { subtree: true, childList: true, attributes: true });
 }
 
 async function loadOnce(browser, base, page) {
@@ -59,10 +61,16 @@ async function loadOnce(browser, base, page) {
   if (page.until === 'frame') await tab.waitForFunction(() => window.phago?.stats()?.firstFrameMs != null, null, { timeout: 60000 });
   else await tab.waitForFunction(() => window.__startScreenMs != null, null, { timeout: 60000 });
   const r = await tab.evaluate(() => {
-    const marks = Object.fromEntries(performance.getEntriesByType('mark').filter((m) => m.name.startsWith('phago:')).map((m) => [m.name, m.startTime]));
+    const marks = Object.fromEntries(
+      performance
+        .getEntriesByType('mark')
+        .filter((m) => m.name.startsWith('phago:'))
+        .map((m) => [m.name, m.startTime]),
+    );
     const frame = window.phago?.stats()?.firstFrameMs ?? null;
     const limit = frame ?? window.__startScreenMs;
-    const js = performance.getEntriesByType('resource')
+    const js = performance
+      .getEntriesByType('resource')
       .filter((e) => e.name.endsWith('.js') && e.responseEnd <= limit)
       .map((e) => new URL(e.name).pathname.replace(/^.*\//, ''));
     const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
@@ -75,14 +83,23 @@ async function loadOnce(browser, base, page) {
 
 function preview(siteRoot, port) {
   // The site root's own vite.config and dist/; vite itself from this checkout.
-  return spawn(process.execPath, [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: siteRoot, stdio: 'ignore',
-  });
+  return spawn(
+    process.execPath,
+    [join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+    {
+      cwd: siteRoot,
+      stdio: 'ignore',
+    },
+  );
 }
 
 async function up(base) {
   for (let i = 0; i < 100; i++) {
-    try { if ((await fetch(base)).ok) return; } catch { /* not up yet */ }
+    try {
+      if ((await fetch(base)).ok) return;
+    } catch {
+      /* not up yet */
+    }
     await new Promise((r) => setTimeout(r, 100));
   }
   throw new Error(`no server at ${base}`);
@@ -93,16 +110,22 @@ function summarise(page, runs, loads, siteRoot) {
   const phases = {};
   let prev = 'navigation';
   for (const [name, mark] of PHASES) {
-    phases[name] = median(runs.map((r) => (r.marks[mark] ?? NaN) - (prev === 'navigation' ? 0 : r.marks[prev] ?? NaN)).filter(Number.isFinite));
+    phases[name] = median(runs.map((r) => (r.marks[mark] ?? NaN) - (prev === 'navigation' ? 0 : (r.marks[prev] ?? NaN))).filter(Number.isFinite));
     prev = mark;
   }
   const js = [...new Set(runs.flatMap((r) => r.js))].sort();
   const jsGzip = js.reduce((s, f) => s + gzipSync(readFileSync(join(siteRoot, 'dist/assets', f)), { level: 9 }).length, 0);
   return {
-    query: page.query, loads, medianMs: median(readyMs), runsMs: readyMs,
+    query: page.query,
+    loads,
+    medianMs: median(readyMs),
+    runsMs: readyMs,
     startScreenMs: median(runs.map((r) => r.startScreenMs)),
-    phases, marks: runs.map((r) => r.marks), wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),
-    jsBeforeReady: js, jsBeforeReadyGzip: jsGzip,
+    phases,
+    marks: runs.map((r) => r.marks),
+    wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),
+    jsBeforeReady: js,
+    jsBeforeReadyGzip: jsGzip,
   };
 }
 
@@ -142,8 +165,16 @@ export async function startupBench({ loads = 5, port = 4216, baseline = null, sa
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const arg = (name, d) => { const i = process.argv.indexOf(name); return i > 0 ? Number(process.argv[i + 1]) : d; };
+  const arg = (name, d) => {
+    const i = process.argv.indexOf(name);
+    return i > 0 ? Number(process.argv[i + 1]) : d;
+  };
   const bi = process.argv.indexOf('--baseline');
-  const r = await startupBench({ loads: arg('--loads', 5), port: arg('--port', 4216), baseline: bi > 0 ? process.argv[bi + 1] : null, say: (t) => process.stderr.write(`${t}\n`) });
+  const r = await startupBench({
+    loads: arg('--loads', 5),
+    port: arg('--port', 4216),
+    baseline: bi > 0 ? process.argv[bi + 1] : null,
+    say: (t) => process.stderr.write(`${t}\n`),
+  });
   process.stdout.write(JSON.stringify(r, null, 2) + '\n');
 }

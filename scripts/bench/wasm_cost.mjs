@@ -11,18 +11,33 @@ const m = await createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_co
 const [scenePath, levelPath, secondsText] = process.argv.slice(2);
 
 function withString(text, f) {
-  const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+  const n = m.lengthBytesUTF8(text),
+    p = m._malloc(n + 1);
   m.stringToUTF8(text, p, n + 1);
-  try { return f(p, n); } finally { m._free(p); }
+  try {
+    return f(p, n);
+  } finally {
+    m._free(p);
+  }
 }
-const check = (rc, what) => { if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`); return rc; };
+const check = (rc, what) => {
+  if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
+  return rc;
+};
 
-const world = check(withString(readFileSync(scenePath, 'utf8'), (p, n) => m._phago_world_create(p, n, 1)), 'create');
-check(withString(readFileSync(levelPath, 'utf8'), (p, n) => m._phago_world_set_quality(world, p, n)), 'quality');
+const world = check(
+  withString(readFileSync(scenePath, 'utf8'), (p, n) => m._phago_world_create(p, n, 1)),
+  'create',
+);
+check(
+  withString(readFileSync(levelPath, 'utf8'), (p, n) => m._phago_world_set_quality(world, p, n)),
+  'quality',
+);
 
 const header = () => {
   const b = m._phago_world_state(world) >>> 2;
-  const u = m.HEAPU32, f = m.HEAPF32;
+  const u = m.HEAPU32,
+    f = m.HEAPF32;
   const player = u[b + HeaderWord.playerIndex] | 0; // i32: -1 when the scene has no player
   const rec = recordWord(u, b, Section.Amoebas, Math.max(0, player));
   return {

@@ -5,7 +5,9 @@
 import { readFileSync } from 'node:fs';
 
 function leb(bytes, at) {
-  let value = 0, shift = 0, b;
+  let value = 0,
+    shift = 0,
+    b;
   do {
     b = bytes[at++];
     value += (b & 0x7f) * 2 ** shift;
@@ -37,13 +39,26 @@ export function wasmFunctions(bytes) {
       let [count, p] = leb(bytes, start);
       for (let i = 0; i < count; i++) {
         let n;
-        [n, p] = leb(bytes, p); p += n; // module
-        [n, p] = leb(bytes, p); p += n; // field
+        [n, p] = leb(bytes, p);
+        p += n; // module
+        [n, p] = leb(bytes, p);
+        p += n; // field
         const kind = bytes[p++];
-        if (kind === 0) { [, p] = leb(bytes, p); importedFunctions++; }
-        else if (kind === 1) { p++; const [flags, q] = leb(bytes, p); p = q; [, p] = leb(bytes, p); if (flags & 1) [, p] = leb(bytes, p); }
-        else if (kind === 2) { const [flags, q] = leb(bytes, p); p = q; [, p] = leb(bytes, p); if (flags & 1) [, p] = leb(bytes, p); }
-        else if (kind === 3) p += 2;
+        if (kind === 0) {
+          [, p] = leb(bytes, p);
+          importedFunctions++;
+        } else if (kind === 1) {
+          p++;
+          const [flags, q] = leb(bytes, p);
+          p = q;
+          [, p] = leb(bytes, p);
+          if (flags & 1) [, p] = leb(bytes, p);
+        } else if (kind === 2) {
+          const [flags, q] = leb(bytes, p);
+          p = q;
+          [, p] = leb(bytes, p);
+          if (flags & 1) [, p] = leb(bytes, p);
+        } else if (kind === 3) p += 2;
         else throw new Error(`unknown import kind ${kind}`);
       }
     } else if (id === 10) {
@@ -86,7 +101,12 @@ export function origin(name) {
   if (/^b2|[^a-zA-Z]b2[A-Z]/.test(name)) return 'LiquidFun (Box2D + particles)';
   if (/^phago|phago::/.test(name)) return 'Phago core';
   if (/^std::|^void std::|^bool std::|std::__2/.test(name)) return 'C++ standard library';
-  if (/^(dlmalloc|dlfree|malloc|free|memcpy|memset|memmove|strlen|sbrk|emscripten|__|_emscripten|stackAlloc|stackSave|stackRestore|printf|snprintf|vsnprintf|fmt_|pop_arg|strtod|strtof|frexp|fmod|sin|cos|atan2|sqrt|exp|log|pow)/.test(name)) return 'libc (musl, dlmalloc)';
+  if (
+    /^(dlmalloc|dlfree|malloc|free|memcpy|memset|memmove|strlen|sbrk|emscripten|__|_emscripten|stackAlloc|stackSave|stackRestore|printf|snprintf|vsnprintf|fmt_|pop_arg|strtod|strtof|frexp|fmod|sin|cos|atan2|sqrt|exp|log|pow)/.test(
+      name,
+    )
+  )
+    return 'libc (musl, dlmalloc)';
   return 'other';
 }
 
@@ -95,9 +115,18 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const r = wasmFunctions(readFileSync(process.argv[2]));
   const groups = {};
   for (const f of r.functions) groups[origin(f.name)] = (groups[origin(f.name)] ?? 0) + f.size;
-  process.stdout.write(JSON.stringify({
-    sections: r.sections,
-    byOrigin: Object.entries(groups).sort((a, b) => b[1] - a[1]),
-    largest: [...r.functions].sort((a, b) => b.size - a.size).slice(0, top).map((f) => [f.size, f.name]),
-  }, null, 1) + '\n');
+  process.stdout.write(
+    JSON.stringify(
+      {
+        sections: r.sections,
+        byOrigin: Object.entries(groups).sort((a, b) => b[1] - a[1]),
+        largest: [...r.functions]
+          .sort((a, b) => b.size - a.size)
+          .slice(0, top)
+          .map((f) => [f.size, f.name]),
+      },
+      null,
+      1,
+    ) + '\n',
+  );
 }

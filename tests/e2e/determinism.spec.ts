@@ -23,25 +23,28 @@ async function run(browser: Browser, fps: number | null): Promise<Run> {
   const context = await browser.newContext();
   const page = await context.newPage();
   await page.clock.install();
-  await page.addInitScript((every) => {
-    const raf = window.requestAnimationFrame.bind(window);
-    const w = window as unknown as { __hashes: Record<number, string> };
-    w.__hashes = {};
-    const record = () => {
-      const s = window.phago?.snapshot?.();
-      if (s?.hash && !(s.frame in w.__hashes)) w.__hashes[s.frame] = s.hash;
-      raf(record);
-    };
-    raf(record);
-    if (every > 1) {
-      // Only every `every`-th animation frame reaches the page: the frame loop sees a slow machine.
-      window.requestAnimationFrame = (cb) => {
-        let n = 0;
-        const wait = (t: number) => (++n < every ? raf(wait) : cb(t));
-        return raf(wait);
+  await page.addInitScript(
+    (every) => {
+      const raf = window.requestAnimationFrame.bind(window);
+      const w = window as unknown as { __hashes: Record<number, string> };
+      w.__hashes = {};
+      const record = () => {
+        const s = window.phago?.snapshot?.();
+        if (s?.hash && !(s.frame in w.__hashes)) w.__hashes[s.frame] = s.hash;
+        raf(record);
       };
-    }
-  }, fps ? Math.round(60 / fps) : 1);
+      raf(record);
+      if (every > 1) {
+        // Only every `every`-th animation frame reaches the page: the frame loop sees a slow machine.
+        window.requestAnimationFrame = (cb) => {
+          let n = 0;
+          const wait = (t: number) => (++n < every ? raf(wait) : cb(t));
+          return raf(wait);
+        };
+      }
+    },
+    fps ? Math.round(60 / fps) : 1,
+  );
   await page.goto(URL_);
   const deadline = Date.now() + 120_000;
   for (;;) {
@@ -64,9 +67,16 @@ test('the page makes the same core calls at the same steps at 10 fps and at 60 f
   test.setTimeout(200_000);
   const fast = await run(browser, null); // the fake clock's 60 fps
   const slow = await run(browser, 10);
-  const steps = (r: Run) => Object.keys(r.hashes).map(Number).sort((a, b) => a - b);
+  const steps = (r: Run) =>
+    Object.keys(r.hashes)
+      .map(Number)
+      .sort((a, b) => a - b);
   const perFrame = (r: Run) => {
-    const s = steps(r), d = s.slice(1).map((v, i) => v - s[i]!).sort((a, b) => a - b);
+    const s = steps(r),
+      d = s
+        .slice(1)
+        .map((v, i) => v - s[i]!)
+        .sort((a, b) => a - b);
     return d[d.length >> 1] ?? 0;
   };
   // The two loads really grouped steps into frames differently.

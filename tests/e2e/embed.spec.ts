@@ -9,7 +9,8 @@ import type { AddressInfo } from 'node:net';
 const port = Number(process.env.PHAGO_E2E_PORT || 4173);
 const site = `http://127.0.0.1:${port}`;
 
-const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; worker-src 'self' blob:; frame-ancestors 'self'";
+const CSP =
+  "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; worker-src 'self' blob:; frame-ancestors 'self'";
 
 /** A page at `url` (not on the server: served by the test) that loads the library. */
 async function libraryPage(page: Page, body = '', url = `${site}/embed-test.html`): Promise<void> {
@@ -40,19 +41,23 @@ const frameOf = (page: Page, id: string) => page.evaluate((i) => (window as any)
 test('two instances on one page run independently: own canvas and context; pause() stops one and not the other', async ({ page }) => {
   test.setTimeout(150_000);
   await libraryPage(page);
-  const ok = await page.evaluate(() => Promise.all([
-    (window as any).mountAt('a', { mode: 'simulation', seed: 3, quality: 'low' }),
-    (window as any).mountAt('b', { mode: 'simulation', seed: 4, quality: 'low' }),
-  ]));
+  const ok = await page.evaluate(() =>
+    Promise.all([
+      (window as any).mountAt('a', { mode: 'simulation', seed: 3, quality: 'low' }),
+      (window as any).mountAt('b', { mode: 'simulation', seed: 4, quality: 'low' }),
+    ]),
+  );
   expect(ok).toEqual([true, true]);
   await expect(page.locator('canvas')).toHaveCount(2);
   await page.waitForFunction(() => ['a', 'b'].every((i) => (window as any).games[i].snapshot().frame > 3), null, { timeout: 60_000 });
   const ready = await page.evaluate(() => (window as any).events.filter((e: any) => e.type === 'ready'));
   expect(ready).toHaveLength(2);
-  expect(ready).toEqual(expect.arrayContaining([
-    { id: 'a', type: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 3, quality: 'low', timeLimit: 90 } },
-    { id: 'b', type: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 4, quality: 'low', timeLimit: 90 } },
-  ]));
+  expect(ready).toEqual(
+    expect.arrayContaining([
+      { id: 'a', type: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 3, quality: 'low', timeLimit: 90 } },
+      { id: 'b', type: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 4, quality: 'low', timeLimit: 90 } },
+    ]),
+  );
   // Different seeds, different worlds: each instance has its own core.
   const hashes = await page.evaluate(() => ['a', 'b'].map((i) => (window as any).games[i].snapshot().hashAtStart));
   expect(hashes[0]).not.toBe(hashes[1]);
@@ -97,7 +102,10 @@ test('a short game round sends gameover with the final score; destroy() removes 
 });
 
 test('a bad <phago-game> attribute shows an error in the element and sends phago-error; so does a bad mount() option', async ({ page }) => {
-  await libraryPage(page, '<phago-game id="bad" seed="forty-two" style="width:300px;height:190px"></phago-game><phago-game id="badq" quality="ultra-max" mode="simulation" style="width:300px;height:190px"></phago-game>');
+  await libraryPage(
+    page,
+    '<phago-game id="bad" seed="forty-two" style="width:300px;height:190px"></phago-game><phago-game id="badq" quality="ultra-max" mode="simulation" style="width:300px;height:190px"></phago-game>',
+  );
   const bad = page.locator('#bad');
   await expect(bad.locator('[role=alert]')).toBeVisible();
   await expect(bad).toContainText('invalid Phago option seed="forty-two"');
@@ -105,12 +113,14 @@ test('a bad <phago-game> attribute shows an error in the element and sends phago
   expect(await page.evaluate(() => (window as any).mountAt('a', { mode: 'arcade' }))).toBe(false);
   await expect(page.locator('#a [role=alert]')).toContainText('invalid Phago option mode="arcade"');
   const events = await page.evaluate(() => (window as any).events);
-  expect(events).toEqual(expect.arrayContaining([
-    { id: 'a', type: 'error', detail: { message: expect.stringContaining('mode="arcade"') } },
-    { id: 'a', type: 'rejected', detail: expect.stringContaining('mode="arcade"') },
-    { id: 'bad', type: 'phago-error', detail: { message: expect.stringContaining('seed="forty-two"') } },
-    { id: 'badq', type: 'phago-error', detail: { message: expect.stringContaining('quality="ultra-max"') } },
-  ]));
+  expect(events).toEqual(
+    expect.arrayContaining([
+      { id: 'a', type: 'error', detail: { message: expect.stringContaining('mode="arcade"') } },
+      { id: 'a', type: 'rejected', detail: expect.stringContaining('mode="arcade"') },
+      { id: 'bad', type: 'phago-error', detail: { message: expect.stringContaining('seed="forty-two"') } },
+      { id: 'badq', type: 'phago-error', detail: { message: expect.stringContaining('quality="ultra-max"') } },
+    ]),
+  );
   expect(await page.evaluate(() => (window as any).lib.EVENT_NAMES)).toEqual(['ready', 'score', 'consume', 'gameover', 'error']);
 });
 
@@ -150,15 +160,20 @@ test('sound: each instance makes its own audio context on its first click; the m
     };
   });
   await libraryPage(page);
-  const ok = await page.evaluate(() => Promise.all([
-    (window as any).mountAt('a', { mode: 'simulation', seed: 3, quality: 'low' }),
-    (window as any).mountAt('b', { mode: 'simulation', seed: 4, quality: 'low', muted: true }),
-  ]));
+  const ok = await page.evaluate(() =>
+    Promise.all([
+      (window as any).mountAt('a', { mode: 'simulation', seed: 3, quality: 'low' }),
+      (window as any).mountAt('b', { mode: 'simulation', seed: 4, quality: 'low', muted: true }),
+    ]),
+  );
   expect(ok).toEqual([true, true]);
   await page.waitForFunction(() => ['a', 'b'].every((i) => (window as any).games[i].stats()), null, { timeout: 60_000 });
-  const sound = () => page.evaluate(() => ({
-    a: (window as any).games.a.stats(), b: (window as any).games.b.stats(), made: (window as any).contexts.length as number,
-  }));
+  const sound = () =>
+    page.evaluate(() => ({
+      a: (window as any).games.a.stats(),
+      b: (window as any).games.b.stats(),
+      made: (window as any).contexts.length as number,
+    }));
   expect(await sound()).toMatchObject({ a: { audio: 'none', muted: false }, b: { audio: 'none', muted: true }, made: 0 });
   await page.locator('#a canvas').click({ position: { x: 20, y: 20 } });
   await expect.poll(async () => (await sound()).a.audio, { timeout: 5000 }).toBe('running');
@@ -187,7 +202,10 @@ test('iframe protocol: commands from an allow-listed origin work and events arri
   await iframeParent(page, (parent) => parent);
   await page.waitForFunction(() => (window as any).received.some((m: any) => m.data?.event === 'ready'), null, { timeout: 60_000 });
   const ready = await page.evaluate(() => (window as any).received.find((m: any) => m.data?.event === 'ready'));
-  expect(ready).toEqual({ origin: site, data: { phago: 1, event: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 9, quality: 'low', timeLimit: 90 } } });
+  expect(ready).toEqual({
+    origin: site,
+    data: { phago: 1, event: 'ready', detail: { mode: 'simulation', scene: 'demo', seed: 9, quality: 'low', timeLimit: 90 } },
+  });
   await expect.poll(async () => (await frameSnap(page)).frame, { timeout: 60_000 }).toBeGreaterThan(2);
 
   // Malformed and unknown messages: ignored, no reply.
@@ -292,13 +310,16 @@ const countAnimationFrames = (page: Page) =>
     const w = window as any;
     w.rafRuns = 0;
     const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (cb) => raf((t) => {
-      w.rafRuns++;
-      cb(t);
-    });
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        w.rafRuns++;
+        cb(t);
+      });
   });
 
-test('two restarts without awaiting the first end in one session (the last one\'s) with one canvas; destroy() leaves no animation frame running', async ({ page }) => {
+test("two restarts without awaiting the first end in one session (the last one's) with one canvas; destroy() leaves no animation frame running", async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await countAnimationFrames(page);
   await libraryPage(page);
@@ -328,11 +349,14 @@ test('two restarts without awaiting the first end in one session (the last one\'
   expect(after).toEqual({ rafRuns: 0, canvases: 0 });
 });
 
-test('iframe protocol: two restart commands in a row leave one canvas and the last seed; a restart to a missing scene and then a valid one clears the error', async ({ page }) => {
+test('iframe protocol: two restart commands in a row leave one canvas and the last seed; a restart to a missing scene and then a valid one clears the error', async ({
+  page,
+}) => {
   test.setTimeout(150_000);
   await iframeParent(page, (parent) => parent);
   await expect.poll(async () => (await frameSnap(page).catch(() => ({ frame: 0 }))).frame, { timeout: 60_000 }).toBeGreaterThan(2);
-  const replyTo = (id: string) => page.waitForFunction((i) => (window as any).received.find((m: any) => m.data?.id === i)?.data, id, { timeout: 45_000 }).then((h) => h.jsonValue());
+  const replyTo = (id: string) =>
+    page.waitForFunction((i) => (window as any).received.find((m: any) => m.data?.id === i)?.data, id, { timeout: 45_000 }).then((h) => h.jsonValue());
 
   await page.evaluate(() => {
     const w = window as any;

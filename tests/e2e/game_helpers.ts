@@ -68,7 +68,9 @@ export async function screenPoint(page: Page, s: Snapshot, wx: number, wy: numbe
  * cell's front keeps pushing into the target rather than stopping on it. */
 export function pastTarget(s: Snapshot, tx: number, ty: number, beyond = 4): { x: number; y: number } {
   const p = s.player!;
-  const dx = tx - p.x, dy = ty - p.y, d = Math.hypot(dx, dy) || 1;
+  const dx = tx - p.x,
+    dy = ty - p.y,
+    d = Math.hypot(dx, dy) || 1;
   return { x: tx + (dx / d) * beyond, y: ty + (dy / d) * beyond };
 }
 

@@ -44,11 +44,7 @@ export async function waitFrames(page: Page, frames: number, timeout = 45_000): 
 /** Waits until at least `seconds` of simulated time have passed since now. */
 export async function waitSimSeconds(page: Page, seconds: number, timeout = 60_000): Promise<Snapshot> {
   const start = (await snapshot(page)).time;
-  await page.waitForFunction(
-    ([t0, dt]) => window.phago!.snapshot().time >= t0 + dt,
-    [start, seconds] as const,
-    { timeout, polling: 100 },
-  );
+  await page.waitForFunction(([t0, dt]) => window.phago!.snapshot().time >= t0 + dt, [start, seconds] as const, { timeout, polling: 100 });
   return snapshot(page);
 }
 

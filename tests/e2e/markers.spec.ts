@@ -21,7 +21,8 @@ async function amberPixels(page: Page, png: Buffer): Promise<number> {
     g.drawImage(img, 0, 0);
     const d = g.getImageData(0, 0, c.width, c.height).data;
     let n = 0;
-    for (let i = c.width * 4 * 90; i < c.width * 4 * (c.height - 70); i += 4) if (d[i]! > 190 && d[i]! - d[i + 2]! > 110 && d[i + 1]! > 90 && d[i]! - d[i + 1]! > 30) n++;
+    for (let i = c.width * 4 * 90; i < c.width * 4 * (c.height - 70); i += 4)
+      if (d[i]! > 190 && d[i]! - d[i + 2]! > 110 && d[i + 1]! > 90 && d[i]! - d[i + 1]! > 30) n++;
     return n;
   }, png.toString('base64'));
 }

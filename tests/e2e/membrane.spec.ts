@@ -22,7 +22,8 @@ test('a crawling cell sharply bent at its trailing edge draws a rim with no self
   const at = await screenOf(page, start.player!.x, start.player!.y);
   await page.mouse.move(Math.min(at.box.x + at.box.width - 10, at.x + 300), at.y);
   await page.mouse.down();
-  let sharpest = 0, samples = 0;
+  let sharpest = 0,
+    samples = 0;
   const t0 = start.time;
   for (;;) {
     const s = await snapshot(page);

@@ -89,8 +89,7 @@ test('the demo scene builds what demo.json lists', async ({ page, request }) => 
   const scene = await (await request.get('/scenes/demo.json')).json();
   await page.goto('/?mode=simulation&scene=demo');
   const s = await waitForRunning(page);
-  const listed = (key: string) =>
-    (scene[key] ?? []).reduce((n: number, g: { count?: number }) => n + (g.count ?? 1), 0);
+  const listed = (key: string) => (scene[key] ?? []).reduce((n: number, g: { count?: number }) => n + (g.count ?? 1), 0);
   expect(s.counts.amoebas).toBe(listed('amoebas'));
   expect(s.counts.platelets).toBe(listed('platelets'));
   expect(s.counts.agar).toBe(listed('agar'));

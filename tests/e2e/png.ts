@@ -13,16 +13,20 @@ const SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
 
 function decodePng(png: Buffer): Pixels {
   if (png.length < 8 || SIGNATURE.some((b, i) => png[i] !== b)) throw new Error('not a PNG');
-  let width = 0, height = 0, channels = 0;
+  let width = 0,
+    height = 0,
+    channels = 0;
   const idat: Buffer[] = [];
-  for (let at = 8; at + 8 <= png.length; ) {
+  for (let at = 8; at + 8 <= png.length;) {
     const length = png.readUInt32BE(at);
     const type = png.toString('latin1', at + 4, at + 8);
     const body = png.subarray(at + 8, at + 8 + length);
     if (type === 'IHDR') {
       width = body.readUInt32BE(0);
       height = body.readUInt32BE(4);
-      const depth = body[8], colour = body[9], interlace = body[12];
+      const depth = body[8],
+        colour = body[9],
+        interlace = body[12];
       if (depth !== 8 || (colour !== 2 && colour !== 6) || interlace !== 0) {
         throw new Error(`unsupported PNG: bit depth ${depth}, colour type ${colour}, interlace ${interlace}`);
       }
@@ -51,7 +55,10 @@ function decodePng(png: Buffer): Pixels {
       else if (filter === 2) v += b;
       else if (filter === 3) v += (a + b) >> 1;
       else if (filter === 4) {
-        const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        const p = a + b - c,
+          pa = Math.abs(p - a),
+          pb = Math.abs(p - b),
+          pc = Math.abs(p - c);
         v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
       } else if (filter !== 0) throw new Error(`bad PNG filter ${filter} in row ${y}`);
       rows[out + x] = v & 255;
@@ -87,7 +94,8 @@ export function pixelStats(png: Buffer): PixelStats {
   const { width, height, data } = decodePng(png);
   const n = width * height;
   const hist = new Map<number, number>();
-  let sum = 0, sum2 = 0;
+  let sum = 0,
+    sum2 = 0;
   for (let i = 0; i < data.length; i += 4) {
     const l = luma(data, i);
     sum += l;
@@ -101,7 +109,9 @@ export function pixelStats(png: Buffer): PixelStats {
   let detailedTiles = 0;
   for (let ty = 0; ty < 4; ty++) {
     for (let tx = 0; tx < 4; tx++) {
-      let ts = 0, ts2 = 0, tn = 0;
+      let ts = 0,
+        ts2 = 0,
+        tn = 0;
       for (let y = Math.floor((ty * height) / 4); y < Math.floor(((ty + 1) * height) / 4); y++) {
         for (let x = Math.floor((tx * width) / 4); x < Math.floor(((tx + 1) * width) / 4); x++) {
           const l = luma(data, (y * width + x) * 4);

@@ -29,7 +29,7 @@ test('?quality=low and ?quality=ultra apply their levels (ultra: two substeps, h
   // The per-frame cap is in simulated seconds: twice the steps per frame at half the step.
   const a = await simSeconds(page, 0.5);
   expect(a.leaked).toBe(0);
-  expect(((await stats(page))!.stepsPerFrame)).toBeGreaterThan(1);
+  expect((await stats(page))!.stepsPerFrame).toBeGreaterThan(1);
 });
 
 test('an unknown ?quality= shows a visible message and falls back to the default', async ({ page }) => {

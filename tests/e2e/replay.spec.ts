@@ -24,9 +24,14 @@ async function replay(log: Log): Promise<{ step: number; hash: number }> {
   const { default: create } = await import(new URL('phago_core.js', gen).href);
   const m = await create({ wasmBinary: readFileSync(new URL('phago_core.wasm', gen)) });
   const withString = (text: string, f: (p: number, n: number) => number) => {
-    const n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+    const n = m.lengthBytesUTF8(text),
+      p = m._malloc(n + 1);
     m.stringToUTF8(text, p, n + 1);
-    try { return f(p, n); } finally { m._free(p); }
+    try {
+      return f(p, n);
+    } finally {
+      m._free(p);
+    }
   };
   const scene = readFileSync(new URL(`../scenes/${log.scene}.json`, import.meta.url), 'utf8');
   const w = withString(scene, (p, n) => m._phago_world_create(p, n, log.seed >>> 0));
@@ -35,9 +40,12 @@ async function replay(log: Log): Promise<{ step: number; hash: number }> {
   for (let step = 0; ; step++) {
     while (next < log.entries.length && log.entries[next]![1] === step) {
       const [kind, , ...a] = log.entries[next++]!;
-      const rc = kind === 'i' ? m._phago_world_set_input(w, a[0], a[1], a[2])
-        : kind === 'v' ? m._phago_world_set_view(w, a[0], a[1], a[2], a[3])
-        : withString(JSON.stringify(a[0]), (p, n) => m._phago_world_set_quality(w, p, n));
+      const rc =
+        kind === 'i'
+          ? m._phago_world_set_input(w, a[0], a[1], a[2])
+          : kind === 'v'
+            ? m._phago_world_set_view(w, a[0], a[1], a[2], a[3])
+            : withString(JSON.stringify(a[0]), (p, n) => m._phago_world_set_quality(w, p, n));
       expect(rc, `${kind} at step ${step}`).toBe(0);
     }
     if (step === log.final.step) break;
@@ -52,7 +60,13 @@ async function replay(log: Log): Promise<{ step: number; hash: number }> {
 
 test('a session played in the page replays in Node to the same state hash', async ({ page }) => {
   await openAt(page, '/?mode=simulation&scene=test-feed&seed=5&quality=medium');
-  await steer(page, (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null), (s) => s.time > 1.5, 60_000, 'crawling');
+  await steer(
+    page,
+    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
+    (s) => s.time > 1.5,
+    60_000,
+    'crawling',
+  );
   await holdKey(page, 'q', (s) => s.time > 2.2, 30_000, 'holding Q');
   await page.keyboard.press('Escape');
   await until(page, (s) => s.state === 'paused', null, 10_000, 'paused');

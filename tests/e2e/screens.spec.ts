@@ -20,7 +20,13 @@ test.describe('a short round', () => {
     await page.keyboard.up('q');
     await expect(page.locator('#hud-tip')).not.toHaveText(/^Nothing inside/);
 
-    await steer(page, (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null), (s) => s.absorbed.agar >= 1, 60_000, 'absorbing agar');
+    await steer(
+      page,
+      (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
+      (s) => s.absorbed.agar >= 1,
+      60_000,
+      'absorbing agar',
+    );
     expect((await snap(page)).hints).toBe(true);
     const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');
     expect(over.absorbed.agar, 'agar still inside at the end').toBeGreaterThanOrEqual(1);
@@ -43,7 +49,8 @@ test.describe('desktop', () => {
     await expect(help).toBeVisible();
     const back = page.locator('#help-close');
     await expect(back).toBeFocused();
-    const vb = (await back.boundingBox())!, pb = (await help.boundingBox())!;
+    const vb = (await back.boundingBox())!,
+      pb = (await help.boundingBox())!;
     expect(pb.y).toBeGreaterThanOrEqual(0);
     expect(pb.y + pb.height, 'panel bottom').toBeLessThanOrEqual(800);
     expect(vb.y + vb.height + 3, 'Back and its focus ring inside the panel').toBeLessThanOrEqual(pb.y + pb.height);

@@ -74,11 +74,18 @@ test('two fingers pinch to zoom', async ({ page }) => {
   await openAt(page, '/?mode=simulation&scene=test-feed');
   const t = await touch(page);
   const box = await canvasBox(page);
-  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const cx = box.x + box.width / 2,
+    cy = box.y + box.height / 2;
   const z0 = (await snap(page)).camera.zoom;
-  await t.send('touchStart', [{ x: cx - 40, y: cy, id: 1 }, { x: cx + 40, y: cy, id: 2 }]);
+  await t.send('touchStart', [
+    { x: cx - 40, y: cy, id: 1 },
+    { x: cx + 40, y: cy, id: 2 },
+  ]);
   for (let d = 40; d <= 130; d += 15) {
-    await t.send('touchMove', [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }]);
+    await t.send('touchMove', [
+      { x: cx - d, y: cy, id: 1 },
+      { x: cx + d, y: cy, id: 2 },
+    ]);
     await page.waitForTimeout(40);
   }
   await t.send('touchEnd', []);
@@ -98,7 +105,10 @@ test('the start screen fits a phone and its text is large enough', async ({ page
   const b = (await start.boundingBox())!;
   expect(b.width).toBeLessThanOrEqual(320);
   for (const sel of ['.brief li', '.mode-text', '#start-settings']) {
-    const size = await page.locator(sel).first().evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+    const size = await page
+      .locator(sel)
+      .first()
+      .evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
     expect(size, `${sel} font size`).toBeGreaterThanOrEqual(14);
   }
   const game = (await page.locator('#start-game').boundingBox())!;

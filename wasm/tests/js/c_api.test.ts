@@ -6,7 +6,11 @@ import { type CoreModule, createWorld, demoScene, lastError, loadCore } from './
 
 // Where the native build puts platelet 0 of the demo scene with seed 1 (scene_test.cpp).
 const FIRST_PLATELET_SEED_1 = [Math.fround(-66.8835907), Math.fround(24.2650375)];
-const OK = 0, INVALID = -1, UNKNOWN = -2, SCENE = -3, LIMIT = -4;
+const OK = 0,
+  INVALID = -1,
+  UNKNOWN = -2,
+  SCENE = -3,
+  LIMIT = -4;
 const MOVE = 1;
 
 let m: CoreModule;

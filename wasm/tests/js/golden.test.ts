@@ -17,7 +17,10 @@ it('there is a golden log for every quality level', () => {
 
 for (const { name, log } of golden) {
   it(`the wasm build in Node reaches the golden hash of ${name}`, async () => {
-    const got = await replay(log, log.checkpoints.map(([step]) => step));
+    const got = await replay(
+      log,
+      log.checkpoints.map(([step]) => step),
+    );
     expect(mismatch(name, log, got, 'wasm in Node')).toBeNull();
   }, 120_000);
 }

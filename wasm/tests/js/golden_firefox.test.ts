@@ -22,10 +22,10 @@ it('Firefox ESR reaches the golden hash of every golden log', async () => {
     const page = await browser.newPage();
     await page.goto(`${server.url}/tests/golden/replay.html`);
     await page.waitForFunction(() => document.title === 'ready', { timeout: 30_000 });
-    const results = await page.evaluate(
+    const results = (await page.evaluate(
       (names) => (window as unknown as { replayGolden(n: string[]): Promise<unknown> }).replayGolden(names),
       golden.map((g) => g.name),
-    ) as { name: string; step: number; hash: number; checkpoints: [number, number][] }[];
+    )) as { name: string; step: number; hash: number; checkpoints: [number, number][] }[];
     expect(results.map((r) => r.name)).toEqual(golden.map((g) => g.name));
     const failures = golden.map(({ name, log }, i) => mismatch(name, log, results[i], 'Firefox ESR')).filter((m) => m !== null);
     expect(failures).toEqual([]);

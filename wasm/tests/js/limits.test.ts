@@ -6,7 +6,8 @@ import { beforeAll, expect, it } from 'vitest';
 import { HeaderWord } from '../../../web/src/core/state_layout';
 import { type CoreModule, createWorld, demoScene, lastError, loadCore } from './load_core';
 
-const LIMIT = -4, SCENE = -3;
+const LIMIT = -4,
+  SCENE = -3;
 
 // The issue's scene: a 5000 x 5000 dish, 230 rigid cells of length 80 made of satellites of
 // radius 0.051. It once grew the heap to 2 GiB and wrote through a null pointer.
@@ -46,8 +47,7 @@ it('a world refused on its budget leaves another world stepping to the control h
   const half = '{"name":"half","particleScale":0.5}';
   const big = createWorld(
     m,
-    '{"format":"phago-scene","version":1,"dish":{"width":200,"height":200},' +
-      '"amoebas":[{"radius":25,"cytoplasm":{"particleRadius":0.17}}]}',
+    '{"format":"phago-scene","version":1,"dish":{"width":200,"height":200},' + '"amoebas":[{"radius":25,"cytoplasm":{"particleRadius":0.17}}]}',
   );
   expect(big).toBeGreaterThan(0);
   const n = m.lengthBytesUTF8(half);

@@ -19,7 +19,9 @@ it('a recorded session replays to the same hash', async () => {
   const f = Math.fround;
   const level = quality.levels[1];
   const setQuality = (l: object) => {
-    const text = JSON.stringify(l), n = m.lengthBytesUTF8(text), p = m._malloc(n + 1);
+    const text = JSON.stringify(l),
+      n = m.lengthBytesUTF8(text),
+      p = m._malloc(n + 1);
     m.stringToUTF8(text, p, n + 1);
     expect(m._phago_world_set_quality(w, p, n)).toBe(0);
     m._free(p);
@@ -27,13 +29,16 @@ it('a recorded session replays to the same hash', async () => {
   };
   setQuality(level);
   let seed = 7;
-  const rand = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
+  const rand = () => (seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32;
   for (let frame = 0; frame < 150; frame++) {
     if (frame === 90) setQuality(quality.levels[2]);
-    const x = f(rand() * 120 - 60), y = f(rand() * 80 - 40), buttons = rand() < 0.8 ? 1 : 3;
+    const x = f(rand() * 120 - 60),
+      y = f(rand() * 80 - 40),
+      buttons = rand() < 0.8 ? 1 : 3;
     m._phago_world_set_input(w, x, y, buttons);
     entries.push(['i', stepNow(), x, y, buttons]);
-    const vx = f(rand() * 40 - 20), vy = f(rand() * 20 - 10);
+    const vx = f(rand() * 40 - 20),
+      vy = f(rand() * 20 - 10);
     m._phago_world_set_view(w, vx, vy, 42.5, 26.5);
     entries.push(['v', stepNow(), vx, vy, 42.5, 26.5]);
     m._phago_world_step(w, Math.floor(rand() * 4)); // 0..3 steps a frame, as a real frame loop

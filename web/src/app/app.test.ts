@@ -20,8 +20,10 @@ describe('fixed-step clock', () => {
   });
 
   it('caps in seconds, not steps: two substeps (half the step) get twice the steps per frame', () => {
-    const one = new FixedStepClock(1 / 60), two = new FixedStepClock(1 / 120);
-    const a = one.advance(10), b = two.advance(10);
+    const one = new FixedStepClock(1 / 60),
+      two = new FixedStepClock(1 / 120);
+    const a = one.advance(10),
+      b = two.advance(10);
     expect(b).toBe(2 * a);
     expect(a / 60).toBeCloseTo(b / 120, 9);
     expect(a / 60).toBeCloseTo(MAX_SIM_SECONDS_PER_FRAME, 9);

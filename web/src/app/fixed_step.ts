@@ -13,7 +13,10 @@ export const MAX_SIM_SECONDS_PER_FRAME = 5 / 60;
 export class FixedStepClock {
   private accumulator = 0;
 
-  constructor(public timeStep: number, readonly maxSeconds = MAX_SIM_SECONDS_PER_FRAME) {}
+  constructor(
+    public timeStep: number,
+    readonly maxSeconds = MAX_SIM_SECONDS_PER_FRAME,
+  ) {}
 
   /** The most steps one frame may run at the current time step. */
   get maxSteps(): number {

@@ -63,7 +63,14 @@ const EMA = 0.05;
 
 export class FrameLoop {
   readonly timings: FrameTimings = {
-    stepMs: 0, updateMs: 0, renderMs: 0, frameMs: 0, stepMsPerStep: 0, stepsPerFrame: 0, fps: 0, firstFrameMs: null,
+    stepMs: 0,
+    updateMs: 0,
+    renderMs: 0,
+    frameMs: 0,
+    stepMsPerStep: 0,
+    stepsPerFrame: 0,
+    fps: 0,
+    firstFrameMs: null,
   };
   private readonly clock: FixedStepClock;
   private readonly goal: Point = { x: 0, y: 0 };
@@ -141,17 +148,23 @@ export class FrameLoop {
   /** Input in, before each step: the cursor's goal (the camera moves under a still mouse) and the
    * view rectangle for the core's level of detail, both from the camera of this step. */
   private feedCore(world: PhagoWorld): void {
-    const camera = this.camera, s = this.state;
+    const camera = this.camera,
+      s = this.state;
     // Direction keys without a held pointer: a goal ahead of the cell, from the last state.
-    const steer = this.input.pointerHeld ? null : this.input.steer, p = s.playerIndex;
+    const steer = this.input.pointerHeld ? null : this.input.steer,
+      p = s.playerIndex;
     if (steer && p >= 0 && p < s.amoebaCount) goalAhead(s.amoebaCentroidX(p), s.amoebaCentroidY(p), s.amoebaArea(p), steer, this.goal);
     else camera.screenToWorld(this.input.screenX, this.input.screenY, this.goal);
     world.setInput(this.goal.x, this.goal.y, this.input.buttons);
     // Snapped outwards to a coarse grid, the view changes only when the camera has really moved,
     // which keeps the detail decisions (and the input log) from churning as the camera eases.
     const g = VIEW_GRID;
-    world.setView(Math.round(camera.x / g) * g, Math.round(camera.y / g) * g,
-      (Math.ceil(camera.width / 2 / camera.zoom / g) + 0.5) * g, (Math.ceil(camera.height / 2 / camera.zoom / g) + 0.5) * g);
+    world.setView(
+      Math.round(camera.x / g) * g,
+      Math.round(camera.y / g) * g,
+      (Math.ceil(camera.width / 2 / camera.zoom / g) + 0.5) * g,
+      (Math.ceil(camera.height / 2 / camera.zoom / g) + 0.5) * g,
+    );
   }
 
   /** Moves the camera toward the player by `dt` seconds of simulated time (snaps on the first

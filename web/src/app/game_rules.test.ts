@@ -11,7 +11,15 @@ describe('scoring (docs/game.md)', () => {
 
   it('gives rigid cells many more, scaled by their size: 2 per unit of area, to a multiple of 5, at least 25', () => {
     // The table in docs/game.md (length → area → points, aspect 0.42).
-    const table: [number, number][] = [[7, 30], [8, 40], [10, 65], [12, 95], [14, 130], [16, 170], [18, 215]];
+    const table: [number, number][] = [
+      [7, 30],
+      [8, 40],
+      [10, 65],
+      [12, 95],
+      [14, 130],
+      [16, 170],
+      [18, 215],
+    ];
     for (const [length, points] of table) expect(pointsFor(KIND_RIGID_CELL, rigidCellArea(length)), `length ${length}`).toBe(points);
     expect(pointsFor(KIND_RIGID_CELL, 1)).toBe(25);
     expect(pointsFor(KIND_RIGID_CELL, NaN)).toBe(25);

@@ -26,7 +26,10 @@ export class InputLog implements CallRecorder {
   truncated = false;
   private readonly last: Partial<Record<'i' | 'v', string>> = {};
 
-  constructor(readonly scene: string, readonly seed: number) {}
+  constructor(
+    readonly scene: string,
+    readonly seed: number,
+  ) {}
 
   record(kind: 'i' | 'v' | 'q', step: number, args: unknown[]): void {
     // A call that repeats the previous one of its kind changes nothing in the core: skip it.

@@ -79,7 +79,8 @@ describe('auto quality', () => {
     const levels = run(a, 60 * 60, () => 0.5);
     expect(a.index).toBe(3);
     // The first step up comes within the probe (a few seconds), a later one waits ≥ 20 s.
-    const first = a.changes[0]!, second = a.changes[1]!;
+    const first = a.changes[0]!,
+      second = a.changes[1]!;
     expect(first.atMs).toBeLessThan(8000);
     expect(second.atMs - first.atMs).toBeGreaterThanOrEqual(2000);
     expect(levels[levels.length - 1]).toBe(3);

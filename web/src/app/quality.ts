@@ -136,7 +136,11 @@ export class AutoQuality {
   private lowMs = 0;
   private elapsedMs = 0;
 
-  constructor(readonly levelCount: number, start: number, options: Partial<AutoQualityOptions> = {}) {
+  constructor(
+    readonly levelCount: number,
+    start: number,
+    options: Partial<AutoQualityOptions> = {},
+  ) {
     this.o = { ...AUTO_DEFAULTS, ...options };
     this.index = Math.max(0, Math.min(levelCount - 1, start));
     this.warmup = this.o.warmupFrames;

@@ -76,7 +76,8 @@ export class Round {
     const id = s.amoebaId(p);
     for (let i = 0; i < s.eventCount; i++) {
       if (s.eventType(i) !== EventType.Consumed || s.eventCell(i) !== id) continue;
-      const kind = s.eventKind(i), size = s.eventSize(i);
+      const kind = s.eventKind(i),
+        size = s.eventSize(i);
       const points = this.rules.consume(kind, size);
       if (points <= 0) continue;
       this.out.hud.flashGain(points);

@@ -60,8 +60,22 @@ describe('the page and the core agree', () => {
       const camera = new Camera(10);
       const snap = () =>
         takeSnapshot({
-          state: w.state(), camera, error: null, notice: null, mode: 'simulation', appState: 'playing', score: 0,
-          timeLeft: null, timeLimit: null, best: null, seed: 1, scene: 'test-feed', hashAtStart: null, quality: 'high', qualityAuto: false, hints: false,
+          state: w.state(),
+          camera,
+          error: null,
+          notice: null,
+          mode: 'simulation',
+          appState: 'playing',
+          score: 0,
+          timeLeft: null,
+          timeLimit: null,
+          best: null,
+          seed: 1,
+          scene: 'test-feed',
+          hashAtStart: null,
+          quality: 'high',
+          qualityAuto: false,
+          hints: false,
         });
       const s0 = snap();
       expect(s0.counts.rigidCells).toBe(2);

@@ -22,7 +22,14 @@ describe('settings', () => {
     expect(loadSettings(store, defaultSettings(true))).toEqual({ ...defaultSettings(true), showFps: true });
     store.setItem(SETTINGS_KEY, '{not json');
     expect(loadSettings(store, defaultSettings())).toEqual(defaultSettings());
-    const broken: KeyValueStore = { getItem: () => { throw new Error('denied'); }, setItem: () => { throw new Error('denied'); } };
+    const broken: KeyValueStore = {
+      getItem: () => {
+        throw new Error('denied');
+      },
+      setItem: () => {
+        throw new Error('denied');
+      },
+    };
     expect(loadSettings(broken, defaultSettings())).toEqual(defaultSettings());
     expect(() => saveSettings(broken, defaultSettings())).not.toThrow();
     expect(loadSettings(null, defaultSettings())).toEqual(defaultSettings());

@@ -113,7 +113,9 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
   if (!s) {
     return {
       ...base,
-      frame: 0, time: 0, player: null,
+      frame: 0,
+      time: 0,
+      player: null,
       counts: { amoebas: 0, platelets: 0, agar: 0, particles: 0, bodies: 0, rigidCells: 0 },
       leaked: 0,
       absorbed: { agar: 0, rigidCells: 0 },
@@ -131,15 +133,13 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
   const p = F.playerIndex(s);
   let platelets = 0;
   for (let i = 0; i < s.softBodyCount; i++) if (s.softBodyKind(i) === SoftBodyKind.Platelet) platelets++;
-  const px = p >= 0 ? s.amoebaCentroidX(p) : 0, py = p >= 0 ? s.amoebaCentroidY(p) : 0;
+  const px = p >= 0 ? s.amoebaCentroidX(p) : 0,
+    py = p >= 0 ? s.amoebaCentroidY(p) : 0;
   return {
     ...base,
     frame: s.frame,
     time: s.time,
-    player:
-      p >= 0
-        ? { x: px, y: py, area: s.amoebaArea(p), particles: s.amoebaParticleCount(p), links: s.amoebaVertexCount(p) }
-        : null,
+    player: p >= 0 ? { x: px, y: py, area: s.amoebaArea(p), particles: s.amoebaParticleCount(p), links: s.amoebaVertexCount(p) } : null,
     counts: {
       amoebas: s.amoebaCount,
       platelets,
@@ -189,9 +189,11 @@ function nearestRigidCell(s: StateBuffer, x: number, y: number): NearestRigidCel
   let best: NearestRigidCell | null = null;
   for (let i = 0; i < s.softBodyCount; i++) {
     if (s.softBodyKind(i) !== SoftBodyKind.RigidCell || s.softBodyStage(i) !== Stage.Free) continue;
-    const cx = s.softBodyKernelX(i), cy = s.softBodyKernelY(i);
+    const cx = s.softBodyKernelX(i),
+      cy = s.softBodyKernelY(i);
     const c: NearestRigidCell = {
-      x: cx, y: cy,
+      x: cx,
+      y: cy,
       length: 2 * s.softBodyRestRadius(i),
       distance: Math.hypot(cx - x, cy - y),
       absorbable: (s.softBodyFlags(i) & SoftBodyFlag.Absorbable) !== 0,

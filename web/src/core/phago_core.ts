@@ -43,7 +43,10 @@ type ModuleFactory = (options: { wasmBinary?: Uint8Array; instantiateWasm?: Inst
 /** A failed core call: `status` is the negative PHAGO_E_* code, the message phago_last_error(). */
 export class PhagoError extends Error {
   override name = 'PhagoError';
-  constructor(readonly status: number, message: string) {
+  constructor(
+    readonly status: number,
+    message: string,
+  ) {
     super(message);
   }
 }
@@ -131,7 +134,10 @@ export class PhagoWorld {
   /** Set to record the calls that determine the world's future (an input log). */
   recorder: CallRecorder | null = null;
 
-  constructor(private readonly module: PhagoModule, readonly handle: number) {
+  constructor(
+    private readonly module: PhagoModule,
+    readonly handle: number,
+  ) {
     this.decoder = new StateBuffer({
       // Growth replaces the ArrayBuffer; the glue refreshes HEAPU32 when it does.
       memory: () => module.HEAPU32.buffer as ArrayBuffer,

@@ -8,14 +8,33 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Buttons, loadPhagoCore, PhagoError, type PhagoCore, type PhagoWorld } from './phago_core';
 import { StateBuffer, StateBufferError } from './state_buffer';
-import { AmoebaFlag, AmoebaWord, HEADER_WORDS, HeaderWord, SECTION_TABLE, STATE_MAGIC, STATE_VERSION, STRIDE, Section, SoftBodyKind, Stage, TABLE_ENTRY_WORDS, TableEntry, VertexWord } from './state_layout';
+import {
+  AmoebaFlag,
+  AmoebaWord,
+  HEADER_WORDS,
+  HeaderWord,
+  SECTION_TABLE,
+  STATE_MAGIC,
+  STATE_VERSION,
+  STRIDE,
+  Section,
+  SoftBodyKind,
+  Stage,
+  TABLE_ENTRY_WORDS,
+  TableEntry,
+  VertexWord,
+} from './state_layout';
 
 const wasm = fileURLToPath(new URL('./generated/phago_core.wasm', import.meta.url));
 const demoText = readFileSync(fileURLToPath(new URL('../../../public/scenes/demo.json', import.meta.url)), 'utf8');
 const demo = JSON.parse(demoText);
 const schema = JSON.parse(readFileSync(fileURLToPath(new URL('../../../wasm/schema/state_layout.json', import.meta.url)), 'utf8'));
 
-interface SchemaField { word: number; name: string; type: 'u32' | 'i32' | 'f32' }
+interface SchemaField {
+  word: number;
+  name: string;
+  type: 'u32' | 'i32' | 'f32';
+}
 const pascal = (n: string) => n[0]!.toUpperCase() + n.slice(1);
 
 let core: PhagoCore;
@@ -33,7 +52,7 @@ function withWorld<T>(fn: (w: PhagoWorld) => T, scene = demoText, seed = 7): T {
 }
 
 describe('state buffer decoded from the real wasm writer', () => {
-  it('has the schema\'s magic, version, header size and strides, and a consistent total', () => {
+  it("has the schema's magic, version, header size and strides, and a consistent total", () => {
     withWorld((w) => {
       w.step(1);
       const s = w.state();
@@ -113,7 +132,8 @@ describe('state buffer decoded from the real wasm writer', () => {
     withWorld((w) => {
       w.step(3);
       const s = w.state();
-      let vertices = 0, particles = 0;
+      let vertices = 0,
+        particles = 0;
       for (let a = 0; a < s.amoebaCount; a++) {
         expect(s.amoebaFirstVertex(a) + s.amoebaVertexCount(a)).toBeLessThanOrEqual(s.vertexCount);
         expect(s.amoebaFirstParticle(a) + s.amoebaParticleCount(a)).toBeLessThanOrEqual(s.particleCount);
@@ -146,8 +166,10 @@ describe('state buffer decoded from the real wasm writer', () => {
       expect(s.amoebaLinkRadius(p)).toBeCloseTo(spec.chain.linkRadius, 5);
       expect(s.amoebaArea(p)).toBeGreaterThan(0);
       // The centroid is the mean of the chain's vertices.
-      let mx = 0, my = 0;
-      const f = s.amoebaFirstVertex(p), n = s.amoebaVertexCount(p);
+      let mx = 0,
+        my = 0;
+      const f = s.amoebaFirstVertex(p),
+        n = s.amoebaVertexCount(p);
       for (let i = f; i < f + n; i++) {
         mx += s.vertexX(i) / n;
         my += s.vertexY(i) / n;
@@ -164,8 +186,7 @@ describe('state buffer decoded from the real wasm writer', () => {
       const s = w.state();
       expect(s.boundsMaxX - s.boundsMinX).toBeCloseTo(demo.dish.width, 3);
       expect(s.boundsMaxY - s.boundsMinY).toBeCloseTo(demo.dish.height, 3);
-      const inside = (x: number, y: number) =>
-        x >= s.boundsMinX && x <= s.boundsMaxX && y >= s.boundsMinY && y <= s.boundsMaxY;
+      const inside = (x: number, y: number) => x >= s.boundsMinX && x <= s.boundsMaxX && y >= s.boundsMinY && y <= s.boundsMaxY;
       for (let i = 0; i < s.particleCount; i++) {
         expect(inside(s.particleX(i), s.particleY(i))).toBe(true);
         expect(s.particleRadius(i)).toBeGreaterThan(0);
@@ -181,8 +202,9 @@ describe('state buffer decoded from the real wasm writer', () => {
         expect(inside(s.softBodyKernelX(i), s.softBodyKernelY(i))).toBe(true);
         expect(s.softBodyRestRadius(i)).toBeGreaterThan(s.softBodyKernelRadius(i));
         if (s.softBodyKind(i) !== SoftBodyKind.Platelet) continue; // rigid cells carry a heading, not an anchor
-        expect(Math.hypot(s.softBodyKernelX(i) - s.softBodyAnchorX(i), s.softBodyKernelY(i) - s.softBodyAnchorY(i)))
-          .toBeLessThanOrEqual(demo.platelets[0].anchor.maxDistance + 0.5);
+        expect(Math.hypot(s.softBodyKernelX(i) - s.softBodyAnchorX(i), s.softBodyKernelY(i) - s.softBodyAnchorY(i))).toBeLessThanOrEqual(
+          demo.platelets[0].anchor.maxDistance + 0.5,
+        );
       }
     });
   });
@@ -191,7 +213,8 @@ describe('state buffer decoded from the real wasm writer', () => {
     withWorld((w) => {
       w.step(0);
       const s0 = w.state();
-      const frame0 = s0.frame, x0 = s0.amoebaCentroidX(s0.playerIndex);
+      const frame0 = s0.frame,
+        x0 = s0.amoebaCentroidX(s0.playerIndex);
       expect(s0.timeStep).toBeCloseTo(demo.physics.timeStep, 6);
       w.setInput(x0 + 50, s0.amoebaCentroidY(s0.playerIndex), Buttons.MOVE);
       for (let i = 0; i < 30; i++) w.step(4);
@@ -214,7 +237,12 @@ describe('state buffer decoded from the real wasm writer', () => {
       const expected = snapshot(before);
       // Larger worlds force the heap to grow, which replaces the ArrayBuffer. Keep making them
       // until it happens (the initial heap holds a few), then re-read the first world.
-      const big = JSON.stringify({ ...demo, dish: { ...demo.dish, width: 560, height: 400 }, platelets: [{ ...demo.platelets[0], count: 600 }], rigidCells: [] });
+      const big = JSON.stringify({
+        ...demo,
+        dish: { ...demo.dish, width: 560, height: 400 },
+        platelets: [{ ...demo.platelets[0], count: 600 }],
+        rigidCells: [],
+      });
       const others: PhagoWorld[] = [];
       try {
         while (others.length < 12 && w.state().f32.buffer === oldBuffer) {
@@ -264,10 +292,14 @@ describe('decoder checks on a synthetic buffer', () => {
    * longer than this build's (a later core appending fields; negative: shorter). */
   function synthetic(magic = STATE_MAGIC, version = STATE_VERSION, extra = 1) {
     const memory = new ArrayBuffer(4096);
-    const u = new Uint32Array(memory), f = new Float32Array(memory);
+    const u = new Uint32Array(memory),
+      f = new Float32Array(memory);
     const base = 64; // word index of the buffer in "memory"
-    const vertexStride = STRIDE[Section.Vertices]! + extra, amoebaStride = STRIDE[Section.Amoebas]! + extra;
-    const vOff = HEADER_WORDS, aOff = vOff + 3 * vertexStride, total = aOff + amoebaStride;
+    const vertexStride = STRIDE[Section.Vertices]! + extra,
+      amoebaStride = STRIDE[Section.Amoebas]! + extra;
+    const vOff = HEADER_WORDS,
+      aOff = vOff + 3 * vertexStride,
+      total = aOff + amoebaStride;
     u[base + HeaderWord.magic] = magic;
     u[base + HeaderWord.version] = version;
     u[base + HeaderWord.headerWords] = HEADER_WORDS;
@@ -314,7 +346,7 @@ describe('decoder checks on a synthetic buffer', () => {
     expect(() => new StateBuffer(synthetic(STATE_MAGIC, 2).source).sync()).toThrow(StateBufferError);
   });
 
-  it('refuses records shorter than this build knows, rather than reading a neighbour\'s words', () => {
+  it("refuses records shorter than this build knows, rather than reading a neighbour's words", () => {
     expect(() => new StateBuffer(synthetic(STATE_MAGIC, STATE_VERSION, -1).source).sync()).toThrow(/section 0 .*malformed/);
   });
 

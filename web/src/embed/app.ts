@@ -60,7 +60,10 @@ export class PhagoApp {
   /** What the start screen was asked for before the session existed (it shows while loading). */
   private early: { mode: Mode | null; settings: Partial<Settings>[] } = { mode: null, settings: [] };
 
-  constructor(readonly container: HTMLElement, readonly config: AppConfig) {
+  constructor(
+    readonly container: HTMLElement,
+    readonly config: AppConfig,
+  ) {
     this.ui = new Ui(
       {
         choose: (m) => (this.session ? this.session.choose(m) : void (this.early.mode = m)),
@@ -85,7 +88,8 @@ export class PhagoApp {
     this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.session?.resizeView()) : null;
     this.resize?.observe(box);
     const initial = config.initialError;
-    this.ready = initial !== undefined ? Promise.reject(initial instanceof Error ? initial : new Error('invalid launch parameters', { cause: initial })) : this.start();
+    this.ready =
+      initial !== undefined ? Promise.reject(initial instanceof Error ? initial : new Error('invalid launch parameters', { cause: initial })) : this.start();
     this.ready.catch((e) => this.fail(e));
   }
 
@@ -136,7 +140,9 @@ export class PhagoApp {
     const scene = sceneFor(params, params.mode ?? 'game'); // the scene Session.boot loads first
     this.firstScene = { name: scene, text: this.fetchText(`scenes/${scene}.json`, `scene "${scene}"`) };
     this.firstScene.text.catch(() => {}); // reported when the session asks for it
-    const progress = (f: number, label: string) => { if (!menuFirst) this.ui.loading.progress(f, label); };
+    const progress = (f: number, label: string) => {
+      if (!menuFirst) this.ui.loading.progress(f, label);
+    };
     progress(0.02, 'Loading the physics core…');
     const [core, qualityDoc, sessionModule] = await Promise.all([
       loadCore((f) => progress(0.02 + 0.73 * f, 'Loading the physics core…')),
@@ -172,9 +178,19 @@ export class PhagoApp {
 
   private qualityDoc: QualityDoc | null = null;
 
-  private newSession(core: PhagoCore, qualityDoc: QualityDoc, params: LaunchParams, store: ReturnType<typeof browserStore>, settings: ReturnType<typeof loadSettings>): Session {
+  private newSession(
+    core: PhagoCore,
+    qualityDoc: QualityDoc,
+    params: LaunchParams,
+    store: ReturnType<typeof browserStore>,
+    settings: ReturnType<typeof loadSettings>,
+  ): Session {
     const session: Session = new this.SessionClass!({
-      core, qualityDoc, params, store, settings,
+      core,
+      qualityDoc,
+      params,
+      store,
+      settings,
       ui: this.ui,
       host: this.ui.view,
       fetchScene: (name) => this.takeScene(name),
@@ -214,7 +230,8 @@ export class PhagoApp {
     current();
     await this.ready;
     current();
-    const core = this.core!, doc = this.qualityDoc!;
+    const core = this.core!,
+      doc = this.qualityDoc!;
     checkQuality(params, doc, !!this.config.lenientQuality);
     const old = this.session!;
     const settings = old.currentSettings;
@@ -240,9 +257,22 @@ export class PhagoApp {
     return this.session
       ? this.session.snapshot(this.error)
       : takeSnapshot({
-          state: null, camera: this.idleCamera, error: this.error, notice: null, mode: params?.mode ?? 'simulation', appState: 'menu',
-          score: 0, timeLeft: null, timeLimit: null, best: null, seed: params?.seed ?? 1, scene: null,
-          hashAtStart: null, quality: null, qualityAuto: false, hints: false,
+          state: null,
+          camera: this.idleCamera,
+          error: this.error,
+          notice: null,
+          mode: params?.mode ?? 'simulation',
+          appState: 'menu',
+          score: 0,
+          timeLeft: null,
+          timeLimit: null,
+          best: null,
+          seed: params?.seed ?? 1,
+          scene: null,
+          hashAtStart: null,
+          quality: null,
+          qualityAuto: false,
+          hints: false,
         });
   }
 
@@ -292,10 +322,12 @@ function checkQuality(params: LaunchParams, doc: QualityDoc, lenient: boolean): 
 function afterPaint(): Promise<void> {
   return new Promise((resolve) => {
     const timer = setTimeout(resolve, 100);
-    requestAnimationFrame(() => setTimeout(() => {
-      clearTimeout(timer);
-      resolve();
-    }, 0));
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        clearTimeout(timer);
+        resolve();
+      }, 0),
+    );
   });
 }
 
@@ -327,9 +359,8 @@ async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
   );
   // A Response of our own: servers that send the wasm with another content type still work.
   const streamed = new Response(counted, { headers: { 'content-type': 'application/wasm' } });
-  const wasmModule = typeof WebAssembly.compileStreaming === 'function'
-    ? await WebAssembly.compileStreaming(streamed)
-    : await WebAssembly.compile(await streamed.arrayBuffer());
+  const wasmModule =
+    typeof WebAssembly.compileStreaming === 'function' ? await WebAssembly.compileStreaming(streamed) : await WebAssembly.compile(await streamed.arrayBuffer());
   const core = await loadPhagoCore({ wasmModule });
   markStartup('core-ready');
   return core;

@@ -8,7 +8,13 @@ import { mount, type PhagoHandle } from './mount';
 import type { PhagoOptions } from './options';
 
 const ATTRS: Record<string, keyof PhagoOptions> = {
-  mode: 'mode', scene: 'scene', quality: 'quality', seed: 'seed', 'time-limit': 'timeLimit', 'assets-url': 'assetsUrl', muted: 'muted',
+  mode: 'mode',
+  scene: 'scene',
+  quality: 'quality',
+  seed: 'seed',
+  'time-limit': 'timeLimit',
+  'assets-url': 'assetsUrl',
+  muted: 'muted',
 };
 
 export class PhagoGameElement extends HTMLElement {

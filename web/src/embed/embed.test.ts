@@ -5,7 +5,11 @@ import { EmbedOptionError, mutedOption, validateOptions } from './options';
 describe('embed options', () => {
   it('accepts the documented options, as numbers or strings', () => {
     expect(validateOptions({ mode: 'game', scene: 'demo', quality: 'auto', seed: 42, timeLimit: '30' })).toEqual({
-      mode: 'game', scene: 'demo', quality: 'auto', seed: 42, timeLimit: 30,
+      mode: 'game',
+      scene: 'demo',
+      quality: 'auto',
+      seed: 42,
+      timeLimit: 30,
     });
     expect(validateOptions(undefined)).toMatchObject({ mode: null, seed: 1, timeLimit: 90 });
   });
@@ -43,16 +47,28 @@ describe('iframe protocol', () => {
   it('passes only well-formed version-1 commands', () => {
     expect(parseCommand({ phago: 1, id: 7, command: 'pause' })).toEqual({ phago: 1, id: 7, command: 'pause' });
     expect(parseCommand({ phago: 1, command: 'restart', options: { seed: 3, mode: 'game' } })).toEqual({
-      phago: 1, id: null, command: 'restart', options: { seed: 3, mode: 'game' },
+      phago: 1,
+      id: null,
+      command: 'restart',
+      options: { seed: 3, mode: 'game' },
     });
     expect(parseCommand({ phago: 1, command: 'mute' })).toEqual({ phago: 1, id: null, command: 'mute', muted: true });
     expect(parseCommand({ phago: 1, command: 'mute', muted: false })).toEqual({ phago: 1, id: null, command: 'mute', muted: false });
     for (const bad of [
-      { phago: 1, command: 'mute', muted: 'no' }, { phago: 1, command: 'pause', muted: true },
+      { phago: 1, command: 'mute', muted: 'no' },
+      { phago: 1, command: 'pause', muted: true },
       { phago: 1, command: 'restart', options: { muted: true } },
-      'pause', null, [], { phago: 2, command: 'pause' }, { phago: '1', command: 'pause' }, { phago: 1, command: 'eval' },
-      { phago: 1, command: 'pause', options: {} }, { phago: 1, command: 'restart', options: { assetsUrl: 'https://evil' } },
-      { phago: 1, command: 'restart', options: { seed: { toString: 'x' } } }, { phago: 1, command: 'snapshot', id: {} },
-    ]) expect(parseCommand(bad)).toBeNull();
+      'pause',
+      null,
+      [],
+      { phago: 2, command: 'pause' },
+      { phago: '1', command: 'pause' },
+      { phago: 1, command: 'eval' },
+      { phago: 1, command: 'pause', options: {} },
+      { phago: 1, command: 'restart', options: { assetsUrl: 'https://evil' } },
+      { phago: 1, command: 'restart', options: { seed: { toString: 'x' } } },
+      { phago: 1, command: 'snapshot', id: {} },
+    ])
+      expect(parseCommand(bad)).toBeNull();
   });
 });

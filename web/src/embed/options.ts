@@ -48,11 +48,13 @@ export function validateOptions(options: unknown): LaunchParams {
       throw new EmbedOptionError(`unknown Phago option "${k}": the options are ${OPTION_NAMES.join(', ')}`);
     }
     if (v === undefined || v === null || k === 'assetsUrl' || k === 'muted') continue;
-    if (typeof v !== 'string' && typeof v !== 'number') throw new EmbedOptionError(`invalid Phago option ${k}=${JSON.stringify(v)}: expected a string or a number`);
+    if (typeof v !== 'string' && typeof v !== 'number')
+      throw new EmbedOptionError(`invalid Phago option ${k}=${JSON.stringify(v)}: expected a string or a number`);
     q.set(k, String(v));
   }
   mutedOption(o);
-  if (o.assetsUrl !== undefined && o.assetsUrl !== null && typeof o.assetsUrl !== 'string') throw new EmbedOptionError('invalid Phago option assetsUrl: expected a URL string');
+  if (o.assetsUrl !== undefined && o.assetsUrl !== null && typeof o.assetsUrl !== 'string')
+    throw new EmbedOptionError('invalid Phago option assetsUrl: expected a URL string');
   if (q.get('quality') !== null && !/^[a-z0-9-]+$/.test(q.get('quality')!)) {
     throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q.get('quality'))}: a quality level name or "auto"`);
   }

@@ -49,7 +49,10 @@ export class InputController implements HeldControls {
 
   /** `keyTarget`: where keys are read (the window on the standalone page, the instance's
    * focusable box when embedded, so two instances do not both hear one key). */
-  constructor(private readonly target: HTMLElement, keyTarget: EventTarget = window) {
+  constructor(
+    private readonly target: HTMLElement,
+    keyTarget: EventTarget = window,
+  ) {
     const listeners: [EventTarget, string, EventListener, AddEventListenerOptions?][] = [
       [target, 'pointerdown', (e) => this.onPointerDown(e as PointerEvent)],
       [target, 'pointermove', (e) => this.onPointerMove(e as PointerEvent)],

@@ -77,9 +77,15 @@ describe('buttons and keys', () => {
 
   it('binds arrows and WASD to steer, - and + to zoom and Q to consume, by physical key', () => {
     for (const [codes, action] of [
-      [['ArrowUp', 'KeyW'], 'up'], [['ArrowDown', 'KeyS'], 'down'], [['ArrowLeft', 'KeyA'], 'left'], [['ArrowRight', 'KeyD'], 'right'],
-      [['Minus', 'NumpadSubtract'], 'zoomOut'], [['Equal', 'NumpadAdd'], 'zoomIn'], [['KeyQ'], 'consume'],
-    ] as const) for (const code of codes) expect(keyAction(code), code).toBe(action);
+      [['ArrowUp', 'KeyW'], 'up'],
+      [['ArrowDown', 'KeyS'], 'down'],
+      [['ArrowLeft', 'KeyA'], 'left'],
+      [['ArrowRight', 'KeyD'], 'right'],
+      [['Minus', 'NumpadSubtract'], 'zoomOut'],
+      [['Equal', 'NumpadAdd'], 'zoomIn'],
+      [['KeyQ'], 'consume'],
+    ] as const)
+      for (const code of codes) expect(keyAction(code), code).toBe(action);
     expect(keyAction('KeyE')).toBeNull();
     expect(KEY_ZOOM_STEP).toBeGreaterThan(1);
   });
@@ -112,7 +118,8 @@ describe('keyboard steering', () => {
   });
 
   it('puts the goal ahead of the cell, beyond its radius, the same every time', () => {
-    const area = Math.PI * 8 * 8, out = { x: 0, y: 0 };
+    const area = Math.PI * 8 * 8,
+      out = { x: 0, y: 0 };
     goalAhead(10, -4, area, { x: 0, y: 1 }, out);
     expect(out.x).toBe(10);
     expect(out.y).toBeCloseTo(-4 + 8 + KEY_GOAL_AHEAD, 12);
@@ -133,7 +140,7 @@ describe('page commands and touch', () => {
     expect(keyAction('KeyP')).toBeNull();
   });
 
-  it('zooms by the change of the fingers\' spread when pinching, bounded per event', () => {
+  it("zooms by the change of the fingers' spread when pinching, bounded per event", () => {
     expect(pinchZoomFactor(100, 150)).toBeCloseTo(1.5, 9);
     expect(pinchZoomFactor(200, 100)).toBeCloseTo(0.5, 9);
     expect(pinchZoomFactor(100, 1000)).toBe(2);

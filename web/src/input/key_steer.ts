@@ -17,7 +17,8 @@ export const KEY_GOAL_AHEAD = 25;
 /** The unit direction of the held keys (world y up; diagonals combine, opposite keys cancel), or
  * null when they give none. */
 export function steerDirection(k: SteerKeys): { x: number; y: number } | null {
-  const x = (k.right ? 1 : 0) - (k.left ? 1 : 0), y = (k.up ? 1 : 0) - (k.down ? 1 : 0);
+  const x = (k.right ? 1 : 0) - (k.left ? 1 : 0),
+    y = (k.up ? 1 : 0) - (k.down ? 1 : 0);
   if (x === 0 && y === 0) return null;
   const l = Math.hypot(x, y);
   return { x: x / l, y: y / l };

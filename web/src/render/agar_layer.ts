@@ -16,8 +16,10 @@ export class AgarLayer {
 
   update(s: StateBuffer, batch: ParticleBatch): void {
     const n = s.agarCount;
-    const f = s.f32, u = s.u32;
-    const single = this.atlas.frames.coccus, pair = this.atlas.frames.diplococcus;
+    const f = s.f32,
+      u = s.u32;
+    const single = this.atlas.frames.coccus,
+      pair = this.atlas.frames.diplococcus;
     const texSize = single.frame.width;
     for (let i = 0; i < n; i++) {
       const r = s.record(Section.Agar, i);

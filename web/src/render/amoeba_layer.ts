@@ -93,7 +93,8 @@ export class AmoebaLayer {
   constructor(private readonly atlas: Atlas) {
     this.mesh = new TransmissionMesh(atlas.texture);
     this.view.addChild(this.mesh.mesh);
-    const r = atlas.uv('membrane'), texel = 1 / atlas.texture.source.width;
+    const r = atlas.uv('membrane'),
+      texel = 1 / atlas.texture.source.width;
     this.bandU0 = r.u + texel * 0.5;
     this.bandU1 = r.u + r.w - texel * 0.5;
     this.bandV = r.v + r.h / 2;
@@ -108,7 +109,8 @@ export class AmoebaLayer {
     }
     const pass = ++this.pass;
     // Outline points of all cells this frame, to size the mesh.
-    let points = 0, cells = 0;
+    let points = 0,
+      cells = 0;
     for (let a = 0; a < s.amoebaCount; a++) {
       const n = s.amoebaVertexCount(a);
       if (n >= 3) {
@@ -131,7 +133,9 @@ export class AmoebaLayer {
       mesh.uploadUVs();
       mesh.uploadColors();
     }
-    let vertex = 0, centre = points * 3, index = 0;
+    let vertex = 0,
+      centre = points * 3,
+      index = 0;
     this.drawn.length = 0;
     for (let a = 0; a < s.amoebaCount; a++) {
       const look = this.look(s.amoebaId(a), s, a);
@@ -156,10 +160,14 @@ export class AmoebaLayer {
   /** The rims the last frame drew, checked for crossings (O(points²): for inspection only), and
    * the sharpest bend of the chains they were drawn from (`s`: the state that frame drew). */
   rimReport(s: StateBuffer): Omit<RimReport, 'platelets' | 'plateletFolds' | 'plateletSharpestTurn'> {
-    const pos = this.mesh.positions, d = this.drawn;
-    let points = 0, crossings = 0, sharpestChainTurn = 0;
+    const pos = this.mesh.positions,
+      d = this.drawn;
+    let points = 0,
+      crossings = 0,
+      sharpestChainTurn = 0;
     for (let c = 0; c < d.length; c += 2) {
-      const vertex = d[c]!, m = d[c + 1]!;
+      const vertex = d[c]!,
+        m = d[c + 1]!;
       points += m;
       const curve = new Float64Array(m * 2);
       for (let role = 0; role < 3; role++) {
@@ -173,7 +181,8 @@ export class AmoebaLayer {
     for (let a = 0; a < s.amoebaCount; a++) {
       const n = s.amoebaVertexCount(a);
       if (n < 3) continue;
-      const vOff = s.record(Section.Vertices, s.amoebaFirstVertex(a)), vStride = s.stride(Section.Vertices);
+      const vOff = s.record(Section.Vertices, s.amoebaFirstVertex(a)),
+        vStride = s.stride(Section.Vertices);
       const chain = new Float64Array(n * 2);
       for (let i = 0; i < n; i++) {
         chain[i * 2] = s.f32[vOff + i * vStride + VertexWord.x]!;
@@ -193,14 +202,26 @@ export class AmoebaLayer {
     return look;
   }
 
-  private drawInterior(s: StateBuffer, a: number, look: CellLook, cyto: ParticleBatch, batch: ParticleBatch, time: number, dt: number, options: AmoebaOptions): void {
-    const f = s.f32, u = s.u32;
-    const cx = s.amoebaCentroidX(a), cy = s.amoebaCentroidY(a);
+  private drawInterior(
+    s: StateBuffer,
+    a: number,
+    look: CellLook,
+    cyto: ParticleBatch,
+    batch: ParticleBatch,
+    time: number,
+    dt: number,
+    options: AmoebaOptions,
+  ): void {
+    const f = s.f32,
+      u = s.u32;
+    const cx = s.amoebaCentroidX(a),
+      cy = s.amoebaCentroidY(a);
     const radius = Math.sqrt(Math.max(1, s.amoebaArea(a)) / Math.PI);
 
     // Heading: toward the goal while crawling, eased so the clear front does not flicker.
     if (s.amoebaFlags(a) & AmoebaFlag.Moving) {
-      const gx = s.amoebaGoalX(a) - cx, gy = s.amoebaGoalY(a) - cy;
+      const gx = s.amoebaGoalX(a) - cx,
+        gy = s.amoebaGoalY(a) - cy;
       const len = Math.hypot(gx, gy);
       if (len > 1e-3) {
         const k = 1 - Math.exp(-dt * 3);
@@ -209,23 +230,28 @@ export class AmoebaLayer {
       }
     }
     const dl = Math.hypot(look.dirX, look.dirY) || 1;
-    const dx = look.dirX / dl, dy = look.dirY / dl;
+    const dx = look.dirX / dl,
+      dy = look.dirY / dl;
 
     const frames = this.atlas.frames;
     const splat = options.blur ? frames.splat : frames.lobe;
     const splatPx = splat.frame.width;
     const granulePx = frames.granule.frame.width;
-    const first = s.amoebaFirstParticle(a), count = s.amoebaParticleCount(a);
+    const first = s.amoebaFirstParticle(a),
+      count = s.amoebaParticleCount(a);
     const invR = 1 / radius;
     // Cytoplasm: one splat per particle; then the granules over all of them.
     if (this.tints.length < count) {
       this.tints = new Uint32Array(count * 2);
       this.sizes = new Float32Array(count * 2);
     }
-    const tints = this.tints, sizes = this.sizes;
+    const tints = this.tints,
+      sizes = this.sizes;
     for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
+      const x = f[r + ParticleWord.x]!,
+        y = f[r + ParticleWord.y]!,
+        id = u[r + ParticleWord.id]!;
       // Looks from physical facts, once per particle and frame (the granules reuse them).
       const pr = (sizes[k] = f[r + ParticleWord.physicalRadius]! * particleSizeFactor(id));
       const tint = (tints[k] = particleTint(id, u[r + ParticleWord.generation]!));
@@ -242,8 +268,11 @@ export class AmoebaLayer {
     }
     for (let i = first, k = 0; i < first + count; i++, k++) {
       const r = s.record(Section.Particles, i);
-      const x = f[r + ParticleWord.x]!, y = f[r + ParticleWord.y]!, id = u[r + ParticleWord.id]!;
-      const pr = sizes[k]!, tint = tints[k]!;
+      const x = f[r + ParticleWord.x]!,
+        y = f[r + ParticleWord.y]!,
+        id = u[r + ParticleWord.id]!;
+      const pr = sizes[k]!,
+        tint = tints[k]!;
       const along = ((x - cx) * dx + (y - cy) * dy) * invR;
       const front = smooth(0.2, 0.85, along);
       const lum = ((tint & 0xff) + ((tint >>> 8) & 0xff) + ((tint >>> 16) & 0xff)) / 765;
@@ -264,8 +293,10 @@ export class AmoebaLayer {
     const f = s.f32;
     const n = s.amoebaVertexCount(a);
     if (n < 3) return 0;
-    const first = s.amoebaFirstVertex(a), lr = s.amoebaLinkRadius(a);
-    const vOff = s.record(Section.Vertices, first), vStride = s.stride(Section.Vertices);
+    const first = s.amoebaFirstVertex(a),
+      lr = s.amoebaLinkRadius(a);
+    const vOff = s.record(Section.Vertices, first),
+      vStride = s.stride(Section.Vertices);
     if (this.ring.length < n * 2) this.ring = new Float64Array(n * 2);
     const ring = this.ring;
     for (let i = 0; i < n; i++) {
@@ -279,10 +310,14 @@ export class AmoebaLayer {
       this.edge = new Float64Array(m * 2);
       this.flat = new Float64Array(m * 2);
     }
-    const curve = this.curve, nrm = this.normals, edge = this.edge, flat = this.flat;
+    const curve = this.curve,
+      nrm = this.normals,
+      edge = this.edge,
+      flat = this.flat;
     smoothClosed(ring, n, SUBDIVISIONS, curve);
     normalsClosed(curve, m, nrm);
-    const pos = this.mesh.positions, ind = this.mesh.indices;
+    const pos = this.mesh.positions,
+      ind = this.mesh.indices;
     for (let role = 0; role < 2; role++) {
       offsetClosed(curve, nrm, m, role === 0 ? (1 + BAND_OUTSIDE) * lr : lr, edge);
       for (let i = 0; i < m; i++) {
@@ -298,7 +333,8 @@ export class AmoebaLayer {
       pos[v * 2 + 1] = flat[i * 2 + 1]!;
     }
     for (let i = 0; i < m; i++) {
-      const o0 = vertex + i * 3, o1 = vertex + ((i + 1) % m) * 3;
+      const o0 = vertex + i * 3,
+        o1 = vertex + ((i + 1) % m) * 3;
       for (let k = 0; k < 2; k++) {
         ind[index++] = o0 + k;
         ind[index++] = o1 + k;
@@ -316,7 +352,8 @@ export class AmoebaLayer {
     // keep their orientation (then it still covers the polygon exactly once), so ear clipping runs
     // only when one flips.
     const cap = m * 3; // a fan: m triangles; ear clipping m - 2
-    let mx = 0, my = 0;
+    let mx = 0,
+      my = 0;
     for (let i = 0; i < m; i++) {
       mx += flat[i * 2]!;
       my += flat[i * 2 + 1]!;
@@ -357,10 +394,13 @@ export class AmoebaLayer {
     const k = 1 - Math.exp(-dt * 1.5);
     look.nx += (cx - dx * radius * 0.18 - look.nx) * k;
     look.ny += (cy - dy * radius * 0.18 - look.ny) * k;
-    const px = -dy, py = dx; // across the heading
-    const span = radius * 0.62, lobeR = radius * 0.15;
+    const px = -dy,
+      py = dx; // across the heading
+    const span = radius * 0.62,
+      lobeR = radius * 0.15;
     const pos = this.lobeXY;
-    const tex = this.atlas.frames.lobe, texPx = tex.frame.width;
+    const tex = this.atlas.frames.lobe,
+      texPx = tex.frame.width;
     for (let i = 0; i < NUCLEUS_LOBES; i++) {
       const t = i / (NUCLEUS_LOBES - 1) - 0.5; // -0.5..0.5 across
       // A C-shaped arc opening toward the front, writhing slowly.

@@ -29,9 +29,7 @@ export function buildAtlas(image: TextureImage): Atlas {
   const body = parameciumBody();
   const texture = toTexture(image, { minified: true });
   const frame = (x: number, y: number, w: number, h: number) => new Texture({ source: texture.source, frame: new Rectangle(x, y, w, h) });
-  const frames = Object.fromEntries(
-    (Object.keys(R) as RegionName[]).map((k) => [k, frame(R[k].x, R[k].y, R[k].w, R[k].h)]),
-  ) as Record<RegionName, Texture>;
+  const frames = Object.fromEntries((Object.keys(R) as RegionName[]).map((k) => [k, frame(R[k].x, R[k].y, R[k].w, R[k].h)])) as Record<RegionName, Texture>;
   const blurred = Array.from({ length: BLURRED_OBJECTS }, (_, i) => frame(R.blurred.x + i * BLURRED_STEP, R.blurred.y, R.blurred.w, R.blurred.h));
   const S = ATLAS_SIZE;
   return {

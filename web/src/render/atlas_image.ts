@@ -4,27 +4,8 @@
 // so mipmaps do not bleed between them.
 import { createRng } from './rng';
 import { membraneProfile } from './membrane';
-import {
-  canvas2d,
-  drawBlurredObjects,
-  drawCocci,
-  drawGranule,
-  drawPlatelets,
-  drawSoftDot,
-  drawSplat,
-  type Canvas2D,
-  type Ctx2D,
-} from './textures';
-import {
-  bodyLayout,
-  drawCilium,
-  drawFoodVacuole,
-  drawNucleus,
-  drawParameciumBody,
-  drawRosette,
-  drawVacuole,
-  type BodyLayout,
-} from './textures_paramecium';
+import { canvas2d, drawBlurredObjects, drawCocci, drawGranule, drawPlatelets, drawSoftDot, drawSplat, type Canvas2D, type Ctx2D } from './textures';
+import { bodyLayout, drawCilium, drawFoodVacuole, drawNucleus, drawParameciumBody, drawRosette, drawVacuole, type BodyLayout } from './textures_paramecium';
 
 export const ATLAS_SIZE = 1024;
 
@@ -100,7 +81,8 @@ function drawPuff(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number
   const lumps = Array.from({ length: 9 }, () => [(rng() - 0.5) * 0.9, (rng() - 0.5) * 0.9, 0.2 + rng() * 0.25]);
   for (let y = 0; y < size; y++)
     for (let x = 0; x < size; x++) {
-      const u = (x + 0.5 - h) / h, v = (y + 0.5 - h) / h;
+      const u = (x + 0.5 - h) / h,
+        v = (y + 0.5 - h) / h;
       const r = Math.hypot(u, v);
       let a = 0.55 * Math.exp(-(r * r) / (2 * 0.3 * 0.3));
       for (const [lx, ly, lr] of lumps) a += 0.3 * Math.exp(-((u - lx!) ** 2 + (v - ly!) ** 2) / (2 * lr! * lr!));

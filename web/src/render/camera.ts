@@ -23,7 +23,10 @@ export class Camera {
   width = 1;
   height = 1;
 
-  constructor(zoom: number, readonly limits: CameraLimits = DEFAULT_LIMITS) {
+  constructor(
+    zoom: number,
+    readonly limits: CameraLimits = DEFAULT_LIMITS,
+  ) {
     this.zoom = this.targetZoom = this.clampZoom(zoom);
   }
 

@@ -25,7 +25,9 @@ export function packColor(tint: number, alpha: number): number {
 /** `packColor` with the tint's chroma (distance from its grey) scaled by CHROMA, so grown
  * cytoplasm (another tint) stays distinct after its splats blend. */
 export function boosted(tint: number, alpha: number): number {
-  const r = tint & 0xff, g = (tint >>> 8) & 0xff, b = (tint >>> 16) & 0xff;
+  const r = tint & 0xff,
+    g = (tint >>> 8) & 0xff,
+    b = (tint >>> 16) & 0xff;
   const l = (r + g + b) / 3;
   const q = (c: number) => Math.max(0, Math.min(255, Math.round(l + (c - l) * CHROMA)));
   return (q(r) | (q(g) << 8) | (q(b) << 16) | (Math.round(Math.max(0, Math.min(1, alpha)) * 255) << 24)) >>> 0;

@@ -36,11 +36,13 @@ export function cueShape(cue: Cue, progress: number, reducedMotion: boolean): { 
   const p = Math.min(1, Math.max(0, progress));
   const grow = reducedMotion ? 0.5 : 1 - (1 - p) * (1 - p); // ease out
   if (cue.kind === 'ripple') {
-    const r0 = cue.radius + 0.3, r1 = cue.radius * 1.6 + 1.6;
+    const r0 = cue.radius + 0.3,
+      r1 = cue.radius * 1.6 + 1.6;
     const alpha = 0.5 * (1 - p) * Math.min(1, p * 8 + 0.2);
     return { radius: r0 + (r1 - r0) * grow, alpha };
   }
-  const r0 = cue.radius * 0.5 + 0.3, r1 = cue.radius * 1.5 + 0.8;
+  const r0 = cue.radius * 0.5 + 0.3,
+    r1 = cue.radius * 1.5 + 0.8;
   const alpha = 0.6 * (1 - p) ** 1.2 * Math.min(1, p * 6 + 0.3);
   return { radius: r0 + (r1 - r0) * grow, alpha };
 }
@@ -62,4 +64,3 @@ export class CueList {
     this.cues.length = w;
   }
 }
-

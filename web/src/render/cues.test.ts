@@ -5,7 +5,13 @@ import { EventType, ObjectKind } from '../core/state_layout';
 
 describe('cues from events', () => {
   it('make a ripple when absorption starts and a puff when consumption finishes, nothing else', () => {
-    expect(cueForEvent(EventType.AbsorptionStarted, ObjectKind.Agar, 1.2, 3, 4, 10)).toMatchObject({ kind: 'ripple', x: 3, y: 4, start: 10, duration: RIPPLE_SECONDS });
+    expect(cueForEvent(EventType.AbsorptionStarted, ObjectKind.Agar, 1.2, 3, 4, 10)).toMatchObject({
+      kind: 'ripple',
+      x: 3,
+      y: 4,
+      start: 10,
+      duration: RIPPLE_SECONDS,
+    });
     expect(cueForEvent(EventType.Consumed, ObjectKind.RigidCell, 30, 0, 0, 2)).toMatchObject({ kind: 'puff', duration: PUFF_SECONDS });
     for (const t of [EventType.ParticleLeaked, EventType.Absorbed, EventType.ImproperEntry, EventType.AbsorptionFailed])
       expect(cueForEvent(t, ObjectKind.Agar, 1, 0, 0, 0)).toBeNull();
@@ -28,7 +34,9 @@ describe('cue shape over its life', () => {
 
   it('spreads and fades to nothing, staying subtle', () => {
     for (const cue of [ripple, puff]) {
-      const a = cueShape(cue, 0.1, false), b = cueShape(cue, 0.6, false), end = cueShape(cue, 1, false);
+      const a = cueShape(cue, 0.1, false),
+        b = cueShape(cue, 0.6, false),
+        end = cueShape(cue, 1, false);
       expect(b.radius).toBeGreaterThan(a.radius);
       expect(b.alpha).toBeLessThan(a.alpha);
       expect(end.alpha).toBeCloseTo(0, 9);

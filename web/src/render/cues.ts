@@ -33,7 +33,8 @@ export class CueLayer {
   }
 
   write(batch: ParticleBatch, time: number, reducedMotion: boolean): void {
-    const ring = this.atlas.frames.ring, puff = this.atlas.frames.puff;
+    const ring = this.atlas.frames.ring,
+      puff = this.atlas.frames.puff;
     for (const c of this.list.cues) {
       const shape = cueShape(c, (time - c.start) / c.duration, reducedMotion);
       if (shape.alpha <= 0.004) continue;

@@ -10,7 +10,8 @@ const DARK_SHARE = 0.14;
 
 /** Tint as RGBA bytes in memory order (`tint & 0xff` is red), alpha 255. */
 export function particleTint(id: number, generation: number): number {
-  const u = hash01(id * 7 + 11), v = hash01(id * 13 + 5);
+  const u = hash01(id * 7 + 11),
+    v = hash01(id * 13 + 5);
   let r: number, g: number, b: number;
   if (generation > 0) {
     const l = Math.floor(176 + 30 * u);
@@ -23,7 +24,8 @@ export function particleTint(id: number, generation: number): number {
     g = l - 4;
     b = l - 12;
   } else {
-    const l = Math.floor(178 + 44 * v), warm = Math.floor(10 * hash01(id * 17 + 3));
+    const l = Math.floor(178 + 44 * v),
+      warm = Math.floor(10 * hash01(id * 17 + 3));
     r = l;
     g = l - (warm >> 1);
     b = l - warm;

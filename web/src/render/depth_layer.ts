@@ -48,7 +48,8 @@ export class DepthLayer {
     });
     this.view.addChild(this.particles);
     const rng = this.rng;
-    const w = bounds.maxX - bounds.minX, h = bounds.maxY - bounds.minY;
+    const w = bounds.maxX - bounds.minX,
+      h = bounds.maxY - bounds.minY;
     for (let i = 0; i < count; i++) {
       const kind = Math.floor(rng() * textures.length);
       const texture = textures[kind]!;
@@ -56,7 +57,8 @@ export class DepthLayer {
       const size = kind < 3 ? range(rng, 11, 16) : range(rng, 6, 18);
       const particle = new Particle({ texture, anchorX: 0.5, anchorY: 0.5 });
       particle.scaleX = particle.scaleY = size / texture.frame.width;
-      const x = bounds.minX + rng() * w, y = bounds.minY + rng() * h;
+      const x = bounds.minX + rng() * w,
+        y = bounds.minY + rng() * h;
       particle.rotation = rng() * Math.PI * 2;
       const alpha = range(rng, 0.3, 0.8);
       this.particles.addParticle(particle);
@@ -68,12 +70,14 @@ export class DepthLayer {
     const rng = this.rng;
     const s = camera.zoom * DEPTH_SCALE;
     this.view.scale.set(s, -s);
-    const ox = camera.width / 2 - camera.x * PARALLAX * s, oy = camera.height / 2 + camera.y * PARALLAX * s;
+    const ox = camera.width / 2 - camera.x * PARALLAX * s,
+      oy = camera.height / 2 + camera.y * PARALLAX * s;
     this.view.position.set(ox, oy);
     // Ornstein-Uhlenbeck velocities: smooth, aimless wandering with a steady mean speed.
     const step = motion ? dt : 0;
     const sigma = DRIFT_SPEED * Math.sqrt(2 * DRIFT_RELAX * step);
-    const invW = 1 / camera.width, invH = 1 / camera.height;
+    const invW = 1 / camera.width,
+      invH = 1 / camera.height;
     for (const d of this.drifters) {
       if (step > 0) {
         d.vx += -d.vx * DRIFT_RELAX * step + sigma * gauss(rng);

@@ -16,7 +16,9 @@ describe('green arrow', () => {
 
 describe('score gain', () => {
   it('rises and fades out over its life; with reduced motion it only fades', () => {
-    const start = scorePopup(0, false), mid = scorePopup(0.5, false), end = scorePopup(1, false);
+    const start = scorePopup(0, false),
+      mid = scorePopup(0.5, false),
+      end = scorePopup(1, false);
     expect(start.rise).toBe(0);
     expect(mid.rise).toBeGreaterThan(SCORE_RISE_PX * 0.5);
     expect(end.rise).toBeCloseTo(SCORE_RISE_PX, 9);
@@ -30,7 +32,11 @@ describe('score gain', () => {
 describe('consumption marker label', () => {
   it('goes once above the highest chevron, or nowhere without chevrons', () => {
     expect(labelPlacement([])).toBeNull();
-    const at = labelPlacement([{ x: 10, y: 300 }, { x: 50, y: 120 }, { x: 90, y: 200 }])!;
+    const at = labelPlacement([
+      { x: 10, y: 300 },
+      { x: 50, y: 120 },
+      { x: 90, y: 200 },
+    ])!;
     expect(at.x).toBe(50);
     expect(at.y).toBeLessThan(120 - CHEVRON_PX.h);
   });
@@ -44,8 +50,7 @@ describe('consumption marker label', () => {
 
 describe('score gain and key label', () => {
   const label = { x: 200, y: 100, w: 60, h: 20 }; // spans x 170 … 230, y 80 … 100
-  const overlaps = (x: number, y: number, w: number, h: number) =>
-    Math.abs(x - label.x) < (w + label.w) / 2 && y > label.y - label.h && y - h < label.y;
+  const overlaps = (x: number, y: number, w: number, h: number) => Math.abs(x - label.x) < (w + label.w) / 2 && y > label.y - label.h && y - h < label.y;
 
   it('moves a rising "+5" above the "hold Q" label wherever it would run through it', () => {
     for (let y = 160; y >= 40; y -= 2) {

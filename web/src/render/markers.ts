@@ -65,11 +65,13 @@ export class MarkerLayer {
   update(s: StateBuffer, camera: Camera, elapsed: number, reducedMotion: boolean): void {
     this.clock += Math.min(0.1, Math.max(0, elapsed));
     const time = this.clock;
-    let arrows = 0, chevrons = 0;
+    let arrows = 0,
+      chevrons = 0;
     const pt = this.pt;
     const p = s.playerIndex;
     const player = p >= 0 && p < s.amoebaCount ? p : -1;
-    const f = s.f32, u = s.u32;
+    const f = s.f32,
+      u = s.u32;
     if (this.hints.absorbableArrows || this.hints.consumeMarker) {
       const pid = player >= 0 ? s.amoebaId(player) : -1;
       const vStride = s.stride(Section.Vertices);
@@ -77,10 +79,13 @@ export class MarkerLayer {
         if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
         const r = s.record(Section.SoftBodies, i);
         const stage = u[r + SoftBodyWord.stage]!;
-        const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!;
+        const kx = f[r + SoftBodyWord.kernelX]!,
+          ky = f[r + SoftBodyWord.kernelY]!;
         if (this.hints.absorbableArrows && stage === Stage.Free && u[r + SoftBodyWord.flags]! & SoftBodyFlag.Absorbable) {
           // The cell's top on screen: its highest outline point.
-          const first = u[r + SoftBodyWord.firstVertex]!, n = u[r + SoftBodyWord.vertexCount]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
+          const first = u[r + SoftBodyWord.firstVertex]!,
+            n = u[r + SoftBodyWord.vertexCount]!,
+            satR = f[r + SoftBodyWord.satelliteRadius]!;
           const v0 = s.record(Section.Vertices, first);
           let top = -Infinity;
           for (let k = 0; k < n; k++) top = Math.max(top, f[v0 + k * vStride + VertexWord.y]!);
@@ -115,7 +120,8 @@ export class MarkerLayer {
       this.label.visible = true;
       this.label.position.set(Math.round(at.x), Math.round(at.y));
     } else if (this.label) this.label.visible = false;
-    const lb = this.labelBox, label = at && this.label ? this.label : null;
+    const lb = this.labelBox,
+      label = at && this.label ? this.label : null;
     if (label) {
       lb.x = label.x;
       lb.y = label.y;

@@ -30,4 +30,3 @@ export function membraneProfile(u: number): [number, number, number] {
     return t;
   }) as [number, number, number];
 }
-

@@ -1,19 +1,7 @@
 // The paramecium's shared geometry: the ellipse UV mapping of the outline, orientations, the
 // silhouette, cilia placement and the beat.
 import { describe, expect, it } from 'vitest';
-import {
-  beatPhase,
-  ciliaSites,
-  ciliumPose,
-  outlineUV,
-  silhouette,
-  TAU,
-  textureAngle,
-  toPhysical,
-  vacuoleFill,
-  wrapAngle,
-  type EllipseUV,
-} from './paramecium';
+import { beatPhase, ciliaSites, ciliumPose, outlineUV, silhouette, TAU, textureAngle, toPhysical, vacuoleFill, wrapAngle, type EllipseUV } from './paramecium';
 
 const E: EllipseUV = { cu: 0.75, cv: 0.11, ru: 0.24, rv: 0.1 };
 const upright = { turned: false, mirrored: false };
@@ -50,7 +38,8 @@ describe('outline UVs on the texture ellipse', () => {
   });
 
   it('half-turns the image so the other end leads, and mirrors it for the other side up', () => {
-    const turned = { turned: true, mirrored: false }, mirrored = { turned: false, mirrored: true };
+    const turned = { turned: true, mirrored: false },
+      mirrored = { turned: false, mirrored: true };
     expect(uv(0, turned)[0]).toBeCloseTo(E.cu - E.ru, 6); // satellite 0 now shows the posterior end
     expect(uv(Math.PI / 2, mirrored)[1]).toBeCloseTo(E.cv + E.rv, 6); // the oral side at the bottom
     expect(textureAngle(0.3, turned)).toBeCloseTo(0.3 + Math.PI, 9);
@@ -87,18 +76,20 @@ describe('silhouette', () => {
 
   it('wraps angles into (-π, π]', () => {
     expect(wrapAngle(3 * Math.PI)).toBeCloseTo(Math.PI, 9);
-    expect(wrapAngle(-3 * Math.PI / 2)).toBeCloseTo(Math.PI / 2, 9);
+    expect(wrapAngle((-3 * Math.PI) / 2)).toBeCloseTo(Math.PI / 2, 9);
     expect(silhouette(0.7 + TAU)).toBeCloseTo(silhouette(0.7), 9);
   });
 });
 
 describe('cilia', () => {
   it('are spaced evenly by arc length, not by parametric angle', () => {
-    const aspect = 0.4, sites = ciliaSites(120, aspect, upright);
+    const aspect = 0.4,
+      sites = ciliaSites(120, aspect, upright);
     expect(sites).toHaveLength(120);
     const pt = (t: number) => [Math.cos(t), aspect * Math.sin(t)] as const;
     const gaps = sites.map((s, i) => {
-      const a = pt(s.t), b = pt(sites[(i + 1) % sites.length]!.t);
+      const a = pt(s.t),
+        b = pt(sites[(i + 1) % sites.length]!.t);
       return Math.hypot(a[0] - b[0], a[1] - b[1]);
     });
     const mean = gaps.reduce((x, y) => x + y, 0) / gaps.length;
@@ -113,7 +104,8 @@ describe('cilia', () => {
     expect(nearBack.along).toBeGreaterThan(0.98);
     expect(nearBack.length).toBeGreaterThan(1.5);
     // On the counter-clockwise side (t in (0, π)) increasing t heads to the rear.
-    const left = sites.find((s) => s.t > 1 && s.t < 2)!, right = sites.find((s) => s.t > 4 && s.t < 5)!;
+    const left = sites.find((s) => s.t > 1 && s.t < 2)!,
+      right = sites.find((s) => s.t > 4 && s.t < 5)!;
     expect(left.rear).toBe(1);
     expect(right.rear).toBe(-1);
     // Half-turned, the tuft moves to satellite 0's end.

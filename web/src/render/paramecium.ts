@@ -33,7 +33,8 @@ const GROOVE_WIDTH = 0.32;
  */
 export function silhouette(theta: number): number {
   const t = wrapAngle(theta);
-  const c = Math.cos(t), s = Math.sin(t);
+  const c = Math.cos(t),
+    s = Math.sin(t);
   const anteriorNarrowing = 0.07 * Math.max(0, c) * s * s;
   const d = Math.abs(wrapAngle(t - Math.PI)); // angle from the posterior tip
   const taper = 0.085 * bell(d - 0.62, 0.36);

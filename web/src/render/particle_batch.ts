@@ -16,7 +16,10 @@ export class ParticleBatch {
   /** Stable batches: a key per slot (e.g. the particle id); a new key re-uploads the static part. */
   private keys = new Float64Array(0);
 
-  constructor(texture: Texture, readonly stable = false) {
+  constructor(
+    texture: Texture,
+    readonly stable = false,
+  ) {
     this.view = new ParticleContainer({
       texture,
       dynamicProperties: stable

@@ -44,22 +44,40 @@ export class PlateletLayer {
 
   update(s: StateBuffer): void {
     const rebuilt = this.ensureTopology(s);
-    const f = s.f32, u = s.u32, pos = this.mesh.positions, push = this.push;
-    const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
+    const f = s.f32,
+      u = s.u32,
+      pos = this.mesh.positions,
+      push = this.push;
+    const vOff = s.record(Section.Vertices, 0),
+      vStride = s.stride(Section.Vertices);
     // Resting platelets sleep in the physics and do not move: only the vertex range that changed
     // goes to the GPU.
-    let lo = rebuilt ? 0 : Infinity, hi = rebuilt ? pos.length / 2 : -1;
+    let lo = rebuilt ? 0 : Infinity,
+      hi = rebuilt ? pos.length / 2 : -1;
     let p = 0;
     for (let k = 0; k < this.records.length; k++) {
       const r = s.record(Section.SoftBodies, this.records[k]!);
-      const first = u[r + SoftBodyWord.firstVertex]!, n = u[r + SoftBodyWord.vertexCount]!;
-      const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
+      const first = u[r + SoftBodyWord.firstVertex]!,
+        n = u[r + SoftBodyWord.vertexCount]!;
+      const kx = f[r + SoftBodyWord.kernelX]!,
+        ky = f[r + SoftBodyWord.kernelY]!,
+        satR = f[r + SoftBodyWord.satelliteRadius]!;
       const start = p;
       const end = p + 1 + 2 * n;
       // Unmoved: its kernel and two opposite satellites are bit for bit where they were (exact
       // for sleeping bodies; an awake body never keeps all three still).
-      const w0 = vOff + first * vStride, wh = vOff + (first + (n >> 1)) * vStride, last = this.last;
-      if (!rebuilt && pos[p * 2] === kx && pos[p * 2 + 1] === ky && last[k * 4] === f[w0 + VertexWord.x] && last[k * 4 + 1] === f[w0 + VertexWord.y] && last[k * 4 + 2] === f[wh + VertexWord.x] && last[k * 4 + 3] === f[wh + VertexWord.y]) {
+      const w0 = vOff + first * vStride,
+        wh = vOff + (first + (n >> 1)) * vStride,
+        last = this.last;
+      if (
+        !rebuilt &&
+        pos[p * 2] === kx &&
+        pos[p * 2 + 1] === ky &&
+        last[k * 4] === f[w0 + VertexWord.x] &&
+        last[k * 4 + 1] === f[w0 + VertexWord.y] &&
+        last[k * 4 + 2] === f[wh + VertexWord.x] &&
+        last[k * 4 + 3] === f[wh + VertexWord.y]
+      ) {
         p = end;
         continue;
       }
@@ -73,15 +91,21 @@ export class PlateletLayer {
       pos[p * 2 + 1] = ky;
       const ring = p + 1; // satellites at ring + 2i, midpoints at ring + 2i + 1
       for (let i = 0; i < n; i++) {
-        const w = vOff + (first + i) * vStride, q = ring + 2 * i;
-        const x = f[w + VertexWord.x]!, y = f[w + VertexWord.y]!;
-        const dx = x - kx, dy = y - ky;
+        const w = vOff + (first + i) * vStride,
+          q = ring + 2 * i;
+        const x = f[w + VertexWord.x]!,
+          y = f[w + VertexWord.y]!;
+        const dx = x - kx,
+          dy = y - ky;
         const out = (satR * push[q]!) / (Math.hypot(dx, dy) || 1);
         pos[q * 2] = x + dx * out;
         pos[q * 2 + 1] = y + dy * out;
       }
       for (let i = 0; i < n; i++) {
-        const a = ring + 2 * ((i + n - 1) % n), b = ring + 2 * i, c = ring + 2 * ((i + 1) % n), d = ring + 2 * ((i + 2) % n);
+        const a = ring + 2 * ((i + n - 1) % n),
+          b = ring + 2 * i,
+          c = ring + 2 * ((i + 1) % n),
+          d = ring + 2 * ((i + 2) % n);
         const m = b + 1;
         pos[m * 2] = (9 * (pos[b * 2]! + pos[c * 2]!) - pos[a * 2]! - pos[d * 2]!) / 16;
         pos[m * 2 + 1] = (9 * (pos[b * 2 + 1]! + pos[c * 2 + 1]!) - pos[a * 2 + 1]! - pos[d * 2 + 1]!) / 16;
@@ -104,12 +128,16 @@ export class PlateletLayer {
    * the inspection API. */
   rimReport(): { platelets: number; folded: number; sharpestTurn: number } {
     const pos = this.mesh.positions;
-    let p = 0, folded = 0, sharpestTurn = 0;
+    let p = 0,
+      folded = 0,
+      sharpestTurn = 0;
     for (const m of this.outlineSizes) {
-      const kx = pos[p * 2]!, ky = pos[p * 2 + 1]!;
+      const kx = pos[p * 2]!,
+        ky = pos[p * 2 + 1]!;
       let turned = false;
       for (let k = 0; k < m && !turned; k++) {
-        const a = (p + 1 + k) * 2, b = (p + 1 + ((k + 1) % m)) * 2;
+        const a = (p + 1 + k) * 2,
+          b = (p + 1 + ((k + 1) % m)) * 2;
         turned = (pos[a]! - kx) * (pos[b + 1]! - ky) - (pos[a + 1]! - ky) * (pos[b]! - kx) < 0;
       }
       const outline = pos.subarray((p + 1) * 2, (p + 1 + m) * 2);
@@ -124,7 +152,8 @@ export class PlateletLayer {
    * whether it did. */
   private ensureTopology(s: StateBuffer): boolean {
     // A hash of ids and vertex counts, so the per-frame check allocates nothing.
-    let sig = 0x811c9dc5, m = 0;
+    let sig = 0x811c9dc5,
+      m = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
       if (s.softBodyKind(i) !== SoftBodyKind.Platelet) continue;
       this.records[m++] = i;
@@ -138,7 +167,8 @@ export class PlateletLayer {
     this.last = new Float32Array(this.records.length * 4);
     this.outlineSizes = this.records.map((i) => 2 * s.softBodyVertexCount(i));
 
-    let verts = 0, tris = 0;
+    let verts = 0,
+      tris = 0;
     for (const i of this.records) {
       verts += 2 * s.softBodyVertexCount(i) + 1;
       tris += 2 * s.softBodyVertexCount(i);
@@ -146,16 +176,22 @@ export class PlateletLayer {
     const mesh = this.mesh;
     mesh.allocate(verts, tris * 3);
     this.push = new Float32Array(verts);
-    const uvs = mesh.uvs, indices = mesh.indices;
+    const uvs = mesh.uvs,
+      indices = mesh.indices;
     mesh.colors.fill(white(1));
     const region = this.atlas.uv('platelets');
-    let v = 0, t = 0;
+    let v = 0,
+      t = 0;
     for (const i of this.records) {
-      const id = s.softBodyId(i), n = s.softBodyVertexCount(i);
+      const id = s.softBodyId(i),
+        n = s.softBodyVertexCount(i);
       const cell = Math.floor(hash01(id) * 4);
-      const ru = region.w / 4, rv = region.h / 4; // each variant fills a quarter of the region
-      const cu = region.u + ru * (1 + 2 * (cell % 2)), cv = region.v + rv * (1 + 2 * Math.floor(cell / 2));
-      const phase2 = hash01(id * 7 + 1) * Math.PI * 2, phase3 = hash01(id * 13 + 5) * Math.PI * 2;
+      const ru = region.w / 4,
+        rv = region.h / 4; // each variant fills a quarter of the region
+      const cu = region.u + ru * (1 + 2 * (cell % 2)),
+        cv = region.v + rv * (1 + 2 * Math.floor(cell / 2));
+      const phase2 = hash01(id * 7 + 1) * Math.PI * 2,
+        phase3 = hash01(id * 13 + 5) * Math.PI * 2;
       const centre = v;
       uvs[v * 2] = cu;
       uvs[v * 2 + 1] = cv;

@@ -148,13 +148,31 @@ export class RigidCellLayer {
     this.mesh.uploadColors();
   }
 
-  private writeCell(s: StateBuffer, b: Block, time: number, dt: number, ciliumWidth: number, ciliaAlpha: number, view: ViewRect, options: RigidCellOptions): void {
-    const f = s.f32, u = s.u32, mesh = this.mesh, pos = mesh.positions, col = mesh.colors;
+  private writeCell(
+    s: StateBuffer,
+    b: Block,
+    time: number,
+    dt: number,
+    ciliumWidth: number,
+    ciliaAlpha: number,
+    view: ViewRect,
+    options: RigidCellOptions,
+  ): void {
+    const f = s.f32,
+      u = s.u32,
+      mesh = this.mesh,
+      pos = mesh.positions,
+      col = mesh.colors;
     const r = s.record(Section.SoftBodies, b.record);
-    const first = u[r + SoftBodyWord.firstVertex]!, n = b.n, m = 2 * n;
-    const kx = f[r + SoftBodyWord.kernelX]!, ky = f[r + SoftBodyWord.kernelY]!, satR = f[r + SoftBodyWord.satelliteRadius]!;
+    const first = u[r + SoftBodyWord.firstVertex]!,
+      n = b.n,
+      m = 2 * n;
+    const kx = f[r + SoftBodyWord.kernelX]!,
+      ky = f[r + SoftBodyWord.kernelY]!,
+      satR = f[r + SoftBodyWord.satelliteRadius]!;
     const halfLength = f[r + SoftBodyWord.restRadius]!;
-    const stage = u[r + SoftBodyWord.stage]!, scale = f[r + SoftBodyWord.scale]!;
+    const stage = u[r + SoftBodyWord.stage]!,
+      scale = f[r + SoftBodyWord.scale]!;
     const look = b.look;
     const setEnd = b.cilia + b.ciliaCount * 6;
 
@@ -170,14 +188,19 @@ export class RigidCellLayer {
     // The outline: satellites pushed out from the kernel, Catmull-Rom midpoints between them.
     if (this.ring.length < m * 2) this.ring = new Float32Array(m * 2);
     const ring = this.ring;
-    const vOff = s.record(Section.Vertices, 0), vStride = s.stride(Section.Vertices);
+    const vOff = s.record(Section.Vertices, 0),
+      vStride = s.stride(Section.Vertices);
     // Pushed out along the outline's normal (from the neighbours), not radially from the kernel:
     // on a slender ellipse a radial push pinches the ends into points.
-    let cx = 0, cy = 0;
+    let cx = 0,
+      cy = 0;
     const w0 = vOff + first * vStride;
     for (let i = 0; i < n; i++) {
-      const w = w0 + i * vStride, wp = w0 + ((i + n - 1) % n) * vStride, wn = w0 + ((i + 1) % n) * vStride;
-      const tx = f[wn + VertexWord.x]! - f[wp + VertexWord.x]!, ty = f[wn + VertexWord.y]! - f[wp + VertexWord.y]!;
+      const w = w0 + i * vStride,
+        wp = w0 + ((i + n - 1) % n) * vStride,
+        wn = w0 + ((i + 1) % n) * vStride;
+      const tx = f[wn + VertexWord.x]! - f[wp + VertexWord.x]!,
+        ty = f[wn + VertexWord.y]! - f[wp + VertexWord.y]!;
       const out = satR / (Math.hypot(tx, ty) || 1);
       ring[4 * i] = f[w + VertexWord.x]! + ty * out;
       ring[4 * i + 1] = f[w + VertexWord.y]! - tx * out;
@@ -187,14 +210,20 @@ export class RigidCellLayer {
     cx /= n;
     cy /= n;
     for (let i = 0; i < n; i++) {
-      const a = 4 * ((i + n - 1) % n), p = 4 * i, c = 4 * ((i + 1) % n), d = 4 * ((i + 2) % n);
+      const a = 4 * ((i + n - 1) % n),
+        p = 4 * i,
+        c = 4 * ((i + 1) % n),
+        d = 4 * ((i + 2) % n);
       ring[p + 2] = (9 * (ring[p]! + ring[c]!) - ring[a]! - ring[d]!) / 16;
       ring[p + 3] = (9 * (ring[p + 1]! + ring[c + 1]!) - ring[a + 1]! - ring[d + 1]!) / 16;
     }
     // The body frame: half the long axis (toward satellite 0) and half the short one (toward n/4).
-    const q = m / 4, h = m / 2;
-    const ax = (ring[0]! - ring[h * 2]!) / 2, ay = (ring[1]! - ring[h * 2 + 1]!) / 2;
-    const bx = (ring[q * 2]! - ring[3 * q * 2]!) / 2, by = (ring[q * 2 + 1]! - ring[3 * q * 2 + 1]!) / 2;
+    const q = m / 4,
+      h = m / 2;
+    const ax = (ring[0]! - ring[h * 2]!) / 2,
+      ay = (ring[1]! - ring[h * 2 + 1]!) / 2;
+    const bx = (ring[q * 2]! - ring[3 * q * 2]!) / 2,
+      by = (ring[q * 2 + 1]! - ring[3 * q * 2 + 1]!) / 2;
     const bLen = Math.hypot(bx, by) || 1;
 
     // Motion: speed (eased) sets the beat rate; the front sets which way round the image shows.
@@ -216,7 +245,8 @@ export class RigidCellLayer {
     const fade = stage === Stage.Consuming ? 0.45 + 0.55 * smooth(0.2, 0.75, scale) : 1;
     const ciliaFade = stage === Stage.Consuming ? 0.25 * smooth(0.3, 0.8, scale) : inside ? 0.45 : 1;
 
-    const wA = (1 - smoothTurn(look.turn)) * fade, wB = smoothTurn(look.turn) * fade;
+    const wA = (1 - smoothTurn(look.turn)) * fade,
+      wB = smoothTurn(look.turn) * fade;
     const orient = this.orient;
     orient[0].mirrored = orient[1].mirrored = look.mirrored;
     for (let o = 0; o < 2; o++) {
@@ -240,18 +270,27 @@ export class RigidCellLayer {
       // Organelles, in the texture frame of this orientation: x toward the anterior end (ex),
       // y toward the oral side (ey), both in ellipse radii.
       const or = orient[o]!;
-      const k = or.turned ? -1 : 1, sm = or.mirrored ? -1 : 1;
-      const exX = ax * k, exY = ay * k, eyX = bx * k * sm, eyY = by * k * sm;
+      const k = or.turned ? -1 : 1,
+        sm = or.mirrored ? -1 : 1;
+      const exX = ax * k,
+        exY = ay * k,
+        eyX = bx * k * sm,
+        eyY = by * k * sm;
       let v = start + 1 + m;
       const N = ORGANELLES.nucleus;
       // The macronucleus rides on the kernel.
       v = this.quad(v, kx + exX * N.x + eyX * N.y, ky + exY * N.x + eyY * N.y, exX * N.hx, exY * N.hx, eyX * N.hy, eyY * N.hy, c);
-      const exL = Math.hypot(exX, exY) || 1, eyL = Math.hypot(eyX, eyY) || 1;
-      const ux = exX / exL, uy = exY / exL, wx = eyX / eyL, wy = eyY / eyL;
+      const exL = Math.hypot(exX, exY) || 1,
+        eyL = Math.hypot(eyX, eyY) || 1;
+      const ux = exX / exL,
+        uy = exY / exL,
+        wx = eyX / eyL,
+        wy = eyY / eyL;
       for (let j = 0; j < 2; j++) {
         const at = ORGANELLES.vacuoles[j]!;
         const fill = motion ? vacuoleFill(time / VACUOLE_PERIOD + look.phase + j * 0.5) : 0.6;
-        const px = cx + exX * at.x + eyX * at.y, py = cy + exY * at.x + eyY * at.y;
+        const px = cx + exX * at.x + eyX * at.y,
+          py = cy + exY * at.x + eyY * at.y;
         const rv = ORGANELLES.vacuoleRadius * bLen * (0.2 + 0.8 * fill);
         v = this.quad(v, px, py, ux * rv, uy * rv, wx * rv, wy * rv, white(weight * (0.35 + 0.65 * fill)));
         const rr = ORGANELLES.rosetteRadius * bLen;
@@ -261,14 +300,16 @@ export class RigidCellLayer {
       const rf = C.radius * bLen;
       for (let j = 0; j < C.count; j++) {
         const a = (motion ? time / CYCLOSIS_PERIOD : 0) * TAU + look.phase * TAU + (j / C.count) * TAU;
-        const fx = C.rx * Math.cos(a) - 0.05, fy = C.ry * Math.sin(a);
+        const fx = C.rx * Math.cos(a) - 0.05,
+          fy = C.ry * Math.sin(a);
         v = this.quad(v, cx + exX * fx + eyX * fy, cy + exY * fx + eyY * fy, ux * rf, uy * rf, wx * rf, wy * rf, white(weight * 0.85));
       }
     }
 
     // Cilia along the silhouette of the orientation that shows most.
     const shown = look.turn >= 0.5 ? 1 : 0;
-    const sites = look.sites[shown], bases = look.bases[shown];
+    const sites = look.sites[shown],
+      bases = look.bases[shown];
     const length = CILIUM_LENGTH * scale;
     const ca = white(ciliaAlpha * ciliaFade);
     const beats = look.beats + look.phase;
@@ -276,29 +317,47 @@ export class RigidCellLayer {
     for (let j = 0; j < sites.length; j++) {
       const site = sites[j]!;
       const kf = (site.t / TAU) * m;
-      const k0 = Math.floor(kf) % m, k1 = (k0 + 1) % m, fr = kf - Math.floor(kf);
-      const x0 = ring[k0 * 2]!, y0 = ring[k0 * 2 + 1]!, x1 = ring[k1 * 2]!, y1 = ring[k1 * 2 + 1]!;
-      let tx = x1 - x0, ty = y1 - y0;
+      const k0 = Math.floor(kf) % m,
+        k1 = (k0 + 1) % m,
+        fr = kf - Math.floor(kf);
+      const x0 = ring[k0 * 2]!,
+        y0 = ring[k0 * 2 + 1]!,
+        x1 = ring[k1 * 2]!,
+        y1 = ring[k1 * 2 + 1]!;
+      let tx = x1 - x0,
+        ty = y1 - y0;
       const tl = Math.hypot(tx, ty) || 1;
       tx /= tl;
       ty /= tl;
-      const nx = ty, ny = -tx; // outward: the counter-clockwise tangent turned clockwise
-      const rx = tx * site.rear, ry = ty * site.rear;
+      const nx = ty,
+        ny = -tx; // outward: the counter-clockwise tangent turned clockwise
+      const rx = tx * site.rear,
+        ry = ty * site.rear;
       const sil = bases[j]!;
-      const px = x0 + (x1 - x0) * fr, py = y0 + (y1 - y0) * fr;
-      const baseX = cx + (px - cx) * sil, baseY = cy + (py - cy) * sil;
+      const px = x0 + (x1 - x0) * fr,
+        py = y0 + (y1 - y0) * fr;
+      const baseX = cx + (px - cx) * sil,
+        baseY = cy + (py - cy) * sil;
       const phase = beatPhase(site.along, beats, false);
-      const q = ((Math.floor((phase - Math.floor(phase)) * POSE_STEPS) % POSE_STEPS) + POSE_STEPS) % POSE_STEPS * 4;
+      const q = (((Math.floor((phase - Math.floor(phase)) * POSE_STEPS) % POSE_STEPS) + POSE_STEPS) % POSE_STEPS) * 4;
       const len = length * site.length;
-      const c1 = POSES[q]!, s1 = POSES[q + 1]!, c2 = POSES[q + 2]!, s2 = POSES[q + 3]!;
-      const d1x = nx * c1 + rx * s1, d1y = ny * c1 + ry * s1;
-      const d2x = nx * c2 + rx * s2, d2y = ny * c2 + ry * s2;
-      const midX = baseX + d1x * len * 0.55, midY = baseY + d1y * len * 0.55;
-      const tipX = midX + d2x * len * 0.45, tipY = midY + d2y * len * 0.45;
+      const c1 = POSES[q]!,
+        s1 = POSES[q + 1]!,
+        c2 = POSES[q + 2]!,
+        s2 = POSES[q + 3]!;
+      const d1x = nx * c1 + rx * s1,
+        d1y = ny * c1 + ry * s1;
+      const d2x = nx * c2 + rx * s2,
+        d2y = ny * c2 + ry * s2;
+      const midX = baseX + d1x * len * 0.55,
+        midY = baseY + d1y * len * 0.55;
+      const tipX = midX + d2x * len * 0.45,
+        tipY = midY + d2y * len * 0.45;
       const hw = ciliumWidth / 2;
       // Three pairs of vertices across the cilium: base, bend, tip (narrower).
       const o = v * 2;
-      let sx = -d1y * hw, sy = d1x * hw;
+      let sx = -d1y * hw,
+        sy = d1x * hw;
       pos[o] = baseX - sx;
       pos[o + 1] = baseY - sy;
       pos[o + 2] = baseX + sx;
@@ -322,7 +381,8 @@ export class RigidCellLayer {
 
   /** Writes a quad centred at (x, y) with half-axes e (image right) and f (image up). */
   private quad(v: number, x: number, y: number, ex: number, ey: number, fx: number, fy: number, c: number): number {
-    const pos = this.mesh.positions, col = this.mesh.colors;
+    const pos = this.mesh.positions,
+      col = this.mesh.colors;
     // Corners in the order the topology's UVs use: (-e,-f), (+e,-f), (+e,+f), (-e,+f).
     pos[v * 2] = x - ex - fx;
     pos[v * 2 + 1] = y - ey - fy;
@@ -339,7 +399,8 @@ export class RigidCellLayer {
   /** (Re)builds the mesh when rigid cells appear, vanish or change their satellite counts. */
   private ensureTopology(s: StateBuffer): void {
     const pass = ++this.pass;
-    let sig = 0x811c9dc5, count = 0;
+    let sig = 0x811c9dc5,
+      count = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
       if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
       count++;
@@ -352,10 +413,12 @@ export class RigidCellLayer {
     this.signature = sig;
 
     const blocks: Block[] = [];
-    let verts = 0, idx = 0;
+    let verts = 0,
+      idx = 0;
     for (let i = 0; i < s.softBodyCount; i++) {
       if (s.softBodyKind(i) !== SoftBodyKind.RigidCell) continue;
-      const id = s.softBodyId(i), n = s.softBodyVertexCount(i);
+      const id = s.softBodyId(i),
+        n = s.softBodyVertexCount(i);
       if (n < 8 || n % 2 !== 0) continue; // the core always gives an even ring of at least 8
       const look = this.look(s, i, id, n, pass);
       const ciliaCount = look.sites[0].length;
@@ -368,7 +431,8 @@ export class RigidCellLayer {
     this.blocks = blocks;
     const mesh = this.mesh;
     mesh.allocate(verts, idx);
-    const uvs = mesh.uvs, ind = mesh.indices;
+    const uvs = mesh.uvs,
+      ind = mesh.indices;
     let t = 0;
     const quadUV = (v: number, name: RegionName): void => {
       const r = this.atlas.uv(name);
@@ -463,12 +527,13 @@ export class RigidCellLayer {
 function estimateAspect(s: StateBuffer, i: number, n: number): number {
   const first = s.softBodyFirstVertex(i);
   const d = (a: number, b: number) => Math.hypot(s.vertexX(first + a) - s.vertexX(first + b), s.vertexY(first + a) - s.vertexY(first + b));
-  const q = Math.floor(n / 4), sr = 2 * s.softBodySatelliteRadius(i);
+  const q = Math.floor(n / 4),
+    sr = 2 * s.softBodySatelliteRadius(i);
   // Satellite centres lie inside the outline by a satellite radius at each end.
-  const major = d(0, n / 2) + sr, minor = (d(q, q + n / 2) + d(q + 1, (q + 1 + n / 2) % n)) / 2 + sr;
+  const major = d(0, n / 2) + sr,
+    minor = (d(q, q + n / 2) + d(q + 1, (q + 1 + n / 2) % n)) / 2 + sr;
   return major > 1e-3 ? Math.min(1, Math.max(0.15, minor / major)) : 0.42;
 }
-
 
 /** Puts vertices [from, to) on one point: nothing of them is drawn. (Its own function, so the
  * per-frame path stays free of branches taken only now and then.) */

@@ -22,8 +22,10 @@ function dentedChain(r: number, a0: number, a1: number, dent: (t: number) => num
 
 /** The smoothed chain and its normals, as the layer computes them. */
 function smoothed(chain: Float64Array, sub = 3) {
-  const n = chain.length / 2, m = n * sub;
-  const curve = new Float64Array(m * 2), nrm = new Float64Array(m * 2);
+  const n = chain.length / 2,
+    m = n * sub;
+  const curve = new Float64Array(m * 2),
+    nrm = new Float64Array(m * 2);
   smoothClosed(chain, n, sub, curve);
   normalsClosed(curve, m, nrm);
   return { curve, nrm, m };
@@ -38,7 +40,7 @@ function rawOffset(curve: Float64Array, nrm: Float64Array, m: number, d: number)
 /** Seeded LCG in [0, 1). */
 function lcg(seed: number): () => number {
   let s = seed >>> 0;
-  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  return () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32;
 }
 
 const SHAPES: [string, Float64Array][] = [
@@ -66,29 +68,35 @@ describe('offsetClosed', () => {
   it('turns no band triangle over: the band edge never runs backwards against the membrane line', () => {
     for (const [, chain] of SHAPES) {
       const { curve, nrm, m } = smoothed(chain);
-      const line = new Float64Array(m * 2), edge = new Float64Array(m * 2);
+      const line = new Float64Array(m * 2),
+        edge = new Float64Array(m * 2);
       offsetClosed(curve, nrm, m, LINK_RADIUS, line);
       offsetClosed(curve, nrm, m, OFFSETS[0]! * LINK_RADIUS, edge);
       for (let i = 0; i < m; i++) {
         const j = (i + 1) % m;
         // Segment direction of the edge against the line's: a turned-over quad points backwards.
-        const lx = line[j * 2]! - line[i * 2]!, ly = line[j * 2 + 1]! - line[i * 2 + 1]!;
-        const ex = edge[j * 2]! - edge[i * 2]!, ey = edge[j * 2 + 1]! - edge[i * 2 + 1]!;
+        const lx = line[j * 2]! - line[i * 2]!,
+          ly = line[j * 2 + 1]! - line[i * 2 + 1]!;
+        const ex = edge[j * 2]! - edge[i * 2]!,
+          ey = edge[j * 2 + 1]! - edge[i * 2 + 1]!;
         expect(lx * ex + ly * ey, `segment ${i}`).toBeGreaterThan(-1e-9);
       }
     }
   });
 
   it('keeps crumpled random chains simple at every offset (200 seeded outlines)', () => {
-    let folded = 0, tried = 0;
+    let folded = 0,
+      tried = 0;
     for (let seed = 1; tried < 200; seed++) {
       const rnd = lcg(seed);
-      const r = 8 + rnd() * 6, n = Math.round((2 * Math.PI * r) / (2 * LINK_RADIUS));
+      const r = 8 + rnd() * 6,
+        n = Math.round((2 * Math.PI * r) / (2 * LINK_RADIUS));
       const chain = new Float64Array(n * 2);
       let wobble = 0;
       for (let i = 0; i < n; i++) {
         wobble = wobble * 0.5 + (rnd() - 0.5) * 3.2;
-        const a = (i / n) * Math.PI * 2, rr = r + wobble;
+        const a = (i / n) * Math.PI * 2,
+          rr = r + wobble;
         chain[i * 2] = Math.cos(a) * rr;
         chain[i * 2 + 1] = Math.sin(a) * rr;
       }
@@ -125,9 +133,11 @@ describe('roundCorners', () => {
   /** A red cell's drawn outline: 40 points on a circle, the satellites squeezed so one juts out
    * as a pointed corner (as seen where a cell is pressed between the amoeba and another). */
   function squeezed(): Float64Array {
-    const m = 40, p = new Float64Array(m * 2);
+    const m = 40,
+      p = new Float64Array(m * 2);
     for (let i = 0; i < m; i++) {
-      const a = (i / m) * Math.PI * 2, r = i === 30 ? 6.2 : i === 29 || i === 31 ? 4.6 : 5;
+      const a = (i / m) * Math.PI * 2,
+        r = i === 30 ? 6.2 : i === 29 || i === 31 ? 4.6 : 5;
       p[i * 2] = Math.cos(a) * r;
       p[i * 2 + 1] = Math.sin(a) * r;
     }
@@ -143,7 +153,8 @@ describe('roundCorners', () => {
   });
 
   it('leaves a round outline exactly as it is', () => {
-    const m = 40, p = new Float64Array(m * 2);
+    const m = 40,
+      p = new Float64Array(m * 2);
     for (let i = 0; i < m; i++) {
       p[i * 2] = Math.cos((i / m) * Math.PI * 2) * 5;
       p[i * 2 + 1] = Math.sin((i / m) * Math.PI * 2) * 5;

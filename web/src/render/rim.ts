@@ -12,11 +12,19 @@
 export function smoothClosed(ring: ArrayLike<number>, n: number, sub: number, out: Float64Array): void {
   let o = 0;
   for (let i = 0; i < n; i++) {
-    const i0 = ((i - 1 + n) % n) * 2, i1 = i * 2, i2 = ((i + 1) % n) * 2, i3 = ((i + 2) % n) * 2;
+    const i0 = ((i - 1 + n) % n) * 2,
+      i1 = i * 2,
+      i2 = ((i + 1) % n) * 2,
+      i3 = ((i + 2) % n) * 2;
     for (let s = 0; s < sub; s++) {
-      const t = s / sub, t2 = t * t, t3 = t2 * t;
+      const t = s / sub,
+        t2 = t * t,
+        t3 = t2 * t;
       for (let c = 0; c < 2; c++) {
-        const p0 = ring[i0 + c]!, p1 = ring[i1 + c]!, p2 = ring[i2 + c]!, p3 = ring[i3 + c]!;
+        const p0 = ring[i0 + c]!,
+          p1 = ring[i1 + c]!,
+          p2 = ring[i2 + c]!,
+          p3 = ring[i3 + c]!;
         out[o++] = 0.5 * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t2 + (-p0 + 3 * p1 - 3 * p2 + p3) * t3);
       }
     }
@@ -27,8 +35,10 @@ export function smoothClosed(ring: ArrayLike<number>, n: number, sub: number, ou
  * central-difference tangent turned clockwise. */
 export function normalsClosed(p: ArrayLike<number>, m: number, nrm: Float64Array): void {
   for (let i = 0; i < m; i++) {
-    const a = ((i - 1 + m) % m) * 2, b = ((i + 1) % m) * 2;
-    const tx = p[b]! - p[a]!, ty = p[b + 1]! - p[a + 1]!;
+    const a = ((i - 1 + m) % m) * 2,
+      b = ((i + 1) % m) * 2;
+    const tx = p[b]! - p[a]!,
+      ty = p[b + 1]! - p[a + 1]!;
     const l = Math.sqrt(tx * tx + ty * ty) || 1;
     nrm[i * 2] = ty / l;
     nrm[i * 2 + 1] = -tx / l;
@@ -47,12 +57,14 @@ const FOLD_REACH = 3;
  * later segment j within reach, the points i+1 … j all move onto the crossing point, so the
  * loop between them collapses (zero-length segments, never a turned-over one). */
 export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: number, d: number, out: Float64Array): void {
-  let perimeter = 0, start = 0;
+  let perimeter = 0,
+    start = 0;
   for (let i = 0; i < m; i++) {
     out[i * 2] = p[i * 2]! + nrm[i * 2]! * d;
     out[i * 2 + 1] = p[i * 2 + 1]! + nrm[i * 2 + 1]! * d;
     const j = ((i + 1) % m) * 2;
-    const ex = p[j]! - p[i * 2]!, ey = p[j + 1]! - p[i * 2 + 1]!;
+    const ex = p[j]! - p[i * 2]!,
+      ey = p[j + 1]! - p[i * 2 + 1]!;
     perimeter += Math.sqrt(ex * ex + ey * ey);
     if (p[i * 2]! > p[start * 2]!) start = i;
   }
@@ -64,22 +76,38 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
   if (near.length < m) near = new Int32Array(m);
   let next = Infinity;
   for (let k = m - 1; k >= 0; k--) {
-    const i = (start + k) % m, i1 = (i + 1) % m;
-    const px = p[i1 * 2]! - p[i * 2]!, py = p[i1 * 2 + 1]! - p[i * 2 + 1]!;
-    const ox = out[i1 * 2]! - out[i * 2]!, oy = out[i1 * 2 + 1]! - out[i * 2 + 1]!;
+    const i = (start + k) % m,
+      i1 = (i + 1) % m;
+    const px = p[i1 * 2]! - p[i * 2]!,
+      py = p[i1 * 2 + 1]! - p[i * 2 + 1]!;
+    const ox = out[i1 * 2]! - out[i * 2]!,
+      oy = out[i1 * 2 + 1]! - out[i * 2 + 1]!;
     if (ox * px + oy * py < 0.5 * (px * px + py * py)) next = k;
     near[k] = next - k <= reach + 1 ? 1 : 0;
   }
   for (let k = 0; k < m; k++) {
     if (!near[k]) continue;
-    const i = (start + k) % m, i1 = (i + 1) % m;
-    const ax = out[i * 2]!, ay = out[i * 2 + 1]!, bx = out[i1 * 2]!, by = out[i1 * 2 + 1]!;
-    const x0 = Math.min(ax, bx), x1 = Math.max(ax, bx), y0 = Math.min(ay, by), y1 = Math.max(ay, by);
+    const i = (start + k) % m,
+      i1 = (i + 1) % m;
+    const ax = out[i * 2]!,
+      ay = out[i * 2 + 1]!,
+      bx = out[i1 * 2]!,
+      by = out[i1 * 2 + 1]!;
+    const x0 = Math.min(ax, bx),
+      x1 = Math.max(ax, bx),
+      y0 = Math.min(ay, by),
+      y1 = Math.max(ay, by);
     // The farthest crossing within reach: it swallows any smaller loops nested before it.
-    let hit = -1, hx = 0, hy = 0;
+    let hit = -1,
+      hx = 0,
+      hy = 0;
     for (let s = 2; s <= reach && k + s < m; s++) {
-      const j = (i + s) % m, j1 = (j + 1) % m;
-      const cx = out[j * 2]!, cy = out[j * 2 + 1]!, dx = out[j1 * 2]!, dy = out[j1 * 2 + 1]!;
+      const j = (i + s) % m,
+        j1 = (j + 1) % m;
+      const cx = out[j * 2]!,
+        cy = out[j * 2 + 1]!,
+        dx = out[j1 * 2]!,
+        dy = out[j1 * 2 + 1]!;
       if ((cx < x0 && dx < x0) || (cx > x1 && dx > x1) || (cy < y0 && dy < y0) || (cy > y1 && dy > y1)) continue;
       const t = segmentCrossing(ax, ay, bx, by, cx, cy, dx, dy);
       if (t >= 0) {
@@ -101,11 +129,16 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
 /** Where segment ab crosses segment cd, as the fraction along ab, or -1 when they do not meet
  * (parallel segments never count). */
 function segmentCrossing(ax: number, ay: number, bx: number, by: number, cx: number, cy: number, dx: number, dy: number): number {
-  const rx = bx - ax, ry = by - ay, sx = dx - cx, sy = dy - cy;
+  const rx = bx - ax,
+    ry = by - ay,
+    sx = dx - cx,
+    sy = dy - cy;
   const den = rx * sy - ry * sx;
   if (Math.abs(den) < 1e-12) return -1;
-  const qx = cx - ax, qy = cy - ay;
-  const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+  const qx = cx - ax,
+    qy = cy - ay;
+  const t = (qx * sy - qy * sx) / den,
+    u = (qx * ry - qy * rx) / den;
   return t >= 0 && t <= 1 && u >= 0 && u <= 1 ? t : -1;
 }
 
@@ -113,9 +146,11 @@ function segmentCrossing(ax: number, ay: number, bx: number, by: number, cx: num
  * 0 for a simple polygon. Repeated consecutive points (collapsed folds) count as one. O(m²): for
  * tests and the inspection API, not per frame. */
 export function selfCrossings(p: ArrayLike<number>, m: number): number {
-  const xs: number[] = [], ys: number[] = [];
+  const xs: number[] = [],
+    ys: number[] = [];
   for (let i = 0; i < m; i++) {
-    const x = p[i * 2]!, y = p[i * 2 + 1]!;
+    const x = p[i * 2]!,
+      y = p[i * 2 + 1]!;
     const k = xs.length - 1;
     if (k >= 0 && Math.abs(x - xs[k]!) < 1e-7 && Math.abs(y - ys[k]!) < 1e-7) continue;
     xs.push(x);
@@ -133,11 +168,16 @@ export function selfCrossings(p: ArrayLike<number>, m: number): number {
     for (let j = i + 2; j < n; j++) {
       const j1 = (j + 1) % n;
       if (j1 === i) continue;
-      const rx = xs[i1]! - xs[i]!, ry = ys[i1]! - ys[i]!, sx = xs[j1]! - xs[j]!, sy = ys[j1]! - ys[j]!;
+      const rx = xs[i1]! - xs[i]!,
+        ry = ys[i1]! - ys[i]!,
+        sx = xs[j1]! - xs[j]!,
+        sy = ys[j1]! - ys[j]!;
       const den = rx * sy - ry * sx;
       if (Math.abs(den) < 1e-12) continue;
-      const qx = xs[j]! - xs[i]!, qy = ys[j]! - ys[i]!;
-      const t = (qx * sy - qy * sx) / den, u = (qx * ry - qy * rx) / den;
+      const qx = xs[j]! - xs[i]!,
+        qy = ys[j]! - ys[i]!;
+      const t = (qx * sy - qy * sx) / den,
+        u = (qx * ry - qy * rx) / den;
       if (t > eps && t < 1 - eps && u > eps && u < 1 - eps) crossings++;
     }
   }
@@ -149,9 +189,15 @@ export function selfCrossings(p: ArrayLike<number>, m: number): number {
 export function sharpestTurn(p: ArrayLike<number>, m: number): number {
   let worst = 0;
   for (let i = 0; i < m; i++) {
-    const a = ((i - 1 + m) % m) * 2, b = i * 2, c = ((i + 1) % m) * 2;
-    const ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, vx = p[c]! - p[b]!, vy = p[c + 1]! - p[b + 1]!;
-    const lu = Math.hypot(ux, uy), lv = Math.hypot(vx, vy);
+    const a = ((i - 1 + m) % m) * 2,
+      b = i * 2,
+      c = ((i + 1) % m) * 2;
+    const ux = p[b]! - p[a]!,
+      uy = p[b + 1]! - p[a + 1]!,
+      vx = p[c]! - p[b]!,
+      vy = p[c + 1]! - p[b + 1]!;
+    const lu = Math.hypot(ux, uy),
+      lv = Math.hypot(vx, vy);
     if (lu < 1e-9 || lv < 1e-9) continue;
     const cos = Math.max(-1, Math.min(1, (ux * vx + uy * vy) / (lu * lv)));
     worst = Math.max(worst, (Math.acos(cos) * 180) / Math.PI);
@@ -169,10 +215,15 @@ export function roundCorners(p: Float32Array | Float64Array, m: number, limitDeg
     let moved = false;
     for (let i = 0; i < m * 2; i++) scratch[i] = p[i]!;
     for (let i = 0; i < m; i++) {
-      const a = ((i - 1 + m) % m) * 2, b = i * 2, c = ((i + 1) % m) * 2;
-      const ux = scratch[b]! - scratch[a]!, uy = scratch[b + 1]! - scratch[a + 1]!;
-      const vx = scratch[c]! - scratch[b]!, vy = scratch[c + 1]! - scratch[b + 1]!;
-      const lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+      const a = ((i - 1 + m) % m) * 2,
+        b = i * 2,
+        c = ((i + 1) % m) * 2;
+      const ux = scratch[b]! - scratch[a]!,
+        uy = scratch[b + 1]! - scratch[a + 1]!;
+      const vx = scratch[c]! - scratch[b]!,
+        vy = scratch[c + 1]! - scratch[b + 1]!;
+      const lu = ux * ux + uy * uy,
+        lv = vx * vx + vy * vy;
       if (lu < 1e-18 || lv < 1e-18) continue;
       if (ux * vx + uy * vy >= cosLimit * Math.sqrt(lu * lv)) continue;
       p[b] = (scratch[a]! + 2 * scratch[b]! + scratch[c]!) / 4;

@@ -79,7 +79,11 @@ export class SceneRenderer {
   private readonly viewRect: ViewRect = { minX: 0, minY: 0, maxX: 0, maxY: 0 };
   private fx: Effects;
 
-  private constructor(readonly app: Application, options: RendererOptions, images: TextureImages) {
+  private constructor(
+    readonly app: Application,
+    options: RendererOptions,
+    images: TextureImages,
+  ) {
     this.fx = { ...DEFAULT_EFFECTS, ...options.effects };
     this.atlas = buildAtlas(images.atlas);
     this.slide = new SlideBackground(options.seed, images);
@@ -103,7 +107,9 @@ export class SceneRenderer {
 
   static async create(options: RendererOptions): Promise<SceneRenderer> {
     if (!isWebGLSupported(false)) {
-      throw new WebGLUnavailableError('This browser cannot create a WebGL context, which Phago needs to draw the microscope view. Enable hardware acceleration or WebGL and reload.');
+      throw new WebGLUnavailableError(
+        'This browser cannot create a WebGL context, which Phago needs to draw the microscope view. Enable hardware acceleration or WebGL and reload.',
+      );
     }
     // The images are drawn (in a worker, texture_images.ts) while the WebGL context starts.
     const images = takeTextureImages(options.seed);
@@ -217,10 +223,13 @@ export class SceneRenderer {
     b.minY = s.boundsMinY;
     b.maxX = s.boundsMaxX;
     b.maxY = s.boundsMaxY;
-    const z = camera.zoom, fx = this.fx;
+    const z = camera.zoom,
+      fx = this.fx;
     this.world.scale.set(z, -z); // world y points up
     this.world.position.set(camera.width / 2 - camera.x * z, camera.height / 2 + camera.y * z);
-    const v = this.viewRect, hw = camera.width / 2 / z, hh = camera.height / 2 / z;
+    const v = this.viewRect,
+      hw = camera.width / 2 / z,
+      hh = camera.height / 2 / z;
     v.minX = camera.x - hw;
     v.maxX = camera.x + hw;
     v.minY = camera.y - hh;
@@ -230,7 +239,8 @@ export class SceneRenderer {
     if (fx.depthLayer) this.depth.update(camera, dt, !fx.reducedMotion);
     this.platelets.update(s);
     this.rigid.update(s, time, z, v, fx);
-    const batch = this.batch, cytoplasm = this.cytoplasm;
+    const batch = this.batch,
+      cytoplasm = this.cytoplasm;
     batch.begin();
     cytoplasm.begin();
     this.amoebas.update(s, cytoplasm, batch, time, dt, fx);
@@ -256,7 +266,8 @@ export class SceneRenderer {
   /** Renders once before the first frame with a particle of every kind, so shaders compile and
    * the atlas and tiles upload now rather than inside the first frames the loop times. */
   private prewarm(): void {
-    const batch = this.batch, cytoplasm = this.cytoplasm;
+    const batch = this.batch,
+      cytoplasm = this.cytoplasm;
     batch.begin();
     cytoplasm.begin();
     for (const b of [batch, cytoplasm]) {

@@ -48,7 +48,8 @@ export function vignetteAt(fx: number, fy: number): number {
   const S = VIGNETTE_STOPS;
   if (r <= 0) return (S[0]![1] + S[0]![2] + S[0]![3]) / 3;
   for (let i = 1; i < S.length; i++) {
-    const a = S[i - 1]!, b = S[i]!;
+    const a = S[i - 1]!,
+      b = S[i]!;
     if (r <= b[0]) {
       const t = (r - a[0]) / (b[0] - a[0]);
       return (a[1] + (b[1] - a[1]) * t + a[2] + (b[2] - a[2]) * t + a[3] + (b[3] - a[3]) * t) / 3;
@@ -144,8 +145,10 @@ export class SlideBackground {
   /** `images`: the tiles drawn for `seed` (texture_images.ts). */
   constructor(seed: number, images: TextureImages) {
     this.rng = createRng(seed ^ 0x9a1);
-    const dust = toTexture(images.dust, { repeat: true }), broad = toTexture(images.broad, { repeat: true });
-    const grain = toTexture(images.grain, { repeat: true }), wall = toTexture(images.wall);
+    const dust = toTexture(images.dust, { repeat: true }),
+      broad = toTexture(images.broad, { repeat: true });
+    const grain = toTexture(images.grain, { repeat: true }),
+      wall = toTexture(images.wall);
     this.textures = [dust, broad, grain, wall];
     this.geometry = new Geometry({
       attributes: { aPosition: { buffer: this.positions, format: 'float32x2' } },
@@ -173,7 +176,8 @@ export class SlideBackground {
   }
 
   update(camera: Camera, bounds: Bounds, grain: boolean, animateGrain: boolean): void {
-    const w = camera.width, h = camera.height;
+    const w = camera.width,
+      h = camera.height;
     if (w !== this.width || h !== this.height) {
       this.width = w;
       this.height = h;

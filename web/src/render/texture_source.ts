@@ -18,8 +18,9 @@ export function toTexture(image: TextureImage, use: TextureUse = {}): Texture {
     scaleMode: 'linear',
     addressMode: use.repeat ? 'repeat' : 'clamp-to-edge',
   } as const;
-  const source = typeof ImageBitmap !== 'undefined' && image instanceof ImageBitmap
-    ? new ImageSource({ resource: image, ...options })
-    : new CanvasSource({ resource: image as HTMLCanvasElement, ...options });
+  const source =
+    typeof ImageBitmap !== 'undefined' && image instanceof ImageBitmap
+      ? new ImageSource({ resource: image, ...options })
+      : new CanvasSource({ resource: image as HTMLCanvasElement, ...options });
   return new Texture({ source });
 }

@@ -40,11 +40,17 @@ function tileNoise(size: number, lattices: readonly number[], rng: Rng): Float32
     const grid = Float32Array.from({ length: n * n }, () => rng() * 2 - 1);
     const cell = size / n;
     for (let y = 0; y < size; y++) {
-      const gy = y / cell, y0 = Math.floor(gy), ty = smooth(0, 1, gy - y0);
+      const gy = y / cell,
+        y0 = Math.floor(gy),
+        ty = smooth(0, 1, gy - y0);
       for (let x = 0; x < size; x++) {
-        const gx = x / cell, x0 = Math.floor(gx), tx = smooth(0, 1, gx - x0);
-        const a = grid[(y0 % n) * n + (x0 % n)]!, b = grid[(y0 % n) * n + ((x0 + 1) % n)]!;
-        const c = grid[((y0 + 1) % n) * n + (x0 % n)]!, d = grid[((y0 + 1) % n) * n + ((x0 + 1) % n)]!;
+        const gx = x / cell,
+          x0 = Math.floor(gx),
+          tx = smooth(0, 1, gx - x0);
+        const a = grid[(y0 % n) * n + (x0 % n)]!,
+          b = grid[(y0 % n) * n + ((x0 + 1) % n)]!;
+        const c = grid[((y0 + 1) % n) * n + (x0 % n)]!,
+          d = grid[((y0 + 1) % n) * n + ((x0 + 1) % n)]!;
         out[y * size + x]! += amp * mix(mix(a, b, tx), mix(c, d, tx), ty);
       }
     }
@@ -56,8 +62,7 @@ function tileNoise(size: number, lattices: readonly number[], rng: Rng): Float32
 /** Draws `fn` at (x, y) and at its wrapped copies so a repeating tile shows no seams. */
 function wrapped(size: number, x: number, y: number, r: number, fn: (x: number, y: number) => void): void {
   for (const dx of [-size, 0, size])
-    for (const dy of [-size, 0, size])
-      if (x + dx > -r && x + dx < size + r && y + dy > -r && y + dy < size + r) fn(x + dx, y + dy);
+    for (const dy of [-size, 0, size]) if (x + dx > -r && x + dx < size + r && y + dy > -r && y + dy < size + r) fn(x + dx, y + dy);
 }
 
 /** The slide itself: faint mottling of the mounting medium, dust specks and a few fibres. */
@@ -76,7 +81,8 @@ export function slideTile(seed: number, size = 512): Canvas2D {
   ctx.putImageData(img, 0, 0);
   // Dust: small soft dark specks of varied size; a few are slightly out of focus (ringed).
   for (let k = 0; k < 90; k++) {
-    const x = rng() * size, y = rng() * size;
+    const x = rng() * size,
+      y = rng() * size;
     const r = 0.6 + rng() ** 3 * 3.2;
     const a = range(rng, 0.08, 0.32);
     wrapped(size, x, y, r * 2, (px, py) => {
@@ -91,7 +97,9 @@ export function slideTile(seed: number, size = 512): Canvas2D {
     });
   }
   for (let k = 0; k < 10; k++) {
-    const x = rng() * size, y = rng() * size, r = range(rng, 4, 11);
+    const x = rng() * size,
+      y = rng() * size,
+      r = range(rng, 4, 11);
     wrapped(size, x, y, r, (px, py) => {
       const g = ctx.createRadialGradient(px, py, 0, px, py, r);
       g.addColorStop(0, 'rgba(255,255,250,0.10)');
@@ -106,7 +114,9 @@ export function slideTile(seed: number, size = 512): Canvas2D {
   }
   ctx.lineCap = 'round';
   for (let k = 0; k < 4; k++) {
-    let x = rng() * size, y = rng() * size, a = rng() * Math.PI * 2;
+    let x = rng() * size,
+      y = rng() * size,
+      a = rng() * Math.PI * 2;
     ctx.strokeStyle = `rgba(70,62,52,${range(rng, 0.05, 0.1)})`;
     ctx.lineWidth = range(rng, 0.6, 1.4);
     ctx.beginPath();
@@ -163,15 +173,21 @@ export function drawPlatelets(ctx: Ctx2D, ox0: number, oy0: number, seed: number
   const pale: Rgb = [0.985, 0.975, 0.955];
   const rim: Rgb = [0.69, 0.645, 0.59];
   for (let v = 0; v < 4; v++) {
-    const ox = (v % 2) * cell, oy = Math.floor(v / 2) * cell;
+    const ox = (v % 2) * cell,
+      oy = Math.floor(v / 2) * cell;
     const pallorR = range(rng, 0.28, 0.4);
-    const pallorX = range(rng, -0.06, 0.06), pallorY = range(rng, -0.06, 0.06);
-    const rimW = range(rng, 0.045, 0.065), rimAt = range(rng, 0.895, 0.915);
+    const pallorX = range(rng, -0.06, 0.06),
+      pallorY = range(rng, -0.06, 0.06);
+    const rimW = range(rng, 0.045, 0.065),
+      rimAt = range(rng, 0.895, 0.915);
     const rimK = range(rng, 0.75, 1);
-    const harm = 2 + Math.floor(rng() * 3), phase = rng() * 6.3, wob = range(rng, 0.01, 0.025);
+    const harm = 2 + Math.floor(rng() * 3),
+      phase = rng() * 6.3,
+      wob = range(rng, 0.01, 0.025);
     for (let y = 0; y < cell; y++) {
       for (let x = 0; x < cell; x++) {
-        const u = (x + 0.5) / (cell / 2) - 1, w = (y + 0.5) / (cell / 2) - 1;
+        const u = (x + 0.5) / (cell / 2) - 1,
+          w = (y + 0.5) / (cell / 2) - 1;
         const r = Math.hypot(u, w) * (1 + wob * Math.sin(harm * Math.atan2(w, u) + phase));
         const alpha = 1 - smooth(0.955, 0.985, r);
         if (alpha <= 0) continue;
@@ -295,12 +311,12 @@ export function drawBlurredObjects(ctx: Ctx2D, ox: number, oy: number, step: num
       ctx.fillRect(0, 0, size, size);
     } else if (v < 5) {
       // Debris: a few overlapping dark smudges.
-      for (let k = 0; k < 5; k++)
-        blob(h + gauss(rng) * h * 0.2, h + gauss(rng) * h * 0.2, range(rng, h * 0.25, h * 0.55), '84,76,64', range(rng, 0.07, 0.14));
+      for (let k = 0; k < 5; k++) blob(h + gauss(rng) * h * 0.2, h + gauss(rng) * h * 0.2, range(rng, h * 0.25, h * 0.55), '84,76,64', range(rng, 0.07, 0.14));
     } else {
       // A small cluster of defocused cocci: light cores, dark soft rims.
       for (let k = 0; k < 6; k++) {
-        const x = h + gauss(rng) * h * 0.25, y = h + gauss(rng) * h * 0.25;
+        const x = h + gauss(rng) * h * 0.25,
+          y = h + gauss(rng) * h * 0.25;
         blob(x, y, h * 0.22, '70,62,52', 0.16);
         blob(x, y, h * 0.1, '255,252,244', 0.12);
       }

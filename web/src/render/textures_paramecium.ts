@@ -20,12 +20,20 @@ const mix = (a: number, b: number, t: number): number => a + (b - a) * t;
 
 /** Smooth value noise on a small lattice, for mottling inside a region (not tileable). */
 function valueNoise(w: number, h: number, cell: number, rng: Rng): (x: number, y: number) => number {
-  const gw = Math.ceil(w / cell) + 2, gh = Math.ceil(h / cell) + 2;
+  const gw = Math.ceil(w / cell) + 2,
+    gh = Math.ceil(h / cell) + 2;
   const grid = Float32Array.from({ length: gw * gh }, () => rng() * 2 - 1);
   return (x, y) => {
-    const gx = x / cell, gy = y / cell, x0 = Math.floor(gx), y0 = Math.floor(gy);
-    const tx = smooth(0, 1, gx - x0), ty = smooth(0, 1, gy - y0);
-    const a = grid[y0 * gw + x0]!, b = grid[y0 * gw + x0 + 1]!, c = grid[(y0 + 1) * gw + x0]!, d = grid[(y0 + 1) * gw + x0 + 1]!;
+    const gx = x / cell,
+      gy = y / cell,
+      x0 = Math.floor(gx),
+      y0 = Math.floor(gy);
+    const tx = smooth(0, 1, gx - x0),
+      ty = smooth(0, 1, gy - y0);
+    const a = grid[y0 * gw + x0]!,
+      b = grid[y0 * gw + x0 + 1]!,
+      c = grid[(y0 + 1) * gw + x0]!,
+      d = grid[(y0 + 1) * gw + x0 + 1]!;
     return mix(mix(a, b, tx), mix(c, d, tx), ty);
   };
 }
@@ -37,7 +45,8 @@ const BEZIER_SAMPLES = 24;
 function bezierSamples(a: readonly number[], b: readonly number[], c: readonly number[]): Float64Array {
   const out = new Float64Array(2 * (BEZIER_SAMPLES + 1));
   for (let i = 0; i <= BEZIER_SAMPLES; i++) {
-    const t = i / BEZIER_SAMPLES, u = 1 - t;
+    const t = i / BEZIER_SAMPLES,
+      u = 1 - t;
     out[2 * i] = u * u * a[0]! + 2 * u * t * b[0]! + t * t * c[0]!;
     out[2 * i + 1] = u * u * a[1]! + 2 * u * t * b[1]! + t * t * c[1]!;
   }
@@ -47,7 +56,8 @@ function bezierSamples(a: readonly number[], b: readonly number[], c: readonly n
 /** Distance from p to the sampled curve (bezierSamples), and the curve parameter there; written
  * to `out` (no allocation per pixel). */
 function bezierDistance(px: number, py: number, samples: Float64Array, out: Float64Array): void {
-  let best = Infinity, bestT = 0;
+  let best = Infinity,
+    bestT = 0;
   for (let i = 0; i <= BEZIER_SAMPLES; i++) {
     const d = (samples[2 * i]! - px) ** 2 + (samples[2 * i + 1]! - py) ** 2;
     if (d < best) {
@@ -81,7 +91,8 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
   const rng = createRng(seed);
   const { width: W, height: H, cx, cy, a: A, b: B } = L;
   const img = ctx.createImageData(W, H);
-  const fine = valueNoise(W, H, 5, rng), coarse = valueNoise(W, H, 22, rng);
+  const fine = valueNoise(W, H, 5, rng),
+    coarse = valueNoise(W, H, 22, rng);
   const endo: Rgb = [0.9, 0.918, 0.94];
   const ecto: Rgb = [0.952, 0.965, 0.978];
   const rim: Rgb = [0.46, 0.5, 0.56];
@@ -96,7 +107,8 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
   const nearest = new Float64Array(2);
   for (let y = 0; y < H; y++) {
     for (let x = 0; x < W; x++) {
-      const ex = (x + 0.5 - cx) / A, ey = -(y + 0.5 - cy) / B; // ey toward the oral side (image top)
+      const ex = (x + 0.5 - cx) / A,
+        ey = -(y + 0.5 - cy) / B; // ey toward the oral side (image top)
       const rho = Math.hypot(ex, ey);
       const t = Math.atan2(ey, ex);
       const sil = silhouette(t);
@@ -117,11 +129,12 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
       const rows = Math.cos(Math.asin(Math.max(-1, Math.min(1, m))) * 34);
       dark += 0.018 * smooth(3, 8, d) * Math.pow(0.5 + 0.5 * rows, 12);
       // Trichocysts: a palisade of short radial lines in the ectoplasm.
-      const palisade = Math.pow(0.5 + 0.5 * Math.cos((t / (Math.PI * 2)) * perimeter * (Math.PI * 2) / 3.2), 6);
+      const palisade = Math.pow(0.5 + 0.5 * Math.cos(((t / (Math.PI * 2)) * perimeter * (Math.PI * 2)) / 3.2), 6);
       dark += 0.05 * palisade * bell(d, 9, 3.2);
       // Oral groove: a shallow shaded funnel, its ridge darker.
       bezierDistance(ex * A, ey * B, grooveCurve, nearest);
-      const gd = nearest[0]!, gt = nearest[1]!;
+      const gd = nearest[0]!,
+        gt = nearest[1]!;
       const gw = mix(19, 6, gt);
       const gIn = bell(gd, 0, gw) * smooth(0, 6, d);
       for (let c = 0; c < 3; c++) rgb[c] = mix(rgb[c]!, groove[c]!, 0.85 * gIn);
@@ -170,7 +183,8 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
   // Food vacuoles: round, a thin dark rim, a faintly amber interior with dark remains of bacteria.
   const vacuoles: [number, number, number][] = [];
   for (let k = 0, tries = 0; k < 9 && tries < 400; tries++) {
-    const ex = range(rng, -0.82, 0.7), ey = range(rng, -0.6, 0.6);
+    const ex = range(rng, -0.82, 0.7),
+      ey = range(rng, -0.6, 0.6);
     const r = range(rng, 5.5, 13) * (rng() < 0.2 ? 1.35 : 1);
     if (!inside(ex, ey, 0.2 + r / B)) continue;
     if (Math.hypot((ex - 0.02) / 0.34, (ey + 0.04) / 0.5) < 1) continue; // the macronucleus sits here
@@ -179,7 +193,8 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
     k++;
   }
   for (const [ex, ey, r] of vacuoles) {
-    const x = px(ex), y = py(ey);
+    const x = px(ex),
+      y = py(ey);
     const fill = ctx.createRadialGradient(x - r * 0.25, y - r * 0.25, 0, x, y, r);
     fill.addColorStop(0, 'rgba(240,236,222,0.75)');
     fill.addColorStop(0.75, 'rgba(222,214,196,0.7)');
@@ -193,7 +208,8 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
     ctx.stroke();
     const specks = Math.floor(range(rng, 1, 6));
     for (let s = 0; s < specks; s++) {
-      const a = rng() * Math.PI * 2, q = Math.sqrt(rng()) * r * 0.6;
+      const a = rng() * Math.PI * 2,
+        q = Math.sqrt(rng()) * r * 0.6;
       ctx.fillStyle = `rgba(60,56,50,${range(rng, 0.35, 0.6)})`;
       ctx.beginPath();
       ctx.arc(x + Math.cos(a) * q, y + Math.sin(a) * q, range(rng, 0.9, 2), 0, Math.PI * 2);
@@ -204,10 +220,12 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
   // Granules: many small dark dots in the endoplasm, denser toward the posterior; a few
   // refractile ones (dark ring, bright core).
   for (let k = 0; k < 900; k++) {
-    const ex = range(rng, -0.95, 0.9), ey = range(rng, -0.85, 0.85);
+    const ex = range(rng, -0.95, 0.9),
+      ey = range(rng, -0.85, 0.85);
     if (!inside(ex, ey, 0.12)) continue;
     if (rng() < 0.35 * smooth(-0.5, 0.8, ex)) continue; // thinner toward the anterior end
-    const x = px(ex) + gauss(rng) * 0.5, y = py(ey) + gauss(rng) * 0.5;
+    const x = px(ex) + gauss(rng) * 0.5,
+      y = py(ey) + gauss(rng) * 0.5;
     const r = 0.7 + rng() ** 2.5 * 2.1;
     if (rng() < 0.1) {
       ctx.fillStyle = 'rgba(60,66,74,0.45)';
@@ -233,11 +251,14 @@ export function drawParameciumBody(ctx: Ctx2D, ox: number, oy: number, L: BodyLa
 export function drawNucleus(ctx: Ctx2D, ox: number, oy: number, w: number, h: number, seed: number): void {
   const rng = createRng(seed ^ 0x2c1);
   const img = ctx.createImageData(w, h);
-  const grain = valueNoise(w, h, 3, rng), blot = valueNoise(w, h, 12, rng);
-  const a = w / 2 - 4, b = h / 2 - 4;
+  const grain = valueNoise(w, h, 3, rng),
+    blot = valueNoise(w, h, 12, rng);
+  const a = w / 2 - 4,
+    b = h / 2 - 4;
   for (let y = 0; y < h; y++) {
     for (let x = 0; x < w; x++) {
-      const ex = (x + 0.5 - w / 2) / a, ey = (y + 0.5 - h / 2) / b;
+      const ex = (x + 0.5 - w / 2) / a,
+        ey = (y + 0.5 - h / 2) / b;
       // A bean: an ellipse with a notch on one long side.
       const notch = 0.22 * bell(ex, 0.05, 0.35) * smooth(0.2, 1, -ey);
       const r = Math.hypot(ex, ey * (1 + 0.08 * ex)) + notch;
@@ -257,7 +278,8 @@ export function drawNucleus(ctx: Ctx2D, ox: number, oy: number, w: number, h: nu
   }
   ctx.putImageData(img, ox, oy);
   // Micronucleus: small and dense, in the notch.
-  const mx = ox + w / 2 + a * 0.08, my = oy + h / 2 - b * 0.72;
+  const mx = ox + w / 2 + a * 0.08,
+    my = oy + h / 2 - b * 0.72;
   const g = ctx.createRadialGradient(mx, my, 0, mx, my, 8);
   g.addColorStop(0, 'rgba(120,116,112,0.95)');
   g.addColorStop(0.7, 'rgba(135,130,126,0.85)');
@@ -270,7 +292,8 @@ export function drawNucleus(ctx: Ctx2D, ox: number, oy: number, w: number, h: nu
 
 /** The contractile vacuole itself: a clear vesicle with a crisp dark rim (scaled as it fills). */
 export function drawVacuole(ctx: Ctx2D, ox: number, oy: number, size: number): void {
-  const h = size / 2, r = h - 4;
+  const h = size / 2,
+    r = h - 4;
   const g = ctx.createRadialGradient(ox + h, oy + h, 0, ox + h, oy + h, h);
   const k = r / h;
   g.addColorStop(0, 'rgba(246,249,252,0.35)');
@@ -296,12 +319,16 @@ export function drawRosette(ctx: Ctx2D, ox: number, oy: number, size: number, se
     const len = h * range(rng, 0.72, 0.95);
     const bendA = gauss(rng) * 0.3;
     // A spindle: a faint wall and a clear lumen along a gently bent path.
-    for (const [w, col] of [[3.8, 'rgba(92,104,118,0.5)'], [1.8, 'rgba(244,248,252,0.6)']] as const) {
+    for (const [w, col] of [
+      [3.8, 'rgba(92,104,118,0.5)'],
+      [1.8, 'rgba(244,248,252,0.6)'],
+    ] as const) {
       ctx.strokeStyle = col;
       ctx.lineWidth = w;
       ctx.beginPath();
       ctx.moveTo(Math.cos(a) * h * 0.16, Math.sin(a) * h * 0.16);
-      const mx = Math.cos(a + bendA) * len * 0.55, my = Math.sin(a + bendA) * len * 0.55;
+      const mx = Math.cos(a + bendA) * len * 0.55,
+        my = Math.sin(a + bendA) * len * 0.55;
       ctx.quadraticCurveTo(mx, my, Math.cos(a + bendA * 1.6) * len, Math.sin(a + bendA * 1.6) * len);
       ctx.stroke();
     }
@@ -312,8 +339,10 @@ export function drawRosette(ctx: Ctx2D, ox: number, oy: number, size: number, se
 /** A circulating food vacuole (cyclosis): like the static ones, drawn on its own. */
 export function drawFoodVacuole(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number): void {
   const rng = createRng(seed ^ 0xf00d);
-  const h = size / 2, r = h - 3;
-  const x = ox + h, y = oy + h;
+  const h = size / 2,
+    r = h - 3;
+  const x = ox + h,
+    y = oy + h;
   const fill = ctx.createRadialGradient(x - r * 0.3, y - r * 0.3, 0, x, y, r);
   fill.addColorStop(0, 'rgba(236,230,214,0.55)');
   fill.addColorStop(1, 'rgba(206,196,176,0.6)');
@@ -325,7 +354,8 @@ export function drawFoodVacuole(ctx: Ctx2D, ox: number, oy: number, size: number
   ctx.lineWidth = 1.6;
   ctx.stroke();
   for (let s = 0; s < 5; s++) {
-    const a = rng() * Math.PI * 2, q = Math.sqrt(rng()) * r * 0.6;
+    const a = rng() * Math.PI * 2,
+      q = Math.sqrt(rng()) * r * 0.6;
     ctx.fillStyle = `rgba(58,54,48,${range(rng, 0.4, 0.7)})`;
     ctx.beginPath();
     ctx.arc(x + Math.cos(a) * q, y + Math.sin(a) * q, range(rng, 1.2, 2.6), 0, Math.PI * 2);

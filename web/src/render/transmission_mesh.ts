@@ -33,7 +33,6 @@ void main(void) {
   gl_FragColor = texture2D(uTexture, vUV) * vColor;
 }`;
 
-
 export class TransmissionMesh {
   positions = new Float32Array(0);
   uvs = new Float32Array(0);

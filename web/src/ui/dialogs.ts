@@ -99,7 +99,8 @@ export class Dialogs {
     if (e.key !== 'Tab' || !this.top) return;
     const items = focusables(this.top.el);
     if (items.length === 0) return;
-    const first = items[0]!, last = items[items.length - 1]!;
+    const first = items[0]!,
+      last = items[items.length - 1]!;
     if (e.shiftKey && document.activeElement === first) {
       e.preventDefault();
       last.focus();

@@ -45,19 +45,32 @@ export class GameOverPanel implements Panel {
     setText(this.score, String(summary.score));
     this.best.classList.toggle('new-best', newBest);
     setText(this.best, newBest && summary.score > 0 ? `New best score!` : `Best: ${best}`);
-    const a = summary.agar, r = summary.rigidCells;
+    const a = summary.agar,
+      r = summary.rigidCells;
     const items: HTMLElement[] = [];
     if (a.count > 0) items.push(h('li', {}, h('span', {}, `${a.count} agar pellet${a.count === 1 ? '' : 's'}`), h('span', { class: 'pts' }, `+${a.points}`)));
     if (r.count > 0) {
       const areas = r.areas.map((x) => formatArea(x)).join(', ');
       items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (area ${areas})`), h('span', { class: 'pts' }, `+${r.points}`)));
     }
-    if (items.length === 0) items.push(h('li', { class: 'none' }, `Nothing digested this time. Swallow agar (the dark dots), then hold ${consumeKey} to digest it.`));
-    const left = summary.leftInside, undigested = [
-      left.agar > 0 ? `${left.agar} agar pellet${left.agar === 1 ? '' : 's'}` : '',
-      left.rigidCells > 0 ? `${left.rigidCells} paramecium${left.rigidCells === 1 ? '' : 's'}` : '',
-    ].filter(Boolean).join(' and ');
-    if (undigested) items.push(h('li', { class: 'left-inside', id: 'final-left-inside' }, h('span', {}, `${undigested} still inside, not digested when time ran out`), h('span', { class: 'pts' }, '+0')));
+    if (items.length === 0)
+      items.push(h('li', { class: 'none' }, `Nothing digested this time. Swallow agar (the dark dots), then hold ${consumeKey} to digest it.`));
+    const left = summary.leftInside,
+      undigested = [
+        left.agar > 0 ? `${left.agar} agar pellet${left.agar === 1 ? '' : 's'}` : '',
+        left.rigidCells > 0 ? `${left.rigidCells} paramecium${left.rigidCells === 1 ? '' : 's'}` : '',
+      ]
+        .filter(Boolean)
+        .join(' and ');
+    if (undigested)
+      items.push(
+        h(
+          'li',
+          { class: 'left-inside', id: 'final-left-inside' },
+          h('span', {}, `${undigested} still inside, not digested when time ran out`),
+          h('span', { class: 'pts' }, '+0'),
+        ),
+      );
     setChildren(this.eaten, ...items);
     setText(this.dish, `Dish #${seed} · Play again keeps the same dish; New dish shuffles it.`);
   }

@@ -19,7 +19,12 @@ export class HelpPanel implements Panel {
     );
     const examples = [8, 12, 16].map((len) => {
       const area = rigidCellArea(len);
-      return h('tr', {}, h('th', { scope: 'row' }, `Paramecium ${len} units long (area ${formatArea(area)})`), h('td', {}, `${pointsFor(KIND_RIGID_CELL, area)} points`));
+      return h(
+        'tr',
+        {},
+        h('th', { scope: 'row' }, `Paramecium ${len} units long (area ${formatArea(area)})`),
+        h('td', {}, `${pointsFor(KIND_RIGID_CELL, area)} points`),
+      );
     });
     const scoring = h(
       'table',
@@ -27,7 +32,12 @@ export class HelpPanel implements Panel {
       h('caption', {}, 'Scoring (game)'),
       h('tr', {}, h('th', { scope: 'row' }, 'Agar pellet (dark dot)'), h('td', {}, `${SCORING.agarPoints} points`)),
       ...examples,
-      h('tr', {}, h('th', { scope: 'row' }, 'Any paramecium'), h('td', {}, `${SCORING.rigidPointsPerArea} points per unit² of area, at least ${SCORING.rigidMinPoints}`)),
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'row' }, 'Any paramecium'),
+        h('td', {}, `${SCORING.rigidPointsPerArea} points per unit² of area, at least ${SCORING.rigidMinPoints}`),
+      ),
     );
     this.el = h(
       'section',
@@ -41,15 +51,41 @@ export class HelpPanel implements Panel {
         h(
           'ol',
           { class: 'rules' },
-          h('li', {}, 'Hold the mouse button (or your finger) where you want to go: the cell crawls toward it. Or steer with the arrow keys or ', kbd('WASD'), '.'),
-          h('li', {}, 'Push the front of the cell into agar (dark dots) to ', h('b', {}, 'swallow'), ' it. A ', h('b', { class: 'green' }, 'green arrow'), ' marks a cell that is small enough to swallow now; only one fits inside at a time.'),
-          h('li', {}, 'Hold ', kbd('Q'), ' (EAT on touch screens) to ', h('b', {}, 'digest'), ' what is inside. Only digesting scores, and it makes you grow, so bigger cells become swallowable. You move slowly while digesting.'),
+          h(
+            'li',
+            {},
+            'Hold the mouse button (or your finger) where you want to go: the cell crawls toward it. Or steer with the arrow keys or ',
+            kbd('WASD'),
+            '.',
+          ),
+          h(
+            'li',
+            {},
+            'Push the front of the cell into agar (dark dots) to ',
+            h('b', {}, 'swallow'),
+            ' it. A ',
+            h('b', { class: 'green' }, 'green arrow'),
+            ' marks a cell that is small enough to swallow now; only one fits inside at a time.',
+          ),
+          h(
+            'li',
+            {},
+            'Hold ',
+            kbd('Q'),
+            ' (EAT on touch screens) to ',
+            h('b', {}, 'digest'),
+            ' what is inside. Only digesting scores, and it makes you grow, so bigger cells become swallowable. You move slowly while digesting.',
+          ),
           h('li', {}, 'In the game you have a time limit; the clock stops while paused.'),
         ),
         keys,
         scoring,
       ),
-      h('div', { class: 'row panel-foot' }, h('button', { class: 'btn btn-primary', id: 'help-close', 'data-autofocus': true, onclick: () => close() }, 'Back')),
+      h(
+        'div',
+        { class: 'row panel-foot' },
+        h('button', { class: 'btn btn-primary', id: 'help-close', 'data-autofocus': true, onclick: () => close() }, 'Back'),
+      ),
     );
   }
 }

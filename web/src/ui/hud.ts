@@ -38,10 +38,16 @@ export class Hud {
     this.tip = h('div', { class: 'hud-tip', id: 'hud-tip', role: 'status' });
     this.simLabel = h('div', { class: 'hud-sim', id: 'hud-sim' }, 'Simulation');
     this.announce = h('div', { class: 'sr-only', id: 'hud-announce', role: 'status', 'aria-live': 'polite' });
-    const pauseButton = h('button', { class: 'hud-pause', id: 'hud-pause', title: 'Pause (Esc)', 'aria-label': 'Pause (Esc or P)', onclick: () => pause() },
-      h('span', { class: 'pause-icon', 'aria-hidden': 'true' }));
-    this.muteButton = h('button', { class: 'hud-mute', id: 'hud-mute', title: 'Mute (M)', 'aria-label': 'Mute sound (M)', 'aria-pressed': 'false', onclick: () => toggleMute() },
-      h('span', { class: 'speaker-icon', 'aria-hidden': 'true' }));
+    const pauseButton = h(
+      'button',
+      { class: 'hud-pause', id: 'hud-pause', title: 'Pause (Esc)', 'aria-label': 'Pause (Esc or P)', onclick: () => pause() },
+      h('span', { class: 'pause-icon', 'aria-hidden': 'true' }),
+    );
+    this.muteButton = h(
+      'button',
+      { class: 'hud-mute', id: 'hud-mute', title: 'Mute (M)', 'aria-label': 'Mute sound (M)', 'aria-pressed': 'false', onclick: () => toggleMute() },
+      h('span', { class: 'speaker-icon', 'aria-hidden': 'true' }),
+    );
     this.el = h('div', { class: 'hud', id: 'hud', hidden: true }, this.game, this.simLabel, this.tip, this.muteButton, pauseButton, this.announce);
   }
 

@@ -39,7 +39,18 @@ export class PauseMenu implements Panel {
       h(
         'p',
         { class: 'keys-brief' },
-        kbd('Esc'), ' / ', kbd('P'), ' resume · hold mouse or touch: crawl · ', kbd('Q'), ' digest · ', kbd('A'), ' ', kbd('D'), ' zoom · ', kbd('F'), ' FPS',
+        kbd('Esc'),
+        ' / ',
+        kbd('P'),
+        ' resume · hold mouse or touch: crawl · ',
+        kbd('Q'),
+        ' digest · ',
+        kbd('A'),
+        ' ',
+        kbd('D'),
+        ' zoom · ',
+        kbd('F'),
+        ' FPS',
       ),
     );
   }

@@ -21,7 +21,10 @@ export class SettingsPanel implements Panel {
   private doc: QualityDoc | null = null;
   private active = '';
 
-  constructor(private readonly change: (patch: Partial<Settings>) => void, close: () => void) {
+  constructor(
+    private readonly change: (patch: Partial<Settings>) => void,
+    close: () => void,
+  ) {
     this.quality = h('select', { id: 'setting-quality', 'aria-describedby': 'setting-quality-note' });
     this.quality.addEventListener('change', () => this.change({ quality: this.quality.value }));
     this.qualityNote = h('p', { class: 'setting-note', id: 'setting-quality-note' });
@@ -83,9 +86,10 @@ export class SettingsPanel implements Panel {
     const doc = this.doc;
     if (!doc) return;
     const level = doc.levels.find((l) => l.name === (choice === AUTO ? this.active : choice));
-    const text = choice === AUTO
-      ? `Picks the most accurate level whose physics fits half of each frame on this machine, and steps down if it stops fitting. Now: ${level?.label ?? this.active}.`
-      : (level?.description ?? '');
+    const text =
+      choice === AUTO
+        ? `Picks the most accurate level whose physics fits half of each frame on this machine, and steps down if it stops fitting. Now: ${level?.label ?? this.active}.`
+        : (level?.description ?? '');
     setText(this.qualityNote, text);
   }
 }

@@ -52,7 +52,8 @@ export class StartScreen implements Panel {
   setTouch(touch: boolean): void {
     const swallow = h('li', {}, 'Push into a dark dot (agar) or a smaller cell to ', h('b', {}, 'swallow'), ' it.');
     if (touch) {
-      setChildren(this.brief,
+      setChildren(
+        this.brief,
         h('li', {}, h('b', {}, 'Touch and hold'), ': your cell crawls toward your finger.'),
         swallow,
         h('li', {}, 'Hold the ', h('b', {}, 'EAT'), ' button to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),
@@ -60,7 +61,8 @@ export class StartScreen implements Panel {
       );
       return;
     }
-    setChildren(this.brief,
+    setChildren(
+      this.brief,
       h('li', {}, h('b', {}, 'Hold the mouse'), ' or the ', h('b', {}, 'arrow keys'), ' (', kbd('WASD'), '): your cell crawls toward the pointer or that way.'),
       swallow,
       h('li', {}, 'Hold ', kbd('Q'), ' to ', h('b', {}, 'digest'), ' what is inside: only that scores, and it makes you grow.'),

@@ -1,7 +1,17 @@
 import { describe, expect, it } from 'vitest';
 import { ARROW_TIP_SECONDS, TipAdvisor, type TipContext } from './tips';
 
-const base: TipContext = { touch: false, moved: true, consuming: false, swallowing: false, agarInside: 0, rigidInside: 0, eatHeld: false, arrowsOnScreen: 0, scored: false };
+const base: TipContext = {
+  touch: false,
+  moved: true,
+  consuming: false,
+  swallowing: false,
+  agarInside: 0,
+  rigidInside: 0,
+  eatHeld: false,
+  arrowsOnScreen: 0,
+  scored: false,
+};
 
 describe('TipAdvisor', () => {
   it('mentions the green arrow only while one is drawn', () => {

@@ -44,7 +44,8 @@ export class TipAdvisor {
       return `${what} inside: hold ${key} to digest for points`;
     }
     if (c.eatHeld) return `Nothing inside to digest: swallow a dark dot (agar) first, then hold ${key}`;
-    if (!c.moved) return c.touch ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl, or steer with the arrow keys';
+    if (!c.moved)
+      return c.touch ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl, or steer with the arrow keys';
     if (c.arrowsOnScreen > 0 && this.arrowSeconds < ARROW_TIP_SECONDS) {
       this.arrowSeconds += Math.max(0, dt);
       return 'Green arrow: small enough to swallow. Push into it';

@@ -62,22 +62,46 @@ export class Ui {
     this.fatal = h(
       'div',
       { class: 'phago-fatal', id: 'fatal', hidden: true },
-      h('div', { class: 'fatal-card' }, h('h2', {}, 'Phago cannot start'), this.errorBox,
-        h('p', {}, 'Reload the page after fixing the problem. Nothing is sent anywhere: Phago runs entirely in this browser.')),
+      h(
+        'div',
+        { class: 'fatal-card' },
+        h('h2', {}, 'Phago cannot start'),
+        this.errorBox,
+        h('p', {}, 'Reload the page after fixing the problem. Nothing is sent anywhere: Phago runs entirely in this browser.'),
+      ),
     );
-    this.simHelp = h('div', { class: 'phago-help-line', id: 'help-line', hidden: true },
-      'hold mouse or arrows / WASD: crawl · Q: consume · - + or wheel: zoom · Esc: pause · M: mute · F: FPS · H: help');
+    this.simHelp = h(
+      'div',
+      { class: 'phago-help-line', id: 'help-line', hidden: true },
+      'hold mouse or arrows / WASD: crawl · Q: consume · - + or wheel: zoom · Esc: pause · M: mute · F: FPS · H: help',
+    );
     const loadingEl = h(
       'div',
-      { class: 'phago-loading', id: 'loading', role: 'progressbar', 'aria-label': 'Loading Phago', 'aria-valuemin': 0, 'aria-valuemax': 100, 'aria-valuenow': 0 },
-      h('div', { class: 'loading-card' }, h('div', { class: 'loading-title' }, 'Phago'), h('div', { class: 'loading-bar' }, h('span', {})),
-        h('div', { class: 'loading-row' }, h('span', { class: 'loading-label' }, 'Loading the microscope…'), h('span', { class: 'loading-percent' }, '0%'))),
+      {
+        class: 'phago-loading',
+        id: 'loading',
+        role: 'progressbar',
+        'aria-label': 'Loading Phago',
+        'aria-valuemin': 0,
+        'aria-valuemax': 100,
+        'aria-valuenow': 0,
+      },
+      h(
+        'div',
+        { class: 'loading-card' },
+        h('div', { class: 'loading-title' }, 'Phago'),
+        h('div', { class: 'loading-bar' }, h('span', {})),
+        h('div', { class: 'loading-row' }, h('span', { class: 'loading-label' }, 'Loading the microscope…'), h('span', { class: 'loading-percent' }, '0%')),
+      ),
     );
     this.box = h('div', { class: 'phago-box', tabindex: 0 }, this.view, this.root, this.simHelp, loadingEl, this.fatal);
     container.appendChild(this.box);
     this.loading = new LoadingView(loadingEl);
 
-    this.hud = new Hud(() => actions.pause(), () => actions.toggleMute());
+    this.hud = new Hud(
+      () => actions.pause(),
+      () => actions.toggleMute(),
+    );
     this.fps = new FpsOverlay();
     this.touch = new TouchControls((held) => actions.consumeButton(held));
     this.noticeText = h('span', {});
