@@ -102,9 +102,12 @@ test('a session steered with the arrow keys logs its goals and replays in Node t
   // The keys' goals went through set_input with MOVE held, up and to the right of the cell.
   const moves = log.entries.filter((e) => e[0] === 'i' && ((e[4] as number) & 1) === 1);
   expect(moves.length).toBeGreaterThan(0);
+  // Frames may pass between the two key presses: the first goals can be straight right, level
+  // with the cell; none points left or down, and with both keys held they point up.
   for (const [, , gx, gy] of moves) {
     expect(gx as number).toBeGreaterThan(before.player!.x);
-    expect(gy as number).toBeGreaterThan(before.player!.y);
+    expect(gy as number).toBeGreaterThan(before.player!.y - 0.5);
   }
+  expect(moves.some(([, , , gy]) => (gy as number) > before.player!.y + 1)).toBe(true);
   expect(await replay(log)).toEqual({ step: log.final.step, hash: log.final.hash });
 });
