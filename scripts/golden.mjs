@@ -12,6 +12,7 @@
 import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { loadCore, replay } from './replay.mjs';
+import { checked, withString as withText } from './core_calls.mjs';
 import { playerCentroid } from './replay_log.mjs';
 import { HeaderWord } from './state_layout.mjs';
 
@@ -38,19 +39,8 @@ function record(m, c) {
   const level = quality.levels.find((l) => l.name === c.level);
   if (!level) throw new Error(`no quality level ${c.level}`);
   const scene = readFileSync(`${root}public/scenes/${c.scene}.json`, 'utf8');
-  const withString = (text, f) => {
-    const n = m.lengthBytesUTF8(text),
-      p = m._malloc(n + 1);
-    m.stringToUTF8(text, p, n + 1);
-    try {
-      return f(p, n);
-    } finally {
-      m._free(p);
-    }
-  };
-  const ok = (rc, what) => {
-    if (rc < 0) throw new Error(`${c.name}: ${what}: ${m.UTF8ToString(m._phago_last_error())}`);
-  };
+  const withString = (text, f) => withText(m, text, f);
+  const ok = (rc, what) => checked(m, rc, `${c.name}: ${what}`);
   const w = withString(scene, (p, n) => m._phago_world_create(p, n, c.seed));
   ok(w, 'create');
   const entries = [];

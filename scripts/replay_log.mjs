@@ -5,6 +5,7 @@
 // `m` is the Emscripten module, `sceneText` the scene's JSON text. `checkpoints` lists steps at
 // which to take the state hash on the way (each after a step(0), as at the end), so a mismatch
 // can be narrowed to the first checkpoint that differs.
+import { checked, withString as withText } from './core_calls.mjs';
 import { AmoebaWord, HeaderWord, recordWord, Section } from './state_layout.mjs';
 
 /** The player's centroid from the state buffer whose header starts at word `b`. */
@@ -21,20 +22,8 @@ export function checkLog(log) {
 
 export function replayLog(m, sceneText, log, checkpoints = []) {
   checkLog(log);
-  const withString = (text, f) => {
-    const n = m.lengthBytesUTF8(text),
-      p = m._malloc(n + 1);
-    m.stringToUTF8(text, p, n + 1);
-    try {
-      return f(p, n);
-    } finally {
-      m._free(p);
-    }
-  };
-  const check = (rc, what) => {
-    if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
-    return rc;
-  };
+  const withString = (text, f) => withText(m, text, f);
+  const check = (rc, what) => checked(m, rc, what);
   const world = check(
     withString(sceneText, (p, n) => m._phago_world_create(p, n, log.seed >>> 0)),
     'create',

@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
+import { checked, withString as withText } from '../core_calls.mjs';
 import { AmoebaWord, HeaderWord, recordWord, Section } from '../state_layout.mjs';
 
 const generated = fileURLToPath(new URL('../../web/src/core/generated/', import.meta.url));
@@ -10,20 +11,8 @@ const { default: createPhagoCore } = await import(`${generated}phago_core.js`);
 const m = await createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_core.wasm`) });
 const [scenePath, levelPath, secondsText] = process.argv.slice(2);
 
-function withString(text, f) {
-  const n = m.lengthBytesUTF8(text),
-    p = m._malloc(n + 1);
-  m.stringToUTF8(text, p, n + 1);
-  try {
-    return f(p, n);
-  } finally {
-    m._free(p);
-  }
-}
-const check = (rc, what) => {
-  if (rc < 0) throw new Error(`${what}: ${m.UTF8ToString(m._phago_last_error())}`);
-  return rc;
-};
+const withString = (text, f) => withText(m, text, f);
+const check = (rc, what) => checked(m, rc, what);
 
 const world = check(
   withString(readFileSync(scenePath, 'utf8'), (p, n) => m._phago_world_create(p, n, 1)),
