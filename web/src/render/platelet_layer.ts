@@ -21,7 +21,9 @@ const IRREGULARITY = 0.45;
 /** A drawn outline point turning more than this (degrees) is a pointed corner (a squeezed cell's
  * satellites can make one) and is rounded; a round platelet's points turn 360 / (2 × satellites). */
 const CORNER_LIMIT = 20;
-const CORNER_PASSES = 3;
+/** Passes of rounding at most (each stops early once no point turns past the limit): three left a
+ * tightly squeezed cell's corner at about 35°; eight bring every squeezed cell seen under 30°. */
+const CORNER_PASSES = 8;
 
 export class PlateletLayer {
   readonly view = new Container();
