@@ -5,16 +5,6 @@
 import { expect, test } from '@playwright/test';
 import { screenOf, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
-interface Rims {
-  cells: number;
-  points: number;
-  crossings: number;
-  sharpestChainTurn: number;
-  platelets: number;
-  plateletFolds: number;
-  plateletSharpestTurn: number;
-}
-
 test('a crawling cell sharply bent at its trailing edge draws a rim with no self-intersection', async ({ page }, info) => {
   await page.goto('/?mode=simulation');
   await waitForRunning(page, 10);
@@ -27,7 +17,7 @@ test('a crawling cell sharply bent at its trailing edge draws a rim with no self
   const t0 = start.time;
   for (;;) {
     const s = await snapshot(page);
-    const rims = (s as unknown as { rims: Rims | null }).rims;
+    const rims = s.rims;
     expect(rims, 'snapshot().rims').not.toBeNull();
     expect(rims!.cells).toBeGreaterThan(0);
     expect(rims!.crossings, `rim crossings at t=${s.time.toFixed(2)} (chain turn ${rims!.sharpestChainTurn.toFixed(0)}°)`).toBe(0);
@@ -48,8 +38,9 @@ test('a crawling cell sharply bent at its trailing edge draws a rim with no self
   for (let i = 0; i < 3; i++) await page.mouse.wheel(0, -155);
   await expect.poll(async () => (await snapshot(page)).camera.zoom).toBeGreaterThan(z0 * 1.9);
   await waitSimSeconds(page, 0.3);
-  const rims = (await snapshot(page)) as unknown as { rims: Rims };
-  expect(rims.rims.crossings).toBe(0);
+  const rims = (await snapshot(page)).rims;
+  expect(rims, 'snapshot().rims').not.toBeNull();
+  expect(rims!.crossings).toBe(0);
   await page.mouse.up();
   await page.screenshot({ path: info.outputPath('membrane-2x.png') });
 });
