@@ -2,6 +2,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
+import { bakedTextures } from './scripts/bake_textures.mjs';
 import { defineConfig } from 'vitest/config';
 
 /** With PHAGO_TEST_SCENES=1 (the e2e tests and the bench), the dev and preview servers also serve
@@ -89,7 +90,7 @@ export default defineConfig({
   // Relative base so dist/ can be served from any path; scene fetches use import.meta.env.BASE_URL.
   base: './',
   publicDir: 'public',
-  plugins: [bundleStats(), preloadWasm(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
+  plugins: [bundleStats(), preloadWasm(), bakedTextures(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

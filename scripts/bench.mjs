@@ -491,7 +491,7 @@ function startupTargets(r, f) {
   // Before: the baseline loaded in this same run if there is one (same machine load), else the saved figures.
   const saved = startupBefore();
   const b = r.startup.baseline ? { pages: r.startup.baseline, sizes: saved?.sizes } : saved;
-  const was = (x, fmt) => (x === undefined || x === null ? '' : ` (before: ${fmt(x)})`);
+  const was = (x, fmt, when = 'before') => (x === undefined || x === null ? '' : ` (${when}: ${fmt(x)})`);
   const ms = (x) => `${f(x, 0)} ms`;
   const by = (v, limit) => (v <= limit ? 'yes' : `no (${f(v - limit, 0)} ms over)`);
   return [
@@ -502,10 +502,14 @@ function startupTargets(r, f) {
     ],
     ['first frame within 1 s of navigation, game (median of five loads)', ms(st.game.medianMs) + was(b?.pages.game.medianMs, ms), by(st.game.medianMs, 1000)],
     ['start screen visible within 0.3 s', ms(st['start screen'].medianMs) + was(b?.pages['start screen'].medianMs, ms), by(st['start screen'].medianMs, 300)],
-    ['wasm at most 100 kB gzip', kb(sz.wasmGzip) + was(b?.sizes.wasmGzip, kb), sz.wasmGzip <= 100000 ? 'yes' : `no (${kb(sz.wasmGzip - 100000)} over)`],
+    [
+      'wasm at most 100 kB gzip',
+      kb(sz.wasmGzip) + was(saved?.sizes.wasmGzip, kb, 'before issue 14'),
+      sz.wasmGzip <= 100000 ? 'yes' : `no (${kb(sz.wasmGzip - 100000)} over)`,
+    ],
     [
       'JavaScript needed for the first frame at most 120 kB gzip',
-      kb(sz.firstFrameJsGzip) + was(b?.sizes.firstFrameJsGzip, kb),
+      kb(sz.firstFrameJsGzip) + was(saved?.sizes.firstFrameJsGzip, kb, 'before issue 14'),
       sz.firstFrameJsGzip <= 120000 ? 'yes' : `no (${kb(sz.firstFrameJsGzip - 120000)} over)`,
     ],
   ];
@@ -518,13 +522,18 @@ function sizeReasons(r) {
   const pixi = r.sizes.firstFrameModules.filter((m) => m.name.startsWith('pixi.js')).reduce((a, m) => a + m.gzipShare, 0);
   return `
 Why the size targets are not met: of the wasm's code, LiquidFun is ${pct('LiquidFun (Box2D + particles)')}, our core ${pct('Phago core')}
-(the API functions inline most of it, the scene reader included), nlohmann/json ${pct('nlohmann/json')} on its own and libc (dlmalloc,
-printf for the error messages' numbers) ${pct('libc (musl, dlmalloc)')}. \`-Os\` for the whole module gave 122 kB gzip but a demo step
-30 times slower in Node (34–36 ms against 1.1 ms at medium), \`-O2\` 143 kB; so the step stays at \`-O3\`. 100 kB needs a
-smaller JSON reader in place of nlohmann/json (a core change). Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
-importing from \`pixi.js\` brings its whole index (text, graphics, the renderer's systems) even though the renderer uses
-containers, meshes, particle containers, sprites and a bitmap font; 120 kB needs PixiJS without its index (its package
-exports only the index and a few extension bundles) or a smaller WebGL layer of our own.`;
+(the API functions inline most of it, the scene reader included; nlohmann/json, 12 % before, is gone) and libc (dlmalloc,
+printf for the error messages' numbers) ${pct('libc (musl, dlmalloc)')}. \`-Os\` for the whole module gave 122 kB gzip (with nlohmann/json) but a demo step
+30 times slower in Node (34–36 ms against 1.1 ms at medium), \`-O2\` 143 kB; so the step stays at \`-O3\`, and a \`wasm-opt -Oz\`
+pass after the link (binaryen 108, Debian's emscripten runs it at \`-O3\` already) shrinks the gzip by under 1 kB. 100 kB needs
+the step's code itself smaller (LiquidFun and the core inlined into \`phago_world_step\`). Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
+the renderer uses containers, meshes, particle containers, sprites and a bitmap font, but Pixi's WebGL renderer itself
+imports the graphics pipeline (\`GlGraphicsAdaptor\`, earcut) and its bitmap text draws with \`Graphics\`, text styles and
+canvas text metrics, so graphics and text stay with any import path. What the \`pixi.js\` index adds beyond the pieces used
+(the asset resolver and cache, spritesheets: about 4 kB gzip by this table) is what subpath imports would save (its package
+exports only the index and a few extension bundles, so that needs aliases to its \`lib/\` files); 120 kB needs a smaller
+WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed(0)} kB against our own code's
+${(r.sizes.firstFrameModules.filter((m) => m.name.startsWith('web/')).reduce((a, m) => a + m.gzipShare, 0) / 1000).toFixed(0)} kB).`;
 }
 
 function startupMarkdown(r, f, rows) {
@@ -534,6 +543,8 @@ function startupMarkdown(r, f, rows) {
   const pages = Object.entries(st);
   const load = r.startup.loadAverage.map((x) => x.toFixed(1)).join(' and ');
   const phaseNames = Object.keys(pages[0][1].phases);
+  const base = r.startup.baseline;
+  const sooner = (name) => (base ? f(base[name].medianMs - st[name].medianMs, 0) : '–');
   return `## Start-up (\`scripts/bench/startup.mjs\`)
 
 The built site on a local \`vite preview\`, headless Chromium (\`/usr/bin/chromium\`, SwiftShader, 1280 x 800),
@@ -556,12 +567,12 @@ ${rows(
 )}
 ${
   r.startup.baseline
-    ? `\nThe "before" rows are the site of the branch before issue 14 (commit 0562d37) in \`${r.startup.baselineRoot}\`, loaded
+    ? `\nThe "before" rows are the built site of an earlier commit in \`${r.startup.baselineRoot}\`, loaded
 alternately with the current one in the same run (\`node scripts/bench.mjs --startup --baseline <dir>\`), so both saw the
-same load. That directory was made with \`git archive 0562d37 index.html vite.config.ts tsconfig.json web public examples
-package.json | tar -x -C <dir>\`, this checkout's \`node_modules\` linked in, that commit's wasm core in
-\`web/src/core/generated/\`, and \`vite build\` run there. It has no \`phago:*\` marks, hence no split; its "network" is the
-wasm's arrival from Resource Timing.\n`
+same load: a directory with that commit's \`index.html vite.config.ts tsconfig.json package.json public examples\`
+(\`git archive <commit> … | tar -x -C <dir>\`), this checkout's \`node_modules\` linked in and that commit's \`dist/\`.
+For this run it is commit 2f94f13, before the JSON reader and the baked images (below). Where it has no \`phago:*\` marks,
+its "network" is the wasm's arrival from Resource Timing.\n`
     : ''
 }
 
@@ -575,18 +586,30 @@ worker on \`OffscreenCanvas\` from the page's first script on, pixel-identical t
 the start screen shows from the first, small chunk while the rest loads; the wasm is preloaded from the page's
 head and compiled as it streams in; the first scene is fetched with it; Pixi's unused browser extras
 (accessibility, DOM pipe, events, filters: two chunks, 16 kB gzip) are no longer loaded; the scene and quality
-parsing (mostly nlohmann/json) is compiled with \`-Oz\` (6 kB gzip less; the demo step time in Node and the replay hashes of
-a recorded demo and game session are unchanged).
+parsing is compiled with \`-Oz\` (6 kB gzip less; the demo step time in Node and the replay hashes of
+a recorded demo and game session are unchanged). Then: the core reads JSON with a small reader of its own
+(\`wasm/src/json.{h,cpp}\`, checked against nlohmann/json on edge cases, every shipped document and the fuzz corpus) instead
+of nlohmann/json (about 9.5 kB gzip less); and the images of the default seed (1, the page's seed unless \`?seed=\` says
+otherwise) are baked into the build as PNGs (\`scripts/bake_textures.mjs\`, a vite plugin: the built worker draws them in
+headless Chromium, each PNG is decoded again and its uploaded texels compared with the drawn image's, any difference fails
+the build). The page fetches and decodes them (\`createImageBitmap\`, off the main thread) instead of waiting for the
+worker, which under this machine's load delivered them 1.8 to 3.3 s after navigation, long after the world was built: the
+images were the first frame's critical path. They add about 1.1 MB of PNG to the download (not JavaScript or wasm; the atlas
+alone 0.75 MB), fetched in parallel with the wasm; other seeds are drawn in the worker as before.
+
+Sizes at commit 2f94f13, before the JSON reader and the baked images (\`node scripts/bench/sizes.mjs\` on its build): wasm
+150.96 kB gzip, first-frame JavaScript 200.8 kB gzip (the texture worker's 6.3 kB included, which the default seed's first
+frame no longer loads).
 
 Why the first-frame targets are not met here: the machine has 2 cores shared by several sessions (load
-average above), so a page's wall time is several times its CPU time, and at such a load the spread between
-the loads of one page (the "loads" column) is as large as the difference before/after in the first frame;
-only the start screen's difference lies far outside it. Compare the two alternating columns of one run, not runs. What remains on the critical path is
+average above), so a page's wall time is several times its CPU time, and the loads of one page spread widely (the
+"loads" column). Compare the two alternating columns of one run, not runs: in this one the first frame came
+${sooner('simulation')} ms (simulation) and ${sooner('game')} ms (game) sooner than before, the start screen (whose code
+did not change) ${sooner('start screen')} ms. What remains on the critical path is
 CPU: parsing the session chunk, compiling the wasm, building the world (parsing the scene, creating and
 stepping it), creating the WebGL context and compiling the shaders on SwiftShader (software, on the CPU),
-uploading the textures and building their mipmaps (software too), and the texture worker, which competes
-for the same two cores. Not yet tried: keeping the drawn images between visits (Cache Storage, keyed by seed
-and a version), fewer shader programs, creating the WebGL context before the world.
+uploading the textures and building their mipmaps (software too). Not yet tried: fewer shader programs, creating the
+WebGL context before the world (in parallel with it), smaller baked PNGs (better compression, fewer or smaller images).
 ${sizeReasons(r)}
 
 ## Sizes (\`scripts/bench/sizes.mjs\`; \`npm test\` checks them against \`scripts/bench/size_budget.json\`)

@@ -25,10 +25,12 @@ export const Section = {
   Agar: 3,
   Particles: 4,
   Events: 5,
+  Bacteria: 6,
+  Chemistry: 7,
 };
 
 /** Words per record now, by section index (0: unused section). */
-export const STRIDE = [2, 20, 17, 8, 8, 8, 0, 0];
+export const STRIDE = [2, 23, 17, 8, 8, 8, 10, 1];
 
 /** Header words. */
 export const HeaderWord = {
@@ -52,6 +54,10 @@ export const HeaderWord = {
   dormantRigidCells: 49, // u32
   substeps: 50, // u32
   hash: 51, // u32
+  chemistryColumns: 52, // u32
+  chemistryRows: 53, // u32
+  playerConcentration: 54, // f32 (amount/m²)
+  playerCells: 55, // u32
 };
 
 /** Words of a vertices record (section 0), from the record's first word. */
@@ -82,6 +88,9 @@ export const AmoebaWord = {
   rigidConsumed: 17, // u32
   areaConsumed: 18, // f32 (m²)
   startParticles: 19, // u32 (particles)
+  remodel: 20, // u32
+  remodelProgress: 21, // f32
+  fuseCooldown: 22, // f32 (s)
 };
 
 /** Words of a softBodies record (section 2), from the record's first word. */
@@ -138,12 +147,44 @@ export const EventWord = {
   cell: 6, // u32
 };
 
+/** Words of a bacteria record (section 6), from the record's first word. */
+export const BacteriumWord = {
+  id: 0, // u32
+  x: 1, // f32 (m)
+  y: 2, // f32 (m)
+  angle: 3, // f32 (rad)
+  length: 4, // f32 (m)
+  width: 5, // f32 (m)
+  segments: 6, // u32
+  stage: 7, // u32
+  owner: 8, // u32
+  flags: 9, // u32
+};
+
+/** Words of a chemistry record (section 7), from the record's first word. */
+export const ChemistryCellWord = {
+  concentration: 0, // f32 (amount/m²)
+};
+
 /** Bits of the amoebaFlags word. */
 export const AmoebaFlag = {
   Player: 1, // the player's cell
   Moving: 2, // moving this step
   Consuming: 4, // consuming
-  Frozen: 8, // frozen while it swallows a rigid cell
+  Frozen: 8, // frozen while it swallows a rigid cell or engulfs an amoeba, or while it is engulfed
+  CanDivide: 16, // a split pressed now would divide it (big enough, not swallowing, room for another cell)
+  Rival: 32, // a rival: an AI cell that hunts and can engulf cells smaller by the absorption ratio
+  CanEatPlayer: 64, // big enough to engulf the player's cell now (the red marker)
+  PlayerCanEat: 128, // small enough for the player's cell to engulf it now
+  Engulfing: 256, // pulling another amoeba in now
+  EngulfingPlayer: 512, // pulling the player's cell in now
+  BeingEngulfed: 1024, // being pulled into another amoeba now
+  Engulfed: 2048, // inside another amoeba (engulfed, or being digested)
+};
+
+/** Bits of the bacteriumFlags word. */
+export const BacteriumFlag = {
+  Tumbling: 1, // tumbling (turning in place) rather than running
 };
 
 /** Bits of the softBodyFlags word. */
@@ -174,6 +215,11 @@ export const EventType = {
   Consumed: 4, // consumed: the object shrank to its smallest scale and is gone; the cell grows by `size` times the scene's growth
   ImproperEntry: 5, // improper entry: an object is inside a cell without having been absorbed (thesis 4.2.2)
   AbsorptionFailed: 6, // absorption failed: the object ended wholly outside and is free again
+  Divided: 7, // divided: the cell `cell` was cut in two; `subject` is the new daughter, `size` its area, (x, y) the seam
+  Fused: 8, // fused: the cell `subject` joined the cell `cell` and is gone; `size` its area, (x, y) the seam
+  EngulfingStarted: 9, // engulfing started: an amoeba (`cell`) began to pull another (`subject`, kind amoeba) in
+  Engulfed: 10, // engulfed: the amoeba `subject` ended wholly inside the amoeba `cell`; `size` is its full-size area
+  EngulfingFailed: 11, // engulfing failed: the amoeba `subject` ended outside and is free again
 };
 
 /** Values of objectKind. */
@@ -181,6 +227,15 @@ export const ObjectKind = {
   Agar: 1, // agar
   RigidCell: 2, // rigid cell
   Particle: 3, // particle
+  Bacterium: 4, // bacterium
+  Amoeba: 5, // amoeboid cell
+};
+
+/** Values of remodel. */
+export const Remodel = {
+  None: 0, // none
+  Dividing: 1, // dividing: the furrow is being drawn in
+  Fusing: 2, // fusing: the touching links are being drawn together
 };
 
 /** Absolute word index of record `i` of `section`, for a buffer starting at word `base`. */

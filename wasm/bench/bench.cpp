@@ -11,6 +11,9 @@
 //   phago_bench greedy <scene.json> <level.json> <seconds> <first seed> <seeds> [overshoot]
 //                                                             the greedy player of issue 11 per seed:
 //                                                             improper entries, leaks, invariants
+//   phago_bench chemistry <scene.json> <seconds>              ms per step of the chemical field's
+//                                                             update (bacteria's release, sources,
+//                                                             diffusion, decay) in the scene's world
 // scripts/bench.mjs runs them, with the wasm build in Node and the page in Chromium.
 #include <algorithm>
 #include <chrono>
@@ -238,6 +241,8 @@ int soak(int argc, char** argv) {
   const double minutes = std::atof(argv[4]);
   Wanderer ai(1, w->dish().min, w->dish().max);
   uint64_t steps = 0, violations = 0;
+  // Issue 17: every engulfing the events record (started, ended inside, ended outside).
+  uint64_t engulfStarted = 0, engulfed = 0, engulfFailed = 0;
   std::string first;
   int reported = 0;
   while (w->time() < minutes * 60) {
@@ -247,6 +252,11 @@ int soak(int argc, char** argv) {
     w->setView(w->player()->centroid(), b2Vec2(bench::kViewHalfWidth, bench::kViewHalfHeight));
     w->step(1);
     ++steps;
+    for (const Event& e : w->events()) {
+      engulfStarted += e.type == EventType::EngulfingStarted;
+      engulfed += e.type == EventType::Engulfed;
+      engulfFailed += e.type == EventType::EngulfingFailed;
+    }
     if (auto v = checkInvariants(*w)) {
       if (!violations++) first = describe(*v) + " at step " + std::to_string(steps);
     }
@@ -258,9 +268,10 @@ int soak(int argc, char** argv) {
     }
   }
   std::printf("{\"level\":\"%s\",\"minutes\":%.1f,\"stepsChecked\":%llu,\"violations\":%llu,\"first\":\"%s\","
-              "\"consumed\":%u,\"area\":%.1f}\n",
+              "\"consumed\":%u,\"area\":%.1f,\"engulfingsStarted\":%llu,\"engulfed\":%llu,\"engulfingsFailed\":%llu}\n",
               q.name.c_str(), minutes, (unsigned long long)steps, (unsigned long long)violations, first.c_str(),
-              w->player()->consumedAgar + w->player()->consumedRigid, w->player()->area());
+              w->player()->consumedAgar + w->player()->consumedRigid, w->player()->area(),
+              (unsigned long long)engulfStarted, (unsigned long long)engulfed, (unsigned long long)engulfFailed);
   return violations ? 1 : 0;
 }
 
@@ -403,11 +414,47 @@ int greedy(int argc, char** argv) {
 
 } // namespace
 
+int chemistry(int argc, char** argv) {
+  if (argc < 4) return 2;
+  auto w = makeWorld(argv[2], QualitySpec{}, 1);
+  if (!w->chemistry()) {
+    std::fprintf(stderr, "%s has no chemistry\n", argv[2]);
+    return 1;
+  }
+  const int steps = int(std::atof(argv[3]) / w->timeStep());
+  const float dt = w->timeStep();
+  // The world steps as usual (bacteria swim, divide, release); the update it did is repeated on
+  // a copy of the field, timed alone: what the field adds to a step.
+  double fieldMs = 0, worst = 0, stepMs = 0;
+  for (int i = 0; i < steps; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    w->step(1);
+    const auto t1 = std::chrono::steady_clock::now();
+    ChemicalField copy = *w->chemistry();
+    const auto t2 = std::chrono::steady_clock::now();
+    for (const auto& b : w->bacteria())
+      if (b->stage == Stage::Free && b->spec().release > 0) copy.deposit(b->position(), b->spec().release * dt, b->spec().releases);
+    copy.step(dt);
+    const auto t3 = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(t3 - t2).count();
+    fieldMs += ms;
+    worst = std::max(worst, ms);
+    stepMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
+  }
+  const ChemicalField& f = *w->chemistry();
+  std::printf("{\"scene\":\"%s\",\"steps\":%d,\"columns\":%d,\"rows\":%d,\"attractants\":%d,\"substeps\":%d,"
+              "\"bacteria\":%zu,\"fieldMsPerStep\":%.4f,\"fieldMsWorst\":%.4f,\"worldMsPerStep\":%.3f}\n",
+              argv[2], steps, f.columns(), f.rows(), f.attractants(), f.substeps(dt), w->bacteria().size(),
+              fieldMs / steps, worst, stepMs / steps);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const char* cmd = argc > 1 ? argv[1] : "";
   int rc = 2;
   if (!std::strcmp(cmd, "cost")) rc = cost(argc, argv);
   else if (!std::strcmp(cmd, "accuracy")) rc = accuracy(argc, argv);
+  else if (!std::strcmp(cmd, "chemistry")) rc = chemistry(argc, argv);
   else if (!std::strcmp(cmd, "crawl")) rc = crawl(argc, argv);
   else if (!std::strcmp(cmd, "soak")) rc = soak(argc, argv);
   else if (!std::strcmp(cmd, "replay")) rc = replay(argc, argv);

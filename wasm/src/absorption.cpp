@@ -22,21 +22,24 @@ bool inside(const Amoeba& cell, b2Vec2 p) { return pointInPolygon(cell.outline()
 
 // True if a circle at `c` of radius `r` overlaps any of the cell's chain circles.
 bool touchesChain(const Amoeba& cell, b2Vec2 c, float r) {
-  const float reach = r + cell.spec().chain.linkRadius;
+  const float reach = r + cell.linkRadius();
   for (const b2Vec2& v : cell.outline())
     if ((v - c).LengthSquared() < reach * reach) return true;
   return false;
 }
 
-bool passes(const Agar& a, const b2Body* link) {
+// Agar and bacteria pass the same gate (Agar and Bacterium have the same gate fields).
+template <typename Pellet>
+bool passes(const Pellet& a, const b2Body* link) {
   // A link inserted by growth or a level change while the gate is open may be born around
   // the agar; it must let it pass as the front links do, or the agar is caught between links.
   const uint32_t serial = Amoeba::linkSerial(link);
   return serial >= a.gateBorn || std::find(a.gated.begin(), a.gated.end(), serial) != a.gated.end();
 }
 
-bool inGate(const Amoeba& cell, const Agar& a) {
-  const float reach = a.radius * a.scale() + cell.spec().chain.linkRadius;
+template <typename Pellet>
+bool inGate(const Amoeba& cell, const Pellet& a) {
+  const float reach = a.reach() + cell.linkRadius();
   for (b2Body* link : cell.links())
     if ((link->GetPosition() - a.position()).LengthSquared() < reach * reach && passes(a, link)) return true;
   return false;
@@ -52,6 +55,41 @@ bool Absorption::canAbsorb(const Population& pop, const Amoeba& cell, const Rigi
   return true;
 }
 
+namespace {
+
+// A digested amoeba is gone at this scale at the latest: smaller, the captor's particles (its own
+// size) and Box2D's absolute slop force its links apart past their caps (survival soak).
+constexpr float kLeastAmoebaScale = 0.35f;
+
+// The room `prey` takes inside its owner: `share` of its outline's area (it rises as the prey is
+// pulled in, so the owner's chain is not stretched at once, and follows the prey as it shrinks).
+void holdRoom(Population& pop, Amoeba& prey, float share) {
+  Amoeba* owner = pop.amoeba(prey.owner);
+  const float room = share * std::fabs(polygonArea(prey.outline().data(), prey.outline().size()));
+  if (owner) owner->holdInside(room - prey.heldByOwner);
+  prey.heldByOwner = room;
+}
+
+} // namespace
+
+bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoeba& prey) const {
+  if (&cell == &prey || cell.stage != Stage::Free || prey.stage != Stage::Free || cell.frozen || prey.frozen) return false;
+  if (!(cell.isPlayer() || cell.isRival()) || !(prey.isPlayer() || prey.isRival())) return false;
+  // The player's own cells (a divided cell's daughters) fuse with one another (division.h); they never engulf.
+  if (cell.isPlayer() && prey.isPlayer()) return false;
+  if (!bigEnough(cell, prey)) return false;
+  // A prey with an agar in its gate would leave it half across its chain.
+  for (const auto& a : pop.agar)
+    if (a->owner == prey.id() && a->stage == Stage::Absorbing) return false;
+  return true;
+}
+
+uint32_t Absorption::engulfing(const Amoeba& cell) const {
+  for (const Engulf& e : engulfs_)
+    if (e.cell == cell.id()) return e.prey;
+  return 0;
+}
+
 bool Absorption::consuming(const Amoeba& cell) const {
   return std::find(consumingCells_.begin(), consumingCells_.end(), cell.id()) != consumingCells_.end();
 }
@@ -63,9 +101,17 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
     const Agar* a = pop_->agarById(idOf(other));
     return a && a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link);
   }
+  case Kind::Bacterium: {
+    const Bacterium* a = pop_->bacterium(idOf(other));
+    return a && a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link);
+  }
   case Kind::RigidCell: {
     const RigidCell* r = pop_->rigidCell(idOf(other));
     return r && r->stage == Stage::Absorbing && r->owner == cell;
+  }
+  case Kind::Chain: {
+    const Amoeba* prey = pop_->amoeba(idOf(other));
+    return prey && prey->stage == Stage::Absorbing && prey->owner == cell;
   }
   default:
     return false;
@@ -80,6 +126,29 @@ void Absorption::PreSolve(b2Contact* contact, const b2Manifold*) {
   else if (kindOf(b) == Kind::Chain && gated(b, a)) contact->SetEnabled(false);
 }
 
+bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, int32) {
+  const b2Body* b = fixture->GetBody();
+  if (!pop_ || kindOf(b) != Kind::Chain) return true;
+  const Amoeba* chain = pop_->amoeba(idOf(b));
+  for (const auto& a : pop_->amoebas) {
+    if (&a->particles() != particles) continue;
+    // An engulfed cell's cytoplasm passes its captor's links; a captor's cytoplasm flows through
+    // the cell it holds (it is being dissolved: pressed by the captor's larger particles its
+    // small links would be forced apart).
+    if (a->stage != Stage::Free && a->owner == idOf(b)) return false;
+    return !(chain && chain->owner == a->id() && chain->stage >= Stage::Absorbed);
+  }
+  return true;
+}
+
+void Absorption::updateFilters(Population& pop) {
+  for (auto& a : pop.amoebas) {
+    bool holds = false;
+    for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage >= Stage::Absorbed);
+    a->setParticleFilter(a->stage != Stage::Free || holds);
+  }
+}
+
 void Absorption::beforeStep(Population& pop) {
   pop_ = &pop;
   // An agar in the gate is moved in at the cell's own speed relative to the links it passes (or
@@ -88,21 +157,23 @@ void Absorption::beforeStep(Population& pop) {
   // terms rode along with them until the gate gave up. Its velocity is set, not added to: added
   // every step it built up to about 25 times the cell's speed and struck the links beside the
   // gate hard enough to stretch them past their rope caps.
-  for (auto& a : pop.agar) {
-    if (a->stage != Stage::Absorbing) continue;
-    const Amoeba* cell = pop.amoeba(a->owner);
-    b2Vec2 in = cell->centroid() - a->position();
-    if (in.Normalize() < 1e-3f) continue;
-    const float reach = a->radius * a->scale() + cell->spec().chain.linkRadius;
+  auto drawIn = [&](auto& a) {
+    if (a.stage != Stage::Absorbing) return;
+    const Amoeba* cell = pop.amoeba(a.owner);
+    b2Vec2 in = cell->centroid() - a.position();
+    if (in.Normalize() < 1e-3f) return;
+    const float reach = a.reach() + cell->linkRadius();
     b2Vec2 gate(0, 0);
     int passing = 0;
     for (b2Body* link : cell->links())
-      if ((link->GetPosition() - a->position()).LengthSquared() < reach * reach && passes(*a, link))
+      if ((link->GetPosition() - a.position()).LengthSquared() < reach * reach && passes(a, link))
         gate += link->GetLinearVelocity(), ++passing;
     if (passing) gate *= 1.0f / float(passing);
-    const float speed = (a->releasing ? -1.0f : 1.0f) * cell->spec().speed;
-    a->body()->SetLinearVelocity(gate + speed * in);
-  }
+    const float speed = (a.releasing ? -1.0f : 1.0f) * cell->spec().speed;
+    a.body()->SetLinearVelocity(gate + speed * in);
+  };
+  for (auto& a : pop.agar) drawIn(*a);
+  for (auto& b : pop.bacteria) drawIn(*b);
   for (const Swallow& s : swallows_) {
     RigidCell* r = pop.rigidCell(s.rigid);
     const Amoeba* cell = pop.amoeba(s.cell);
@@ -110,14 +181,34 @@ void Absorption::beforeStep(Population& pop) {
     const float distance = (cell->centroid() - r->kernel()->GetPosition()).Length();
     r->pull(cell->centroid(), std::fmax(distance / left, 1.0f), rules_.rigidPullRate);
   }
+  // An engulfed amoeba is pulled in as a whole, chain and cytoplasm, as a rigid cell is.
+  for (const Engulf& e : engulfs_) {
+    Amoeba* prey = pop.amoeba(e.prey);
+    const Amoeba* cell = pop.amoeba(e.cell);
+    const float left = std::fmax(rules_.rigidTime - e.elapsed, 0.25f * rules_.rigidTime);
+    b2Vec2 d = cell->centroid() - prey->centroid();
+    const float distance = d.Normalize();
+    prey->pull(std::fmin(std::fmax(distance / left, 1.0f), distance * rules_.rigidPullRate) * d);
+  }
+  // An amoeba held inside another rides along with it, toward its centroid.
+  for (auto& prey : pop.amoebas) {
+    if (prey->stage < Stage::Absorbed) continue;
+    const Amoeba* cell = pop.amoeba(prey->owner);
+    if (!cell) continue;
+    b2Vec2 d = cell->centroid() - prey->centroid();
+    const float distance = d.Normalize();
+    // No faster than the cell crawls: pressed harder, it stretches its captor's chain from inside.
+    prey->pull(std::fmin(distance * rules_.rigidPullRate, cell->spec().speed) * d);
+  }
 }
 
-void Absorption::afterStep(Population& pop, const Amoeba* consumer, b2World& world, EventList& events) {
+void Absorption::afterStep(Population& pop, bool playerConsumes, b2World& world, EventList& events) {
   pop_ = &pop;
   findCandidates(pop, events);
   settleAgar(pop, events);
   settleRigid(pop, events);
-  consume(pop, consumer, events);
+  settleEngulf(pop, events);
+  consume(pop, playerConsumes, events);
   checkImproper(pop, world, events);
 }
 
@@ -127,24 +218,30 @@ void Absorption::findCandidates(Population& pop, EventList& events) {
     Amoeba& cell = *cellPtr;
     if (cell.frozen || !cell.moving()) continue;
     // Touching objects, and for rigid cells how many distinct links touch them.
-    std::vector<std::pair<uint32_t, int>> rigidContacts;
+    std::vector<std::pair<uint32_t, int>> rigidContacts, chainContacts;
+    const bool engulfer = cell.isPlayer() || cell.isRival();
     for (b2Body* link : cell.links()) {
-      uint32_t lastRigid = 0;
+      uint32_t lastRigid = 0, lastChain = 0;
       for (b2ContactEdge* e = link->GetContactList(); e; e = e->next) {
         if (!e->contact->IsTouching()) continue;
         const Kind kind = kindOf(e->other);
         const uint32_t id = idOf(e->other);
-        if (kind == Kind::Agar) {
-          const Agar* a = pop.agarById(id);
-          if (!a || a->stage != Stage::Free || !towardIt(cell, a->body()->GetPosition(), rules_.towardAngle)) continue;
+        if (kind == Kind::Agar || kind == Kind::Bacterium) {
+          const Absorbable* a = kind == Kind::Agar ? static_cast<const Absorbable*>(pop.agarById(id)) : pop.bacterium(id);
+          if (!a || a->stage != Stage::Free || !towardIt(cell, e->other->GetPosition(), rules_.towardAngle)) continue;
           auto it = std::find_if(candidates_.begin(), candidates_.end(),
                                  [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
-          if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::Agar, 0, true});
+          if (it == candidates_.end()) candidates_.push_back({cell.id(), id, kind, 0, true});
           else if (!it->seen) it->seen = true, it->held += dt_;
         } else if (kind == Kind::RigidCell && id != lastRigid) {
           lastRigid = id;
           auto it = std::find_if(rigidContacts.begin(), rigidContacts.end(), [&](const auto& p) { return p.first == id; });
           if (it == rigidContacts.end()) rigidContacts.push_back({id, 1});
+          else it->second++;
+        } else if (kind == Kind::Chain && engulfer && id != cell.id() && id != lastChain) {
+          lastChain = id;
+          auto it = std::find_if(chainContacts.begin(), chainContacts.end(), [&](const auto& p) { return p.first == id; });
+          if (it == chainContacts.end()) chainContacts.push_back({id, 1});
           else it->second++;
         }
       }
@@ -158,6 +255,17 @@ void Absorption::findCandidates(Population& pop, EventList& events) {
       auto it = std::find_if(candidates_.begin(), candidates_.end(),
                              [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
       if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::RigidCell, 0, true});
+      else it->seen = true, it->held += dt_;
+    }
+    for (const auto& touching : chainContacts) {
+      const uint32_t id = touching.first;
+      const Amoeba* prey = pop.amoeba(id);
+      if (!prey || touching.second < rules_.minContacts || !canEngulf(pop, cell, *prey) ||
+          !towardIt(cell, prey->centroid(), rules_.towardAngle))
+        continue;
+      auto it = std::find_if(candidates_.begin(), candidates_.end(),
+                             [&](const Candidate& c) { return c.cell == cell.id() && c.object == id; });
+      if (it == candidates_.end()) candidates_.push_back({cell.id(), id, Kind::Chain, 0, true});
       else it->seen = true, it->held += dt_;
     }
   }
@@ -177,17 +285,30 @@ void Absorption::findCandidates(Population& pop, EventList& events) {
 }
 
 void Absorption::start(Population& pop, Amoeba& cell, const Candidate& c, EventList& events) {
-  if (c.kind == Kind::Agar) {
-    Agar* a = pop.agarById(c.object);
-    a->stage = Stage::Absorbing;
-    a->owner = cell.id();
-    a->gateLeft = rules_.agarGateTime;
-    a->gated.clear();
+  auto openGate = [&](auto& a, ObjectKind kind) {
+    a.stage = Stage::Absorbing;
+    a.owner = cell.id();
+    a.gateLeft = rules_.agarGateTime;
+    a.gated.clear();
     for (size_t i = 0; i < cell.links().size(); ++i)
-      if (cell.parts()[i] == Part::Front) a->gated.push_back(Amoeba::linkSerial(cell.links()[i]));
-    a->gateBorn = cell.nextLinkSerial();
-    const b2Vec2 p = a->body()->GetPosition();
-    events.push_back({EventType::AbsorptionStarted, a->id(), p.x, p.y, ObjectKind::Agar, a->area(), cell.id()});
+      if (cell.parts()[i] == Part::Front) a.gated.push_back(Amoeba::linkSerial(cell.links()[i]));
+    a.gateBorn = cell.nextLinkSerial();
+    const b2Vec2 p = a.body()->GetPosition();
+    events.push_back({EventType::AbsorptionStarted, a.id(), p.x, p.y, kind, a.area(), cell.id()});
+  };
+  if (c.kind == Kind::Agar) return openGate(*pop.agarById(c.object), ObjectKind::Agar);
+  if (c.kind == Kind::Bacterium) return openGate(*pop.bacterium(c.object), ObjectKind::Bacterium);
+  if (c.kind == Kind::Chain) {
+    Amoeba* prey = pop.amoeba(c.object);
+    if (!prey || !canEngulf(pop, cell, *prey)) return; // it started something else this step
+    prey->stage = Stage::Absorbing;
+    prey->owner = cell.id();
+    prey->frozen = cell.frozen = true;
+    prey->setParticleFilter(true);
+    const float target = std::sqrt(rules_.fit * cell.area() / prey->area());
+    engulfs_.push_back({cell.id(), prey->id(), 0, prey->scale(), prey->scale() * std::fmin(1.0f, target)});
+    const b2Vec2 p = prey->centroid();
+    events.push_back({EventType::EngulfingStarted, prey->id(), p.x, p.y, ObjectKind::Amoeba, prey->area(), cell.id()});
     return;
   }
   RigidCell* r = pop.rigidCell(c.object);
@@ -202,30 +323,33 @@ void Absorption::start(Population& pop, Amoeba& cell, const Candidate& c, EventL
 }
 
 void Absorption::settleAgar(Population& pop, EventList& events) {
-  for (auto& aPtr : pop.agar) {
-    Agar& a = *aPtr;
-    if (a.stage != Stage::Absorbing) continue;
-    a.gateLeft -= dt_;
-    const Amoeba* cell = pop.amoeba(a.owner);
-    const b2Vec2 p = a.body()->GetPosition();
-    // The gate closes only once the agar is clear of the chain, so it ends wholly inside or
-    // wholly outside. One that cannot get in (a crowded cell) is pushed back out until clear.
-    // Closing it on an agar still between links would pop it to either side, so there is no
-    // deadline; only the links it passes through count, the others hold it on one side.
-    if (a.gateLeft > 0) continue;
-    if (inGate(*cell, a)) {
-      a.releasing = a.gateLeft <= -rules_.agarGateTime;
-      continue;
-    }
-    // Clear of the gate, the side it is on is the outcome, whichever way it was being moved.
-    const bool in = inside(*cell, p);
-    a.gated.clear();
-    a.releasing = false;
-    a.stage = in ? Stage::Absorbed : Stage::Free;
-    events.push_back({in ? EventType::Absorbed : EventType::AbsorptionFailed, a.id(), p.x, p.y, ObjectKind::Agar,
-                      a.area(), a.owner});
-    if (!in) a.owner = 0;
+  for (auto& a : pop.agar) settleGate(pop, *a, ObjectKind::Agar, events);
+  for (auto& b : pop.bacteria) settleGate(pop, *b, ObjectKind::Bacterium, events);
+}
+
+template <typename Pellet>
+void Absorption::settleGate(Population& pop, Pellet& a, ObjectKind kind, EventList& events) {
+  if (a.stage != Stage::Absorbing) return;
+  a.gateLeft -= dt_;
+  const Amoeba* cell = pop.amoeba(a.owner);
+  const b2Vec2 p = a.body()->GetPosition();
+  // The gate closes only once the agar is clear of the chain, so it ends wholly inside or
+  // wholly outside. One that cannot get in (a crowded cell) is pushed back out until clear.
+  // Closing it on an agar still between links would pop it to either side, so there is no
+  // deadline; only the links it passes through count, the others hold it on one side.
+  if (a.gateLeft > 0) return;
+  if (inGate(*cell, a)) {
+    a.releasing = a.gateLeft <= -rules_.agarGateTime;
+    return;
   }
+  // Clear of the gate, the side it is on is the outcome, whichever way it was being moved.
+  const bool in = inside(*cell, p);
+  a.gated.clear();
+  a.releasing = false;
+  a.stage = in ? Stage::Absorbed : Stage::Free;
+  events.push_back({in ? EventType::Absorbed : EventType::AbsorptionFailed, a.id(), p.x, p.y, kind, a.area(),
+                    a.owner});
+  if (!in) a.owner = 0;
 }
 
 void Absorption::settleRigid(Population& pop, EventList& events) {
@@ -261,15 +385,90 @@ void Absorption::settleRigid(Population& pop, EventList& events) {
   }
 }
 
-void Absorption::consume(Population& pop, const Amoeba* consumer, EventList& events) {
+void Absorption::settleEngulf(Population& pop, EventList& events) {
+  for (size_t i = 0; i < engulfs_.size();) {
+    Engulf& e = engulfs_[i];
+    Amoeba* prey = pop.amoeba(e.prey);
+    Amoeba* cell = pop.amoeba(e.cell);
+    e.elapsed += dt_;
+    const float t = std::fmin(1.0f, e.elapsed / rules_.rigidTime);
+    prey->setScale(e.fromScale + (e.toScale - e.fromScale) * t);
+    holdRoom(pop, *prey, t);
+    if (e.elapsed < rules_.rigidTime) {
+      ++i;
+      continue;
+    }
+    bool allIn = true, clear = true;
+    for (const b2Vec2& v : prey->outline()) {
+      allIn = allIn && inside(*cell, v);
+      clear = clear && !touchesChain(*cell, v, prey->linkRadius());
+    }
+    const bool timedOut = e.elapsed >= 2 * rules_.rigidTime;
+    if (!(allIn && clear) && !timedOut) {
+      ++i;
+      continue;
+    }
+    const bool in = allIn && inside(*cell, prey->centroid());
+    const b2Vec2 p = prey->centroid();
+    events.push_back({in ? EventType::Engulfed : EventType::EngulfingFailed, prey->id(), p.x, p.y, ObjectKind::Amoeba,
+                      prey->area() / (prey->scale() * prey->scale()), cell->id()});
+    if (in) {
+      prey->stage = Stage::Absorbed;
+    } else {
+      holdRoom(pop, *prey, 0);
+      prey->stage = Stage::Free;
+      prey->owner = 0;
+      prey->frozen = false;
+      prey->setParticleFilter(false);
+    }
+    cell->frozen = false;
+    engulfs_.erase(engulfs_.begin() + long(i));
+    updateFilters(pop);
+  }
+}
+
+void Absorption::digest(Population& pop, Amoeba& cell, Amoeba& prey, EventList& events) {
+  // What the prey held is inside the cell now: it becomes the cell's.
+  const uint32_t from = prey.id();
+  auto adopt = [&](Absorbable& o) {
+    if (o.owner != from || o.stage < Stage::Absorbed) return;
+    o.owner = cell.id();
+    o.stage = Stage::Absorbed;
+  };
+  for (auto& a : pop.agar) adopt(*a);
+  for (auto& r : pop.rigidCells) adopt(*r);
+  for (auto& b : pop.bacteria) adopt(*b);
+  for (auto& a : pop.amoebas) {
+    if (a->owner != from || a->stage < Stage::Absorbed) continue;
+    a->heldByOwner = 0; // the prey held its room; the cell holds it now
+    adopt(*a);
+    holdRoom(pop, *a, 1);
+  }
+  holdRoom(pop, prey, 0);
+  const float area = prey.area() / (prey.scale() * prey.scale());
+  cell.grow(rules_.growth * area);
+  cell.consumedArea += area;
+  const b2Vec2 p = prey.centroid();
+  events.push_back({EventType::Consumed, from, p.x, p.y, ObjectKind::Amoeba, area, cell.id()});
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [&](const Candidate& c) { return c.cell == from || c.object == from; }),
+                    candidates_.end());
+  pop.remove(pop.amoebas, from);
+  updateFilters(pop);
+}
+
+void Absorption::consume(Population& pop, bool playerConsumes, EventList& events) {
   consumingCells_.clear();
   const float rate = dt_ / rules_.consumeTime;
-  std::vector<uint32_t> doneAgar, doneRigid;
+  auto digests = [&](const Amoeba& c) { return ((playerConsumes && c.isPlayer()) || c.isRival()) && c.stage == Stage::Free; };
+  std::vector<uint32_t> doneAgar, doneRigid, doneBacteria;
   auto step = [&](auto& object, ObjectKind kind, std::vector<uint32_t>& done) {
     if (object.stage != Stage::Absorbed && object.stage != Stage::Consuming) return;
     Amoeba* cell = pop.amoeba(object.owner);
     if (!cell) return;
-    if (cell != consumer) {
+    // Rivals digest whatever they hold (issue 17), the player's cells while the key is held; an
+    // engulfed cell digests nothing.
+    if (!digests(*cell)) {
       object.stage = Stage::Absorbed; // releasing the key pauses consumption
       return;
     }
@@ -284,14 +483,40 @@ void Absorption::consume(Population& pop, const Amoeba* consumer, EventList& eve
     done.push_back(object.id());
     cell->grow(rules_.growth * area);
     cell->consumedArea += area;
-    (kind == ObjectKind::Agar ? cell->consumedAgar : cell->consumedRigid)++;
+    if (kind == ObjectKind::Agar) cell->consumedAgar++;
+    else if (kind == ObjectKind::RigidCell) cell->consumedRigid++;
     const b2Vec2 p = object.position();
     events.push_back({EventType::Consumed, object.id(), p.x, p.y, kind, area, cell->id()});
   };
   for (auto& a : pop.agar) step(*a, ObjectKind::Agar, doneAgar);
   for (auto& r : pop.rigidCells) step(*r, ObjectKind::RigidCell, doneRigid);
+  for (auto& b : pop.bacteria) step(*b, ObjectKind::Bacterium, doneBacteria);
   for (uint32_t id : doneAgar) pop.remove(pop.agar, id);
   for (uint32_t id : doneRigid) pop.remove(pop.rigidCells, id);
+  for (uint32_t id : doneBacteria) pop.remove(pop.bacteria, id);
+  // Engulfed rivals shrink the same way; the player's cell is never digested (its round is over).
+  std::vector<uint32_t> doneAmoebas;
+  for (auto& prey : pop.amoebas) {
+    if (prey->stage < Stage::Absorbed || prey->isPlayer()) continue;
+    Amoeba* cell = pop.amoeba(prey->owner);
+    if (!cell || !digests(*cell)) {
+      prey->stage = Stage::Absorbed;
+      continue;
+    }
+    prey->stage = Stage::Consuming;
+    if (!consuming(*cell)) consumingCells_.push_back(cell->id());
+    const float scale = prey->scale() - rate;
+    if (scale > std::fmax(rules_.minScale, kLeastAmoebaScale)) {
+      prey->setScale(scale);
+      holdRoom(pop, *prey, 1);
+    } else {
+      doneAmoebas.push_back(prey->id());
+    }
+  }
+  for (uint32_t id : doneAmoebas) {
+    Amoeba* prey = pop.amoeba(id);
+    if (prey) digest(pop, *pop.amoeba(prey->owner), *prey, events);
+  }
 }
 
 void Absorption::checkImproper(Population& pop, b2World& world, EventList& events) {
@@ -301,7 +526,7 @@ void Absorption::checkImproper(Population& pop, b2World& world, EventList& event
     std::vector<b2Body*> bodies;
     bool ReportFixture(b2Fixture* f) override {
       const Kind k = kindOf(f->GetBody());
-      if (k == Kind::Agar || k == Kind::RigidCell) bodies.push_back(f->GetBody());
+      if (k == Kind::Agar || k == Kind::RigidCell || k == Kind::Bacterium) bodies.push_back(f->GetBody());
       return true;
     }
   };
@@ -316,14 +541,16 @@ void Absorption::checkImproper(Population& pop, b2World& world, EventList& event
     Query q;
     world.QueryAABB(&q, box);
     for (b2Body* b : q.bodies) {
-      if (kindOf(b) == Kind::Agar) {
-        Agar* a = pop.agarById(idOf(b));
+      if (kindOf(b) == Kind::Agar || kindOf(b) == Kind::Bacterium) {
+        const bool agar = kindOf(b) == Kind::Agar;
+        Absorbable* a = agar ? static_cast<Absorbable*>(pop.agarById(idOf(b))) : pop.bacterium(idOf(b));
         if (!a || a->stage != Stage::Free) continue;
         const bool in = inside(cell, b->GetPosition());
         if (in && !a->improperlyInside) {
           ++improper_;
-          events.push_back({EventType::ImproperEntry, a->id(), b->GetPosition().x, b->GetPosition().y,
-                            ObjectKind::Agar, a->area(), cell.id()});
+          const float area = agar ? pop.agarById(idOf(b))->area() : pop.bacterium(idOf(b))->area();
+          events.push_back({EventType::ImproperEntry, idOf(b), b->GetPosition().x, b->GetPosition().y,
+                            agar ? ObjectKind::Agar : ObjectKind::Bacterium, area, cell.id()});
         }
         a->improperlyInside = in;
       } else {

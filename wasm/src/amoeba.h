@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "body_tag.h"
 #include "cell_area.h"
 #include "events.h"
 #include "rng.h"
@@ -30,7 +31,8 @@ struct ParticleTag {
   uint32_t generation;
 };
 
-class Amoeba {
+// An amoeba is itself absorbable (issue 17): a rival or the player can be engulfed by a bigger cell.
+class Amoeba : public Absorbable {
 public:
   Amoeba(b2World& world, const AmoebaSpec& spec, const PhysicsSpec& physics, uint32_t id, Rng& rng,
          ParticleIds& particleIds);
@@ -61,8 +63,51 @@ public:
   // After the physics step: outline, centroid, link stretch and particles outside the chain.
   void measure(EventList& events);
 
+  // Division and fusion (division.h decides when), chain surgery between steps. Nothing is
+  // created or destroyed: links, particles and the area target are handed over.
+  // Cuts the chain at links i and j: this cell keeps the loop i..j (closed by a joint j-i), the
+  // daughter (a new cell, id `id`) the loop j+1..i-1 (closed by a joint i-1 - j+1). Every
+  // particle goes to the loop that holds it, the cytoplasm and area target by particle share.
+  std::unique_ptr<Amoeba> divide(size_t i, size_t j, uint32_t id);
+  // Takes `other`'s chain and cytoplasm into this cell: this chain opens between links a and
+  // a + 1, the other's between b - 1 and b, and the two join (a - b, b - 1 - a + 1) into one loop.
+  // `other` is left empty, to be removed.
+  void fuse(Amoeba& other, size_t a, size_t b);
+  // One more link between links at and at + 1, if the place is clear of other objects.
+  bool insertLinkAt(size_t at);
+  // The links the growth law gives a cell with `share` of this one's cytoplasm.
+  int linkTargetForShare(double share) const;
+  // The chain's rest length as a multiple of the growth law's, kept through quality changes: a
+  // dividing cell grows the membrane of its two daughters (sqrt 2 for halves) before it is cut.
+  void setMembrane(double m) { membrane_ = m; }
+  // One link more if the chain is shorter than the growth law gives (and a gap is clear).
+  void growMembrane() {
+    if (int(links_.size()) < linkTarget(linkScale_)) insertLink();
+  }
+  // While its chain is being cut or joined the cell holds still.
+  bool remodelling = false;
+  // Simulated time of the cell's last division (either side of it), or -inf: fusion waits after it.
+  double dividedAt = -1e30;
+  // Engulfment (issue 17): the whole cell scaled about its centroid, as a rigid cell is shrunk:
+  // link and particle positions, link radius, rest length, rope caps, particle radius, area target.
+  void setScale(float scale);
+  float scale() const { return scale_; }
+  float linkRadius() const { return spec_.chain.linkRadius * scale_; }
+  // While it is engulfed its particles pass through the engulfing cell's links (the world's
+  // contact filter decides), so they are never caught outside its own chain.
+  void setParticleFilter(bool on);
+  // Moves the whole cell (links and cytoplasm) at velocity `v`: the engulfing pull.
+  void pull(b2Vec2 v);
+  // The room an engulfed amoeba takes inside this cell, added to the area it holds: without it the
+  // area constraint pulls the chain in behind the amoeba entering, and it never gets inside.
+  void holdInside(float area) {
+    if (area_) area_->addRoom(area);
+  }
+  float heldByOwner = 0; // as an engulfed amoeba: the room its owner holds for it
+
   uint32_t id() const { return id_; }
   bool isPlayer() const { return spec_.player; }
+  bool isRival() const { return spec_.rival; }
   const AmoebaSpec& spec() const { return spec_; }
   const std::vector<b2Body*>& links() const { return links_; }
   const std::vector<Part>& parts() const { return parts_; }
@@ -75,6 +120,8 @@ public:
   b2Vec2 goal() const { return goal_; }
   bool moving() const { return moving_; }
   float restLength() const { return restLength_; }
+  // The cortex springs' length: the circle's spacing, the membrane's rest length without its reserve.
+  float cortexLength() const { return restLength_ / spec_.chain.reserve; }
   float maxStretch() const { return maxStretch_; } // largest link length / rest length
   uint32_t outside() const { return uint32_t(outsideIds_.size()); }
   // Thesis 3.3.1: the cell's area is the sum of its particles' areas.
@@ -104,6 +151,13 @@ private:
   void partition(b2Vec2 goal);
   void updateOutline();
   void insertLink();
+  void unjoin(b2Body* a, b2Body* b);
+  void adopt(b2Body* link); // a link handed over from another cell
+  // Moves the particles for which `give(i)` holds into `to`'s system (tags and all), keeping the rest.
+  template <typename Give>
+  int32_t handOver(Amoeba& to, Give give);
+  void* adoptTag(const ParticleTag& tag); // a slot for a particle that keeps its tag
+  Amoeba(Amoeba& parent, uint32_t id); // an empty daughter: the parent's rules, no links or particles
   b2Vec2 insertionPoint(size_t at) const; // where a link between links at and at + 1 is born
   bool clearForLink(b2Vec2 at) const;
   b2Body* createLink(b2Vec2 at);
@@ -122,7 +176,9 @@ private:
   int initialLinks_ = 0, initialParticles_ = 0, pendingParticles_ = 0;
   float initialRestLength_ = 0;
   double cytoplasm_ = 0;
-  float linkScale_ = 1, particleScale_ = 1;
+  double membrane_ = 1;
+  float linkScale_ = 1, particleScale_ = 1, scale_ = 1;
+  uint32 particleFlags_ = 0; // added to every particle's flags (the engulfed cell's filter)
   ParticleIds& particleIds_;
   std::vector<ParticleTag> tags_; // by slot; a particle's user data is its slot
   std::vector<uint32_t> freeTags_;

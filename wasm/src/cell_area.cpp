@@ -7,8 +7,13 @@ namespace phago {
 CellArea::CellArea(b2World& world, const std::vector<b2Body*>& links, int particles) : world_(world) {
   std::vector<b2Vec2> outline;
   for (const b2Body* b : links) outline.push_back(b->GetPosition());
-  cytoplasm_ = polygonArea(outline.data(), outline.size());
-  perParticle_ = particles > 0 ? cytoplasm_ / float(particles) : 0;
+  held_.cytoplasm = polygonArea(outline.data(), outline.size());
+  perParticle_ = particles > 0 ? held_.cytoplasm / float(particles) : 0;
+  attach(links);
+}
+
+CellArea::CellArea(b2World& world, const std::vector<b2Body*>& links, const Held& held, float perParticle)
+    : world_(world), held_(held), perParticle_(perParticle) {
   attach(links);
 }
 
@@ -25,13 +30,12 @@ void CellArea::attach(const std::vector<b2Body*>& links) {
 }
 
 void CellArea::setInclusions(float area) {
-  const float most = kInclusionRate * cytoplasm_;
-  setTarget(cytoplasm_, inclusions_ + b2Clamp(area - inclusions_, -most, most));
+  const float most = kInclusionRate * held_.cytoplasm;
+  setTarget({held_.cytoplasm, held_.inclusions + b2Clamp(area - held_.inclusions, -most, most), held_.room});
 }
 
-void CellArea::setTarget(float cytoplasm, float inclusions) {
-  cytoplasm_ = cytoplasm;
-  inclusions_ = inclusions;
+void CellArea::setTarget(const Held& held) {
+  held_ = held;
   if (joint_) joint_->SetTargetArea(target());
 }
 

@@ -14,8 +14,17 @@ namespace phago {
 
 class CellArea {
 public:
+  // What the target is made of; division hands each daughter a share
+  // of every part, fusion adds them.
+  struct Held {
+    float cytoplasm = 0, inclusions = 0, room = 0;
+    Held operator*(float share) const { return {cytoplasm * share, inclusions * share, room * share}; }
+    Held operator+(const Held& o) const { return {cytoplasm + o.cytoplasm, inclusions + o.inclusions, room + o.room}; }
+  };
   // Holds the area of `links` (a counter-clockwise loop) as it is now, shared by `particles`.
   CellArea(b2World& world, const std::vector<b2Body*>& links, int particles);
+  // A target handed over (division and fusion): `held`, and `perParticle` per particle added.
+  CellArea(b2World& world, const std::vector<b2Body*>& links, const Held& held, float perParticle);
   ~CellArea() { detach(); }
   CellArea(const CellArea&) = delete;
   CellArea& operator=(const CellArea&) = delete;
@@ -24,25 +33,36 @@ public:
   void detach();
   void attach(const std::vector<b2Body*>& links);
   // Growth raises the cytoplasm's area smoothly, a batch of particles at a time; nothing lowers it.
-  void addParticles(int count) { setTarget(cytoplasm_ + float(count) * perParticle_, inclusions_); }
+  void addParticles(int count) { setTarget({held_.cytoplasm + float(count) * perParticle_, held_.inclusions, held_.room}); }
   // New particles of another radius carry the same area in a different number.
   void rescaleParticles(float oldRadius, float newRadius) {
     perParticle_ *= (newRadius * newRadius) / (oldRadius * oldRadius);
   }
-  // The area of the objects inside (absorbing, absorbed or being consumed, at their current
-  // scale). The target follows it by at most kInclusionRate of the cytoplasm's area a step, so
-  // an object taken in or digested changes the cell smoothly.
+  // The area of the objects inside (absorbing or absorbed, at their current scale; not those
+  // being digested, World::inclusions). The target follows it by at most kInclusionRate of the
+  // cytoplasm's area a step, so an object taken in or let go changes the cell smoothly.
   void setInclusions(float area);
   static constexpr float kInclusionRate = 0.005f;
-  float cytoplasm() const { return cytoplasm_; }
-  float target() const { return cytoplasm_ + inclusions_; }
+  // An amoeba engulfed by this cell takes room inside it (absorption.cpp holdRoom sets how much,
+  // smoothly as it is pulled in and as it shrinks): `area` more is held while it is there.
+  void addRoom(float area) { setTarget({held_.cytoplasm, held_.inclusions, held_.room + area}); }
+  // Engulfment scales the whole cell: everything it holds and each particle's share by `factor`.
+  void rescale(float factor) {
+    perParticle_ *= factor;
+    setTarget(held_ * factor);
+  }
+  float cytoplasm() const { return held_.cytoplasm; }
+  float target() const { return held_.cytoplasm + held_.inclusions + held_.room; }
+  float perParticle() const { return perParticle_; }
+  const Held& held() const { return held_; }
 
 private:
-  void setTarget(float cytoplasm, float inclusions);
+  void setTarget(const Held& held);
 
   b2World& world_;
   b2ConstantVolumeJoint* joint_ = nullptr;
-  float cytoplasm_ = 0, inclusions_ = 0, perParticle_ = 0;
+  Held held_;
+  float perParticle_ = 0;
 };
 
 } // namespace phago

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
-#include <nlohmann/json.hpp>
 
 #include "budget.h"
 #include "json_reader.h"
@@ -13,7 +12,7 @@
 namespace phago {
 namespace {
 
-using json = nlohmann::json;
+using json = Json;
 
 
 void readPhysics(JsonReader& r, const json& j, PhysicsSpec& s) {
@@ -38,7 +37,8 @@ void readDish(JsonReader& r, const json& j, DishSpec& s) {
 }
 
 void readAmoeba(JsonReader& r, const json& j, const std::string& p, AmoebaSpec& a) {
-  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chain", "cytoplasm", "partition", "area"}))
+  if (!r.object(j, p, {"x", "y", "radius", "player", "speed", "wander", "chemotaxis", "rival", "chain", "cytoplasm", "partition",
+                       "area"}))
     return;
   r.number(j, "x", p, a.x, -1e5f, 1e5f);
   r.number(j, "y", p, a.y, -1e5f, 1e5f);
@@ -46,6 +46,11 @@ void readAmoeba(JsonReader& r, const json& j, const std::string& p, AmoebaSpec& 
   r.boolean(j, "player", p, a.player);
   r.number(j, "speed", p, a.speed, 0, 50);
   r.boolean(j, "wander", p, a.wander);
+  r.boolean(j, "rival", p, a.rival);
+  if (const json* c = r.child(j, "chemotaxis", p, {"attractant", "sensitivity"})) {
+    r.integer(*c, "attractant", p + ".chemotaxis", a.chemotaxis.attractant, -1, SceneLimits::maxAttractants - 1);
+    r.number(*c, "sensitivity", p + ".chemotaxis", a.chemotaxis.sensitivity, 0.001f, 1);
+  }
   if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density", "friction", "reserve",
                                                    "tensionHz", "tensionDamping"})) {
     const std::string cp = p + ".chain";
@@ -155,6 +160,88 @@ void readRigidCells(JsonReader& r, const json& j, const std::string& p, RigidCel
     return r.fail(p + ".length", "the narrowest cell must be wider than its two rings of satellites");
 }
 
+void readBacteria(JsonReader& r, const json& j, const std::string& p, BacteriaGroupSpec& g) {
+  if (!r.object(j, p, {"count", "at", "cap", "length", "width", "segments", "density", "friction", "speed", "runTime",
+                       "tumbleTime", "tumbleAngle", "senses", "chemotaxis", "memory", "releases", "release", "division",
+                       "wriggle", "clearance"}))
+    return;
+  r.integer(j, "count", p, g.count, 0, SceneLimits::maxBacteria, true);
+  r.points(j, "at", p, g.at, SceneLimits::maxBacteria);
+  r.integer(j, "cap", p, g.cap, 0, SceneLimits::maxBacteria, true);
+  r.number(j, "length", p, g.length, 0.2f, 20);
+  r.number(j, "width", p, g.width, 0.1f, 10);
+  r.integer(j, "segments", p, g.segments, 1, 8);
+  r.number(j, "density", p, g.density, 0.01f, 100);
+  r.number(j, "friction", p, g.friction, 0, 10);
+  r.number(j, "speed", p, g.speed, 0, 50);
+  r.number(j, "runTime", p, g.runTime, 0.05f, 600);
+  r.number(j, "tumbleTime", p, g.tumbleTime, 0.01f, 60);
+  r.number(j, "tumbleAngle", p, g.tumbleAngle, 0, 180);
+  r.integer(j, "senses", p, g.senses, -1, SceneLimits::maxAttractants - 1);
+  r.number(j, "chemotaxis", p, g.chemotaxis, 0, 1);
+  r.number(j, "memory", p, g.memory, 0.05f, 60);
+  r.integer(j, "releases", p, g.releases, 0, SceneLimits::maxAttractants - 1);
+  r.number(j, "release", p, g.release, 0, 1e4f);
+  r.range(j, "division", p, g.division, 0.1f, 1e5f);
+  r.number(j, "wriggle", p, g.wriggle, 0, 1);
+  r.number(j, "clearance", p, g.clearance, 0, 50);
+  r.countOrAt(g.count, g.at.size(), p);
+  if (r.failed()) return;
+  if (g.width > g.length) return r.fail(p + ".width", "must not exceed length (a rod, not a disc)");
+  const float spacing = g.segments > 1 ? (g.length - g.width) / float(g.segments - 1) : g.length - g.width;
+  if (spacing >= g.width || (g.segments == 1 && g.length > g.width))
+    return r.fail(p + ".segments", "too few for the length: neighbouring circles must overlap");
+  if (g.count + int(g.at.size()) > g.cap) return r.fail(p + ".cap", "must be at least the starting count");
+}
+
+void readChemistry(JsonReader& r, const json& j, ChemistrySpec& c) {
+  const std::string p = "chemistry";
+  if (!r.object(j, p, {"cellSize", "attractants", "diffusion", "decay", "sources"})) return;
+  c.enabled = true;
+  r.number(j, "cellSize", p, c.cellSize, 0.25f, 50);
+  r.integer(j, "attractants", p, c.attractants, 1, SceneLimits::maxAttractants);
+  r.number(j, "diffusion", p, c.diffusion, 0, 1000);
+  r.number(j, "decay", p, c.decay, 0, 1000);
+  if (r.failed() || !j.contains("sources")) return;
+  const json& list = j["sources"];
+  if (!list.is_array()) return r.fail(p + ".sources", "must be an array");
+  if (int(list.size()) > SceneLimits::maxSources)
+    return r.fail(p + ".sources", "more than " + std::to_string(SceneLimits::maxSources) + " entries", true);
+  for (size_t i = 0; i < list.size() && !r.failed(); ++i) {
+    const std::string sp = p + ".sources[" + std::to_string(i) + "]";
+    ChemicalSourceSpec s;
+    if (!r.object(list[i], sp, {"x", "y", "rate", "attractant"})) return;
+    r.number(list[i], "x", sp, s.x, -1e5f, 1e5f);
+    r.number(list[i], "y", sp, s.y, -1e5f, 1e5f);
+    r.number(list[i], "rate", sp, s.rate, -1e5f, 1e5f);
+    r.integer(list[i], "attractant", sp, s.attractant, 0, SceneLimits::maxAttractants - 1);
+    c.sources.push_back(s);
+  }
+}
+
+// Every attractant a scene names must exist in its chemistry.
+void checkAttractants(JsonReader& r, const SceneSpec& s) {
+  const int n = s.chemistry.enabled ? s.chemistry.attractants : 0;
+  auto check = [&](int a, const std::string& path) {
+    if (a >= n) r.fail(path, n ? "names attractant " + std::to_string(a) + " but chemistry has " + std::to_string(n)
+                               : "needs a \"chemistry\" object");
+  };
+  for (size_t i = 0; i < s.amoebas.size(); ++i)
+    if (s.amoebas[i].chemotaxis.attractant >= 0)
+      check(s.amoebas[i].chemotaxis.attractant, "amoebas[" + std::to_string(i) + "].chemotaxis.attractant");
+  for (size_t i = 0; i < s.bacteria.size(); ++i) {
+    if (s.bacteria[i].senses >= 0) check(s.bacteria[i].senses, "bacteria[" + std::to_string(i) + "].senses");
+    if (n && s.bacteria[i].release > 0) check(s.bacteria[i].releases, "bacteria[" + std::to_string(i) + "].releases");
+  }
+  for (size_t i = 0; i < s.chemistry.sources.size(); ++i)
+    check(s.chemistry.sources[i].attractant, "chemistry.sources[" + std::to_string(i) + "].attractant");
+  if (n && double(n) * std::ceil(s.dish.width / s.chemistry.cellSize) * std::ceil(s.dish.height / s.chemistry.cellSize) >
+               SceneLimits::maxChemistryCells)
+    r.fail("chemistry.cellSize", "more than " + std::to_string(SceneLimits::maxChemistryCells) +
+                                     " grid cells (times attractants) over this dish",
+           true);
+}
+
 void readAbsorption(JsonReader& r, const json& j, AbsorptionSpec& a) {
   const std::string p = "absorption";
   if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "rigidPullRate", "ratio",
@@ -178,6 +265,57 @@ void readWander(JsonReader& r, const json& j, WanderSpec& w) {
   if (!r.object(j, "wander", {"interval", "arrival"})) return;
   r.range(j, "interval", "wander", w.interval, 0.05f, 600);
   r.number(j, "arrival", "wander", w.arrival, 0, 1000);
+}
+
+void readDivision(JsonReader& r, const json& j, DivisionSpec& d) {
+  const std::string p = "division";
+  if (!r.object(j, p, {"minArea", "furrowTime", "fuseAfter", "fuseTime", "pullHz", "maxCells"})) return;
+  r.number(j, "minArea", p, d.minArea, 1, 1e5f);
+  r.number(j, "furrowTime", p, d.furrowTime, 0.1f, 10);
+  r.number(j, "fuseAfter", p, d.fuseAfter, 0, 3600);
+  r.number(j, "fuseTime", p, d.fuseTime, 0.05f, 10);
+  r.number(j, "pullHz", p, d.pullHz, 1, 120);
+  r.integer(j, "maxCells", p, d.maxCells, 1, SceneLimits::maxAmoebas);
+}
+
+// One display name per entry of the scene's list `key` (which has `entries`), in order.
+void readNames(JsonReader& r, const json& j, const char* key, size_t entries, std::vector<std::string>& out) {
+  if (r.failed() || !j.contains(key)) return;
+  const std::string p = std::string("microscope.names.") + key;
+  const json& list = j[key];
+  if (!list.is_array()) return r.fail(p, "must be an array of names, one per entry of " + std::string(key));
+  if (list.size() != entries)
+    return r.fail(p, "has " + std::to_string(list.size()) + " names for " + std::to_string(entries) + " entries of " +
+                         key + ": give one name per entry");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const json& n = list[i];
+    if (!n.is_string() || n.get_ref<const std::string&>().empty() ||
+        n.get_ref<const std::string&>().size() > SceneLimits::maxDisplayNameBytes)
+      return r.fail(p + "[" + std::to_string(i) + "]",
+                    "must be a name of 1 to " + std::to_string(SceneLimits::maxDisplayNameBytes) + " bytes");
+    out.push_back(n.get<std::string>());
+  }
+}
+
+// After the lists: the names are checked against their entries.
+void readMicroscope(JsonReader& r, const json& j, SceneSpec& s) {
+  if (!r.object(j, "microscope", {"micrometresPerUnit", "timeFactor", "names"})) return;
+  MicroscopeSpec& m = s.microscope;
+  r.number(j, "micrometresPerUnit", "microscope", m.micrometresPerUnit, 0.001f, 10000);
+  r.number(j, "timeFactor", "microscope", m.timeFactor, 0.001f, 10000);
+  if (const json* n = r.child(j, "names", "microscope", {"amoebas", "platelets", "agar", "rigidCells"})) {
+    readNames(r, *n, "amoebas", s.amoebas.size(), m.amoebas);
+    readNames(r, *n, "platelets", s.platelets.size(), m.platelets);
+    readNames(r, *n, "agar", s.agar.size(), m.agar);
+    readNames(r, *n, "rigidCells", s.rigidCells.size(), m.rigidCells);
+  }
+}
+
+void readHunt(JsonReader& r, const json& j, HuntSpec& h) {
+  if (!r.object(j, "hunt", {"sight", "avoid", "growWithPlayer"})) return;
+  r.number(j, "sight", "hunt", h.sight, 0, 10000);
+  r.number(j, "avoid", "hunt", h.avoid, 0, 1000);
+  r.number(j, "growWithPlayer", "hunt", h.growWithPlayer, 0, 10);
 }
 
 template <typename Spec, typename Read>
@@ -225,7 +363,7 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("(document)", "larger than " + std::to_string(SceneLimits::maxBytes) + " bytes", true);
     return out;
   }
-  // nlohmann's lexer reads a NUL as the end of the text: what follows would be ignored silently.
+  // A NUL gets a message of its own, with its offset (the JSON reader would only say "not valid JSON").
   if (const void* nul = std::memchr(text, 0, length)) {
     r.fail("(document)", "contains a NUL byte at offset " +
                              std::to_string(static_cast<const char*>(nul) - text));
@@ -237,13 +375,13 @@ SceneResult parseScene(const char* text, uint32_t length) {
     r.fail("(document)", "nested deeper than " + std::to_string(SceneLimits::maxDepth) + " levels", true);
     return out;
   }
-  json root = json::parse(text, text + length, nullptr, false);
+  json root = json::parse(text, length);
   if (root.is_discarded()) {
     r.fail("(document)", "not valid JSON");
     return out;
   }
   if (!r.object(root, "", {"format", "version", "name", "dish", "physics", "amoebas", "platelets", "agar", "rigidCells",
-                         "absorption", "wander", "background"}))
+                         "bacteria", "chemistry", "absorption", "wander", "background", "division", "hunt", "microscope"}))
     return out;
   if (!root.contains("format") || root["format"] != "phago-scene") {
     r.fail("format", "must be \"phago-scene\"");
@@ -266,29 +404,41 @@ SceneResult parseScene(const char* text, uint32_t length) {
   readList(r, root, "platelets", s.platelets, SceneLimits::maxGroups, readPlatelets);
   readList(r, root, "agar", s.agar, SceneLimits::maxGroups, readAgar);
   readList(r, root, "rigidCells", s.rigidCells, SceneLimits::maxGroups, readRigidCells);
+  readList(r, root, "bacteria", s.bacteria, SceneLimits::maxGroups, readBacteria);
+  if (root.contains("chemistry")) readChemistry(r, root["chemistry"], s.chemistry);
   if (root.contains("absorption")) readAbsorption(r, root["absorption"], s.absorption);
   if (root.contains("wander")) readWander(r, root["wander"], s.wander);
+  if (root.contains("division")) readDivision(r, root["division"], s.division);
+  if (root.contains("hunt")) readHunt(r, root["hunt"], s.hunt);
   if (root.contains("background") && !r.failed()) {
     // Drawn by the front end only; the core checks its shape so one scene file has one validator.
     const json& b = root["background"];
     int count = 0;
     if (r.object(b, "background", {"count"})) r.integer(b, "count", "background", count, 0, 1000, true);
   }
+  if (root.contains("microscope")) readMicroscope(r, root["microscope"], s);
   if (r.failed()) return out;
 
-  int platelets = 0, agar = 0, rigid = 0, players = 0;
+  int platelets = 0, agar = 0, rigid = 0, players = 0, bacteria = 0;
+  for (auto& g : s.bacteria) bacteria += g.cap;
   for (auto& g : s.rigidCells) rigid += g.count + int(g.at.size());
   for (auto& g : s.platelets) platelets += g.count + int(g.at.size());
   for (auto& g : s.agar) agar += g.count + int(g.at.size());
-  for (auto& a : s.amoebas) players += a.player ? 1 : 0;
+  int rivalPlayers = 0;
+  for (auto& a : s.amoebas) players += a.player ? 1 : 0, rivalPlayers += a.player && a.rival;
   if (platelets > SceneLimits::maxPlatelets)
     r.fail("platelets", "more than " + std::to_string(SceneLimits::maxPlatelets) + " in all", true);
   else if (agar > SceneLimits::maxAgar)
     r.fail("agar", "more than " + std::to_string(SceneLimits::maxAgar) + " in all", true);
   else if (rigid > SceneLimits::maxRigidCells)
     r.fail("rigidCells", "more than " + std::to_string(SceneLimits::maxRigidCells) + " in all", true);
+  else if (bacteria > SceneLimits::maxBacteria)
+    r.fail("bacteria", "caps add up to more than " + std::to_string(SceneLimits::maxBacteria), true);
   else if (players > 1)
     r.fail("amoebas", "at most one amoeba may be the player");
+  else if (rivalPlayers > 0)
+    r.fail("amoebas", "the player's cell cannot be a rival (rivals are driven by the AI)");
+  checkAttractants(r, s);
   if (r.failed()) return out;
   const std::string misplaced = checkPositions(s);
   if (!misplaced.empty()) {

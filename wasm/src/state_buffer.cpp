@@ -4,6 +4,8 @@
 
 #include "absorption.h"
 #include "body_tag.h"
+#include "chemical_field.h"
+#include "division.h"
 #include "phago.h"
 
 namespace phago {
@@ -19,10 +21,19 @@ static_assert(uint32_t(EventType::ParticleLeaked) == L::event_type::kParticleLea
               uint32_t(EventType::Absorbed) == L::event_type::kAbsorbed &&
               uint32_t(EventType::Consumed) == L::event_type::kConsumed &&
               uint32_t(EventType::ImproperEntry) == L::event_type::kImproperEntry &&
-              uint32_t(EventType::AbsorptionFailed) == L::event_type::kAbsorptionFailed);
+              uint32_t(EventType::AbsorptionFailed) == L::event_type::kAbsorptionFailed &&
+              uint32_t(EventType::Divided) == L::event_type::kDivided &&
+              uint32_t(EventType::Fused) == L::event_type::kFused &&
+              uint32_t(EventType::EngulfingStarted) == L::event_type::kEngulfingStarted &&
+              uint32_t(EventType::Engulfed) == L::event_type::kEngulfed &&
+              uint32_t(EventType::EngulfingFailed) == L::event_type::kEngulfingFailed);
 static_assert(uint32_t(ObjectKind::Agar) == L::object_kind::kAgar &&
               uint32_t(ObjectKind::RigidCell) == L::object_kind::kRigidCell &&
-              uint32_t(ObjectKind::Particle) == L::object_kind::kParticle);
+              uint32_t(ObjectKind::Particle) == L::object_kind::kParticle &&
+              uint32_t(ObjectKind::Bacterium) == L::object_kind::kBacterium &&
+              uint32_t(ObjectKind::Amoeba) == L::object_kind::kAmoeba);
+static_assert(uint32_t(Remodel::None) == L::remodel::kNone && uint32_t(Remodel::Dividing) == L::remodel::kDividing &&
+              uint32_t(Remodel::Fusing) == L::remodel::kFusing);
 
 // A storm of events (thousands of leaks in a broken scene) must not balloon the buffer.
 constexpr size_t kMaxEventsPerCall = 1024;
@@ -51,10 +62,12 @@ uint32_t* StateBuffer::record() {
 
 void StateBuffer::finish() {
   // Unopened sections point at the end with count 0, so every offset is in range.
+  // Unopened optional ones keep stride 0, as reserved entries have, so a world without them writes
+  // the bytes it wrote before they existed.
   for (uint32_t s = 0; s < L::kSectionCount; ++s) {
     if (entry(s)[L::table::kOffset] == 0) {
       entry(s)[L::table::kOffset] = uint32_t(words_.size());
-      entry(s)[L::table::kStride] = L::kStride[s];
+      entry(s)[L::table::kStride] = L::kOptional[s] ? 0 : L::kStride[s];
     }
   }
   L::header::setTotalWords(header(), uint32_t(words_.size()));
@@ -68,7 +81,8 @@ void StateBuffer::finish() {
 
 namespace {
 
-void writeHeader(uint32_t* h, const Population& pop, const Absorption& absorption, const WorldFacts& f) {
+void writeHeader(uint32_t* h, const Population& pop, const Absorption& absorption, const Division& division,
+                 const WorldFacts& f) {
   int32_t player = -1;
   for (size_t i = 0; i < pop.amoebas.size(); ++i)
     if (pop.amoebas[i].get() == f.player) player = int32_t(i);
@@ -89,6 +103,12 @@ void writeHeader(uint32_t* h, const Population& pop, const Absorption& absorptio
   L::header::setFullDetailPlatelets(h, f.fullDetailPlatelets);
   L::header::setDormantRigidCells(h, dormant);
   L::header::setSubsteps(h, f.substeps);
+  if (f.chemistry) {
+    L::header::setChemistryColumns(h, uint32_t(f.chemistry->columns()));
+    L::header::setChemistryRows(h, uint32_t(f.chemistry->rows()));
+    if (f.player) L::header::setPlayerConcentration(h, f.chemistry->concentration(f.player->centroid()));
+  }
+  L::header::setPlayerCells(h, division.playerCells(pop));
 }
 
 void writeVertex(uint32_t* r, b2Vec2 v) {
@@ -96,8 +116,26 @@ void writeVertex(uint32_t* r, b2Vec2 v) {
   L::vertex::setY(r, v.y);
 }
 
+// Issue 17: who can eat whom, as the danger and prey markers show it.
+uint32_t rivalFlags(const Amoeba& a, const Population& pop, const Absorption& absorption) {
+  namespace F = L::amoeba_flags;
+  const Amoeba* player = nullptr;
+  for (const auto& c : pop.amoebas)
+    if (c->isPlayer()) player = c.get();
+  const uint32_t prey = absorption.engulfing(a);
+  uint32_t f = (a.isRival() ? F::kRival : 0) | (prey ? F::kEngulfing : 0) |
+               (a.stage == Stage::Absorbing ? F::kBeingEngulfed : 0) | (a.stage >= Stage::Absorbed ? F::kEngulfed : 0);
+  if (player && player != &a) {
+    const bool free = a.stage == Stage::Free && player->stage == Stage::Free && a.isRival();
+    if (free && absorption.bigEnough(a, *player)) f |= F::kCanEatPlayer;
+    if (free && absorption.bigEnough(*player, a)) f |= F::kPlayerCanEat;
+    if (prey == player->id()) f |= F::kEngulfingPlayer;
+  }
+  return f;
+}
+
 void writeAmoeba(uint32_t* r, const Amoeba& a, const Population& pop, const Absorption& absorption,
-                 uint32_t firstVertex, uint32_t firstParticle) {
+                 const Division& division, float time, uint32_t firstVertex, uint32_t firstParticle) {
   uint32_t agarInside = 0, rigidInside = 0;
   for (const auto& g : pop.agar) agarInside += g->owner == a.id() && g->stage >= Stage::Absorbed;
   for (const auto& c : pop.rigidCells) rigidInside += c->owner == a.id() && c->stage >= Stage::Absorbed;
@@ -111,10 +149,11 @@ void writeAmoeba(uint32_t* r, const Amoeba& a, const Population& pop, const Abso
   A::setCentroidX(r, a.centroid().x);
   A::setCentroidY(r, a.centroid().y);
   A::setArea(r, a.area());
-  A::setLinkRadius(r, a.spec().chain.linkRadius);
+  A::setLinkRadius(r, a.linkRadius());
   A::setLeaked(r, a.outside());
   A::setFlags(r, (a.isPlayer() ? F::kPlayer : 0) | (a.moving() ? F::kMoving : 0) |
-                     (absorption.consuming(a) ? F::kConsuming : 0) | (a.frozen ? F::kFrozen : 0));
+                     (absorption.consuming(a) ? F::kConsuming : 0) | (a.frozen ? F::kFrozen : 0) |
+                     (division.canDivide(pop, a) ? F::kCanDivide : 0) | rivalFlags(a, pop, absorption));
   A::setGoalX(r, a.goal().x);
   A::setGoalY(r, a.goal().y);
   A::setMaxStretch(r, a.maxStretch());
@@ -124,6 +163,9 @@ void writeAmoeba(uint32_t* r, const Amoeba& a, const Population& pop, const Abso
   A::setRigidConsumed(r, a.consumedRigid);
   A::setAreaConsumed(r, a.consumedArea);
   A::setStartParticles(r, uint32_t(a.initialParticles()));
+  A::setRemodel(r, uint32_t(division.stage(a.id())));
+  A::setRemodelProgress(r, division.progress(a.id()));
+  A::setFuseCooldown(r, a.isPlayer() ? division.fuseCooldown(a, time) : 0);
 }
 
 void writePlatelet(uint32_t* r, const Platelet& p, uint32_t firstVertex) {
@@ -179,6 +221,20 @@ void writeAgar(uint32_t* r, const Agar& g) {
   L::agar::setOwner(r, g.owner);
 }
 
+void writeBacterium(uint32_t* r, const Bacterium& b) {
+  namespace B = L::bacterium;
+  B::setId(r, b.id());
+  B::setX(r, b.position().x);
+  B::setY(r, b.position().y);
+  B::setAngle(r, b.angle());
+  B::setLength(r, b.spec().length * b.scale());
+  B::setWidth(r, b.spec().width * b.scale());
+  B::setSegments(r, uint32_t(b.spec().segments));
+  B::setStage(r, uint32_t(b.stage));
+  B::setOwner(r, b.owner);
+  B::setFlags(r, b.tumbling() ? L::bacterium_flags::kTumbling : 0);
+}
+
 void writeParticle(uint32_t* r, const Amoeba& a, int32 i) {
   const b2ParticleSystem& ps = a.particles();
   const b2Vec2 p = ps.GetPositionBuffer()[i];
@@ -206,10 +262,10 @@ void writeEvent(uint32_t* r, const Event& e) {
 
 } // namespace
 
-void writeState(StateBuffer& s, const Population& pop, const Absorption& absorption, const EventList& events,
-                const WorldFacts& facts) {
+void writeState(StateBuffer& s, const Population& pop, const Absorption& absorption, const Division& division,
+                const EventList& events, const WorldFacts& facts) {
   s.begin();
-  writeHeader(s.header(), pop, absorption, facts);
+  writeHeader(s.header(), pop, absorption, division, facts);
 
   s.open(L::Section::Vertices);
   for (const auto& a : pop.amoebas)
@@ -222,7 +278,7 @@ void writeState(StateBuffer& s, const Population& pop, const Absorption& absorpt
   s.open(L::Section::Amoebas);
   uint32_t firstVertex = 0, firstParticle = 0;
   for (const auto& a : pop.amoebas) {
-    writeAmoeba(s.record(), *a, pop, absorption, firstVertex, firstParticle);
+    writeAmoeba(s.record(), *a, pop, absorption, division, facts.time, firstVertex, firstParticle);
     firstVertex += uint32_t(a->outline().size());
     firstParticle += uint32_t(a->particleCount());
   }
@@ -248,6 +304,15 @@ void writeState(StateBuffer& s, const Population& pop, const Absorption& absorpt
   s.open(L::Section::Events);
   const size_t shown = std::min(events.size(), kMaxEventsPerCall);
   for (size_t i = 0; i < shown; ++i) writeEvent(s.record(), events[i]);
+
+  if (facts.bacteria) {
+    s.open(L::Section::Bacteria);
+    for (const auto& b : pop.bacteria) writeBacterium(s.record(), *b);
+  }
+  if (facts.chemistry) {
+    s.open(L::Section::Chemistry);
+    for (float c : facts.chemistry->values()) L::chemistry_cell::setConcentration(s.record(), c);
+  }
   s.finish();
 }
 

@@ -14,6 +14,8 @@
 namespace phago {
 
 class Absorption;
+class ChemicalField;
+class Division;
 
 class StateBuffer {
 public:
@@ -49,11 +51,13 @@ struct WorldFacts {
   uint32_t fullDetailPlatelets;
   uint32_t substeps;
   const Amoeba* player; // or null
+  bool bacteria;                   // the scene has bacteria: section 6 is written
+  const ChemicalField* chemistry;  // or null: section 7 and header words 52–54 are written with it
 };
 
-// Rewrites `out` from the population (read only), the absorption rules' view of it and the
-// events of the last step call.
-void writeState(StateBuffer& out, const Population& pop, const Absorption& absorption, const EventList& events,
-                const WorldFacts& facts);
+// Rewrites `out` from the population (read only), the absorption and division rules' view of it
+// and the events of the last step call.
+void writeState(StateBuffer& out, const Population& pop, const Absorption& absorption, const Division& division,
+                const EventList& events, const WorldFacts& facts);
 
 } // namespace phago

@@ -28,10 +28,14 @@ enum class Section : uint32_t {
   Agar = 3,
   Particles = 4,
   Events = 5,
+  Bacteria = 6,
+  Chemistry = 7,
 };
 
 // Words per record now, by section index (0: unused section).
-constexpr uint32_t kStride[kSectionCount] = {2, 20, 17, 8, 8, 8, 0, 0};
+constexpr uint32_t kStride[kSectionCount] = {2, 23, 17, 8, 8, 8, 10, 1};
+// Sections written only by worlds that have them; otherwise their stride stays 0 (count 0).
+constexpr bool kOptional[kSectionCount] = {false, false, false, false, false, false, true, true};
 
 // Header words (the section table is at kSectionTable).
 namespace header {
@@ -55,6 +59,10 @@ constexpr uint32_t kFullDetailPlatelets = 48;
 constexpr uint32_t kDormantRigidCells = 49;
 constexpr uint32_t kSubsteps = 50;
 constexpr uint32_t kHash = 51;
+constexpr uint32_t kChemistryColumns = 52;
+constexpr uint32_t kChemistryRows = 53;
+constexpr uint32_t kPlayerConcentration = 54;
+constexpr uint32_t kPlayerCells = 55;
 inline void setMagic(uint32_t* r, uint32_t v) { putU32(r + kMagic, v); }
 inline void setVersion(uint32_t* r, uint32_t v) { putU32(r + kVersion, v); }
 inline void setHeaderWords(uint32_t* r, uint32_t v) { putU32(r + kHeaderWords, v); }
@@ -75,6 +83,10 @@ inline void setFullDetailPlatelets(uint32_t* r, uint32_t v) { putU32(r + kFullDe
 inline void setDormantRigidCells(uint32_t* r, uint32_t v) { putU32(r + kDormantRigidCells, v); }
 inline void setSubsteps(uint32_t* r, uint32_t v) { putU32(r + kSubsteps, v); }
 inline void setHash(uint32_t* r, uint32_t v) { putU32(r + kHash, v); }
+inline void setChemistryColumns(uint32_t* r, uint32_t v) { putU32(r + kChemistryColumns, v); }
+inline void setChemistryRows(uint32_t* r, uint32_t v) { putU32(r + kChemistryRows, v); }
+inline void setPlayerConcentration(uint32_t* r, float v) { putF32(r + kPlayerConcentration, v); }
+inline void setPlayerCells(uint32_t* r, uint32_t v) { putU32(r + kPlayerCells, v); }
 } // namespace header
 
 constexpr uint32_t kVertexStride = 2;
@@ -86,7 +98,7 @@ inline void setX(uint32_t* r, float v) { putF32(r + kX, v); }
 inline void setY(uint32_t* r, float v) { putF32(r + kY, v); }
 } // namespace vertex
 
-constexpr uint32_t kAmoebaStride = 20;
+constexpr uint32_t kAmoebaStride = 23;
 // Section 1, amoebas: words of one record.
 namespace amoeba {
 constexpr uint32_t kId = 0;
@@ -109,6 +121,9 @@ constexpr uint32_t kAgarConsumed = 16;
 constexpr uint32_t kRigidConsumed = 17;
 constexpr uint32_t kAreaConsumed = 18;
 constexpr uint32_t kStartParticles = 19;
+constexpr uint32_t kRemodel = 20;
+constexpr uint32_t kRemodelProgress = 21;
+constexpr uint32_t kFuseCooldown = 22;
 inline void setId(uint32_t* r, uint32_t v) { putU32(r + kId, v); }
 inline void setFirstVertex(uint32_t* r, uint32_t v) { putU32(r + kFirstVertex, v); }
 inline void setVertexCount(uint32_t* r, uint32_t v) { putU32(r + kVertexCount, v); }
@@ -129,6 +144,9 @@ inline void setAgarConsumed(uint32_t* r, uint32_t v) { putU32(r + kAgarConsumed,
 inline void setRigidConsumed(uint32_t* r, uint32_t v) { putU32(r + kRigidConsumed, v); }
 inline void setAreaConsumed(uint32_t* r, float v) { putF32(r + kAreaConsumed, v); }
 inline void setStartParticles(uint32_t* r, uint32_t v) { putU32(r + kStartParticles, v); }
+inline void setRemodel(uint32_t* r, uint32_t v) { putU32(r + kRemodel, v); }
+inline void setRemodelProgress(uint32_t* r, float v) { putF32(r + kRemodelProgress, v); }
+inline void setFuseCooldown(uint32_t* r, float v) { putF32(r + kFuseCooldown, v); }
 } // namespace amoeba
 
 constexpr uint32_t kSoftBodyStride = 17;
@@ -227,12 +245,56 @@ inline void setSize(uint32_t* r, float v) { putF32(r + kSize, v); }
 inline void setCell(uint32_t* r, uint32_t v) { putU32(r + kCell, v); }
 } // namespace event
 
+constexpr uint32_t kBacteriumStride = 10;
+// Section 6, bacteria: words of one record.
+namespace bacterium {
+constexpr uint32_t kId = 0;
+constexpr uint32_t kX = 1;
+constexpr uint32_t kY = 2;
+constexpr uint32_t kAngle = 3;
+constexpr uint32_t kLength = 4;
+constexpr uint32_t kWidth = 5;
+constexpr uint32_t kSegments = 6;
+constexpr uint32_t kStage = 7;
+constexpr uint32_t kOwner = 8;
+constexpr uint32_t kFlags = 9;
+inline void setId(uint32_t* r, uint32_t v) { putU32(r + kId, v); }
+inline void setX(uint32_t* r, float v) { putF32(r + kX, v); }
+inline void setY(uint32_t* r, float v) { putF32(r + kY, v); }
+inline void setAngle(uint32_t* r, float v) { putF32(r + kAngle, v); }
+inline void setLength(uint32_t* r, float v) { putF32(r + kLength, v); }
+inline void setWidth(uint32_t* r, float v) { putF32(r + kWidth, v); }
+inline void setSegments(uint32_t* r, uint32_t v) { putU32(r + kSegments, v); }
+inline void setStage(uint32_t* r, uint32_t v) { putU32(r + kStage, v); }
+inline void setOwner(uint32_t* r, uint32_t v) { putU32(r + kOwner, v); }
+inline void setFlags(uint32_t* r, uint32_t v) { putU32(r + kFlags, v); }
+} // namespace bacterium
+
+constexpr uint32_t kChemistryCellStride = 1;
+// Section 7, chemistry: words of one record.
+namespace chemistry_cell {
+constexpr uint32_t kConcentration = 0;
+inline void setConcentration(uint32_t* r, float v) { putF32(r + kConcentration, v); }
+} // namespace chemistry_cell
+
 namespace amoeba_flags {
 constexpr uint32_t kPlayer = 1u << 0; // the player's cell
 constexpr uint32_t kMoving = 1u << 1; // moving this step
 constexpr uint32_t kConsuming = 1u << 2; // consuming
-constexpr uint32_t kFrozen = 1u << 3; // frozen while it swallows a rigid cell
+constexpr uint32_t kFrozen = 1u << 3; // frozen while it swallows a rigid cell or engulfs an amoeba, or while it is engulfed
+constexpr uint32_t kCanDivide = 1u << 4; // a split pressed now would divide it (big enough, not swallowing, room for another cell)
+constexpr uint32_t kRival = 1u << 5; // a rival: an AI cell that hunts and can engulf cells smaller by the absorption ratio
+constexpr uint32_t kCanEatPlayer = 1u << 6; // big enough to engulf the player's cell now (the red marker)
+constexpr uint32_t kPlayerCanEat = 1u << 7; // small enough for the player's cell to engulf it now
+constexpr uint32_t kEngulfing = 1u << 8; // pulling another amoeba in now
+constexpr uint32_t kEngulfingPlayer = 1u << 9; // pulling the player's cell in now
+constexpr uint32_t kBeingEngulfed = 1u << 10; // being pulled into another amoeba now
+constexpr uint32_t kEngulfed = 1u << 11; // inside another amoeba (engulfed, or being digested)
 } // namespace amoeba_flags
+
+namespace bacterium_flags {
+constexpr uint32_t kTumbling = 1u << 0; // tumbling (turning in place) rather than running
+} // namespace bacterium_flags
 
 namespace soft_body_flags {
 constexpr uint32_t kAbsorbable = 1u << 0; // the player could absorb it now (the green arrow)
@@ -258,12 +320,25 @@ constexpr uint32_t kAbsorbed = 3; // absorbed: the object ended wholly inside th
 constexpr uint32_t kConsumed = 4; // consumed: the object shrank to its smallest scale and is gone; the cell grows by `size` times the scene's growth
 constexpr uint32_t kImproperEntry = 5; // improper entry: an object is inside a cell without having been absorbed (thesis 4.2.2)
 constexpr uint32_t kAbsorptionFailed = 6; // absorption failed: the object ended wholly outside and is free again
+constexpr uint32_t kDivided = 7; // divided: the cell `cell` was cut in two; `subject` is the new daughter, `size` its area, (x, y) the seam
+constexpr uint32_t kFused = 8; // fused: the cell `subject` joined the cell `cell` and is gone; `size` its area, (x, y) the seam
+constexpr uint32_t kEngulfingStarted = 9; // engulfing started: an amoeba (`cell`) began to pull another (`subject`, kind amoeba) in
+constexpr uint32_t kEngulfed = 10; // engulfed: the amoeba `subject` ended wholly inside the amoeba `cell`; `size` is its full-size area
+constexpr uint32_t kEngulfingFailed = 11; // engulfing failed: the amoeba `subject` ended outside and is free again
 } // namespace event_type
 
 namespace object_kind {
 constexpr uint32_t kAgar = 1; // agar
 constexpr uint32_t kRigidCell = 2; // rigid cell
 constexpr uint32_t kParticle = 3; // particle
+constexpr uint32_t kBacterium = 4; // bacterium
+constexpr uint32_t kAmoeba = 5; // amoeboid cell
 } // namespace object_kind
+
+namespace remodel {
+constexpr uint32_t kNone = 0; // none
+constexpr uint32_t kDividing = 1; // dividing: the furrow is being drawn in
+constexpr uint32_t kFusing = 2; // fusing: the touching links are being drawn together
+} // namespace remodel
 
 } // namespace phago::layout

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "absorption.h"
+#include "chemical_field.h"
 #include "dish.h"
+#include "division.h"
 #include "events.h"
 #include "population.h"
 #include "quality.h"
@@ -46,7 +48,12 @@ public:
   const std::vector<std::unique_ptr<Platelet>>& platelets() const { return pop_.platelets; }
   const std::vector<std::unique_ptr<Agar>>& agar() const { return pop_.agar; }
   const std::vector<std::unique_ptr<RigidCell>>& rigidCells() const { return pop_.rigidCells; }
+  const std::vector<std::unique_ptr<Bacterium>>& bacteria() const { return pop_.bacteria; }
   const Absorption& absorption() const { return absorption_; }
+  // The chemical field, or null when the scene has no "chemistry".
+  ChemicalField* chemistry() { return chemistry_.get(); }
+  const ChemicalField* chemistry() const { return chemistry_.get(); }
+  const Division& division() const { return division_; }
   Amoeba* player() const { return player_; }
   int dynamicBodies() const;
   uint32_t particlesOutside() const;
@@ -59,7 +66,14 @@ private:
   void stepOnce();
   // The area of the objects amoeba `cell` holds inside: its area target makes room for them.
   float inclusions(uint32_t cell) const;
+  // Issue 17: where a rival crawls: to a cell it could engulf in sight, else up its attractant's
+  // gradient, else to the nearest food in sight, else where its wanderer goes.
+  b2Vec2 rivalGoal(const Amoeba& rival, float dt);
+  // Where a paramecium swims: away from the nearest cell that could absorb it and comes close.
+  b2Vec2 rigidGoal(const RigidCell& cell, float dt);
   void updateDetail();
+  void stepBacteria(float dt);
+  bool divide(Bacterium& mother);
   void writeState();
 
   SceneSpec scene_; // owned: objects keep references into it
@@ -68,14 +82,18 @@ private:
   Dish dish_{};
   Population pop_;
   Absorption absorption_;
-  Amoeba* player_ = nullptr;
+  std::unique_ptr<ChemicalField> chemistry_;
+  Division division_;
+  Amoeba* player_ = nullptr; // the player's first cell (divisions add more, fusions keep this one)
   b2Vec2 goal_{0, 0};
   uint32_t buttons_ = 0;
+  bool splitHeld_ = false; // the split bit at the last step: a split starts when it turns on
   uint32_t frame_ = 0;
   double time_ = 0;
   QualitySpec quality_;
   b2Vec2 viewCentre_{0, 0}, viewHalf_{1e9f, 1e9f};
   uint32_t nextId_ = 1;
+  uint32_t seed_ = 0;
   EventList events_;
   StateBuffer state_;
 };

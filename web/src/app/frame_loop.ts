@@ -14,6 +14,7 @@ import { goalAhead } from '../input/key_steer';
 import type { Camera, Point } from '../render/camera';
 import type { SceneRenderer } from '../render/scene_renderer';
 import { FixedStepClock } from './fixed_step';
+import { playerCells } from './state_fields';
 import { markStartup } from './startup_marks';
 
 /** World units of the grid the level-of-detail view snaps to. */
@@ -47,6 +48,8 @@ export interface FrameHooks {
   ambient(): boolean;
   /** The most steps this frame may take, e.g. the steps left before a round's clock reaches 0. */
   stepLimit(state: StateBuffer): number;
+  /** Simulated seconds per wall second: 1, or less for the lab's real time (docs/lab.md). */
+  timeScale(): number;
   /** After every single step: the state holding that step's events (the loop steps one step per
    * call, and a call's state keeps only its own events). */
   stepped(state: StateBuffer): void;
@@ -124,6 +127,17 @@ export class FrameLoop {
     this.clock.reset();
   }
 
+  /** One physics step outside the frames (the lab's single step while paused): the same input,
+   * step and camera as a frame's step; the next frame draws it. */
+  stepOnce(): StateBuffer {
+    this.feedCore(this.world);
+    this.world.step(1);
+    this.state = this.world.state();
+    this.followPlayer(this.state, this.state.timeStep);
+    this.hooks.stepped(this.state);
+    return this.state;
+  }
+
   start(): void {
     if (this.running) return;
     this.running = true;
@@ -170,10 +184,26 @@ export class FrameLoop {
   /** Moves the camera toward the player by `dt` seconds of simulated time (snaps on the first
    * frame of a world), then keeps it over the dish. */
   private followPlayer(s: StateBuffer, dt: number): void {
-    const p = s.playerIndex;
-    if (p >= 0 && p < s.amoebaCount) {
-      if (this.first) this.camera.snap(s.amoebaCentroidX(p), s.amoebaCentroidY(p));
-      else this.camera.follow(s.amoebaCentroidX(p), s.amoebaCentroidY(p), dt);
+    // After a division the camera frames all the player's cells: it follows the middle of their
+    // centroids and zooms out, if it must, until all of them fit (issue 16).
+    const cells = playerCells(s);
+    if (cells.length > 0) {
+      let minX = Infinity,
+        minY = Infinity,
+        maxX = -Infinity,
+        maxY = -Infinity;
+      for (const i of cells) {
+        const r = Math.sqrt(s.amoebaArea(i) / Math.PI) * 1.6; // the cell and a margin around it
+        minX = Math.min(minX, s.amoebaCentroidX(i) - r);
+        maxX = Math.max(maxX, s.amoebaCentroidX(i) + r);
+        minY = Math.min(minY, s.amoebaCentroidY(i) - r);
+        maxY = Math.max(maxY, s.amoebaCentroidY(i) + r);
+      }
+      const x = cells.length === 1 ? s.amoebaCentroidX(cells[0]!) : (minX + maxX) / 2,
+        y = cells.length === 1 ? s.amoebaCentroidY(cells[0]!) : (minY + maxY) / 2;
+      if (cells.length > 1) this.camera.fit(maxX - minX, maxY - minY);
+      if (this.first) this.camera.snap(x, y);
+      else this.camera.follow(x, y, dt);
     }
     this.camera.keepInside(s.boundsMinX, s.boundsMinY, s.boundsMaxX, s.boundsMaxY, WALL_MARGIN);
     this.first = false;
@@ -196,7 +226,7 @@ export class FrameLoop {
     if (this.first) this.followPlayer(this.state, 0);
     if (running) {
       camera.zoomBy(zoom);
-      steps = this.clock.advance(elapsed, this.hooks.stepLimit(this.state));
+      steps = this.clock.advance(elapsed * this.hooks.timeScale(), this.hooks.stepLimit(this.state));
       for (let i = 0; i < steps; i++) {
         this.feedCore(world);
         world.step(1);

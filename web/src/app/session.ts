@@ -7,20 +7,28 @@ import type { GameSound } from '../audio/game_sound';
 import type { AudioState } from '../audio/sound_engine';
 import type { PhagoCore } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
+import { AmoebaFlag, EventType } from '../core/state_layout';
 import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
 import { Camera } from '../render/camera';
+import { nextOptics } from '../render/optics';
 import { SceneRenderer } from '../render/scene_renderer';
+import type { LabActions } from '../ui/lab_panel';
 import type { Ui, UiActions } from '../ui/ui';
+import { swallowVibration } from '../ui/juice';
 import type { PauseReason } from '../ui/pause_menu';
 import { listenForAutoPause } from './auto_pause';
+import { findExperiment, type Experiment } from './experiments';
 import { FrameLoop, type FrameHooks, type FrameTimings } from './frame_loop';
+import type { Lab } from './lab';
+import { formatTimeFactor, readMicroscope, type Microscope } from './microscope';
 import type { InputLogDoc } from './input_log';
 import type { QualityDoc, QualityLevel } from './quality';
 import { QualityControl } from './quality_control';
+import { CHALLENGES, isUnlocked, loadRecord } from './challenge';
 import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
-import { takeSnapshot, type AppState, type Snapshot } from './snapshot';
+import { takeSnapshot, type AppState, type MicroscopeReport, type Snapshot } from './snapshot';
 import { markStartup } from './startup_marks';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
@@ -83,12 +91,30 @@ export class Session implements UiActions {
   private readonly unlisten: (() => void)[] = [];
   private readonly ui: Ui;
   private readonly d: SessionDeps;
+  /** The lab's tools while the lab mode runs (docs/lab.md). */
+  private labTools: Lab | null = null;
+  /** The current scene's microscope block, and the scene text it was read from. */
+  private scope: { text: string; microscope: Microscope } | null = null;
+  /** What the lab's toolbar and card do (UiActions.lab forwards here). */
+  readonly lab: LabActions = {
+    tool: (t) => this.labTools?.setTool(t),
+    togglePause: () => (this.state === 'playing' ? this.holdStill() : this.resume()),
+    step: () => this.labStep(),
+    realTime: (on) => this.labTools?.setRealTime(on),
+    closeCard: () => this.labTools?.select(null),
+    nextObject: () => this.labTools?.nextObject(),
+    trackSelected: () => this.labTools?.trackSelected(),
+    stopTrack: () => this.labTools?.stopTrack(),
+    downloadCsv: () => this.labTools?.downloadCsv(),
+  };
 
   constructor(deps: SessionDeps) {
     this.d = deps;
     this.ui = deps.ui;
     this.mode = deps.params.mode ?? 'simulation';
     this.settings = { ...deps.settings };
+    // ?optics= (or the embed option) picks the imaging mode over the remembered one.
+    if (deps.params.optics) this.settings.optics = deps.params.optics;
     this.life = new WorldLife(deps.core, (name) => deps.fetchScene(name), deps.params.seed);
     this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
     if (this.quality.notice) this.ui.showNotice(this.quality.notice);
@@ -120,6 +146,7 @@ export class Session implements UiActions {
       seed: life.seed,
       backgroundCount: backgroundCount(life.sceneText),
       bounds: { minX: s.boundsMinX, minY: s.boundsMinY, maxX: s.boundsMaxX, maxY: s.boundsMaxY },
+      optics: this.settings.optics,
     });
     if (this.destroyed) {
       r.destroy();
@@ -170,9 +197,13 @@ export class Session implements UiActions {
   showMenu(): void {
     this.state = 'menu';
     this.round = null;
+    this.endLab();
+    this.ui.scaleBar.visible = false;
     this.input?.releaseAll();
     this.ui.start.setTimeLimit(this.d.params.timeLimit);
     this.ui.start.setTouch(this.touchUsed);
+    const store = this.d.store;
+    this.ui.start.setProgress(CHALLENGES.map((c) => ({ scene: c.scene, unlocked: isUnlocked(store, c), record: loadRecord(store, c.scene) })));
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;
@@ -181,13 +212,13 @@ export class Session implements UiActions {
     this.applyHints();
   }
 
-  /** Starts `mode` with a fresh world at frame 0 (reusing the current one if it is still fresh). */
-  async begin(mode: Mode): Promise<void> {
+  /** Starts `mode` in `scene` (by default the mode's, sceneFor) with a fresh world at frame 0
+   * (reusing the current one if it is still fresh). */
+  async begin(mode: Mode, scene = sceneFor(this.d.params, mode)): Promise<void> {
     if (this.busy || !this.loop) return;
     this.busy = true;
     try {
       const life = this.life;
-      const scene = sceneFor(this.d.params, mode);
       if (scene !== life.sceneName) {
         await life.loadScene(scene);
         if (this.destroyed) return;
@@ -224,6 +255,9 @@ export class Session implements UiActions {
     hud.visible = true;
     this.ui.touch.visible = this.touchUsed;
     this.ui.simulationHelp = mode === 'simulation' && !this.touchUsed;
+    this.ui.scaleBar.visible = true;
+    this.endLab();
+    if (mode === 'lab') void this.startLab();
     this.ui.dialogs.replace(null);
     this.state = 'playing';
     this.d.sound?.reset();
@@ -231,6 +265,64 @@ export class Session implements UiActions {
     this.input?.releaseAll();
     this.loop?.resetClock();
     this.applyHints();
+  }
+
+  /** The lab's own pause: the world holds still with the tools in reach (no pause menu). */
+  private holdStill(): void {
+    if (this.state !== 'playing') return;
+    this.state = 'paused';
+    this.d.sound?.setPlaying(false);
+    this.life.world?.step(0);
+    this.loop?.refresh();
+    this.input?.releaseAll();
+    this.labTools?.refresh();
+  }
+
+  /** The lab's single step: pauses if running, then one physics step. */
+  private labStep(): void {
+    if (!this.labTools || !this.loop) return;
+    if (this.state === 'playing') this.holdStill();
+    if (this.state !== 'paused') return;
+    this.labTools.sample(this.loop.stepOnce());
+    this.labTools.refresh();
+  }
+
+  /** The lab's tools, a chunk of their own loaded when the lab starts (the first frame of the other
+   * modes does not wait for them). */
+  private async startLab(): Promise<void> {
+    const { Lab } = await import('./lab');
+    const r = this.renderer,
+      input = this.input;
+    if (this.destroyed || this.mode !== 'lab' || this.state === 'menu' || this.labTools || !r || !input || !this.loop) return;
+    const loop = this.loop;
+    this.labTools = new Lab(this.ui.lab, r.canvas, input, this.microscope(), {
+      camera: this.camera,
+      latest: () => loop.latest,
+      paused: () => this.state === 'paused',
+      save: (filename, text) => saveText(filename, text),
+    });
+    const experiment = this.d.params.experiment ? findExperiment(this.d.params.experiment) : undefined;
+    this.ui.lab.showExperiment(experiment, (e, query) => this.experimentLink(e, query));
+  }
+
+  private endLab(): void {
+    this.labTools?.dispose();
+    this.labTools = null;
+  }
+
+  /** A link to experiment `e` (or the lab's list) on this page, with the same seed. */
+  private experimentLink(e: Experiment | undefined, query?: string): string {
+    const q = new URLSearchParams({ mode: 'lab' });
+    if (e) q.set('experiment', e.id);
+    q.set('seed', String(this.life.seed));
+    return `?${q.toString()}${query ? `&${query}` : ''}`;
+  }
+
+  /** The current scene's microscope block (scale, time-lapse, names). */
+  private microscope(): Microscope {
+    const text = this.life.sceneText;
+    if (this.scope?.text !== text) this.scope = { text, microscope: readMicroscope(text) };
+    return this.scope.microscope;
   }
 
   pause(reason: PauseReason = 'user'): void {
@@ -249,6 +341,7 @@ export class Session implements UiActions {
   resume(): void {
     if (this.state !== 'paused') return;
     this.ui.dialogs.replace(null);
+    this.labTools?.refresh();
     this.state = 'playing';
     this.d.sound?.setPlaying(true);
     this.input?.releaseAll();
@@ -297,6 +390,11 @@ export class Session implements UiActions {
     void this.begin(mode);
   }
 
+  /** A game round in `scene`: Chase or Survival from the start screen (issue 17). */
+  play(scene: string): void {
+    void this.begin('game', scene);
+  }
+
   private endRound(round: Round): void {
     if (this.state === 'over') return;
     this.state = 'over';
@@ -322,6 +420,10 @@ export class Session implements UiActions {
       this.changeSettings({ showFps: !this.settings.showFps });
     } else if (c === 'mute') {
       this.toggleMute();
+    } else if (c === 'optics') {
+      this.changeSettings({ optics: nextOptics(this.settings.optics) });
+    } else if (c === 'chemistry') {
+      this.changeSettings({ chemistry: !this.settings.chemistry });
     } else if (c === 'help') {
       if (dialogs.top === this.ui.help) dialogs.pop();
       else {
@@ -338,6 +440,11 @@ export class Session implements UiActions {
     this.ui.simulationHelp = false;
     this.ui.start.setTouch(true);
     this.applyHints();
+  }
+
+  /** The SPLIT button or the embedding API's split(): divides the player's cells on the next step. */
+  splitButton(held: boolean): void {
+    this.input?.setSplitButton(held);
   }
 
   consumeButton(held: boolean): void {
@@ -363,7 +470,9 @@ export class Session implements UiActions {
     this.ui.fps.visible = s.showFps;
     this.ui.hud.setMuted(s.muted);
     this.d.sound?.setLevels({ volume: s.volume, effects: s.sounds, ambience: s.ambience, muted: s.muted });
-    this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion });
+    this.renderer?.setEffects({ blur: s.effects, depthLayer: s.effects, grain: s.effects, reducedMotion: s.reducedMotion, chemistry: s.chemistry });
+    this.renderer?.setOptics(s.optics);
+    this.ui.hud.setJuice(s);
     this.ui.settings.update(s, this.d.qualityDoc, this.quality.choice, this.quality.level.name);
   }
 
@@ -382,21 +491,42 @@ export class Session implements UiActions {
       // Score pop-ups finish and the background drifts on behind menus; a paused view holds still.
       ambient: () => this.state !== 'paused',
       stepLimit: (s) => (this.round ? this.round.stepLimit(s) : Infinity),
+      timeScale: () => this.labTools?.timeScale ?? 1,
       stepped: (s) => {
         this.round?.readEvents(s);
         this.d.sound?.step(s);
+        this.vibrateOnSwallow(s);
       },
       afterStep: (s, steps, stepMs, wallMs) => this.afterStep(s, steps, stepMs, wallMs),
       afterFrame: (s, now) => this.afterFrame(s, now),
     };
   }
 
+  /** A short vibration when the player's cell swallows something, if the setting asks for it
+   * (off by default) and the device can (the Vibration API). */
+  private vibrateOnSwallow(s: StateBuffer): void {
+    const ms = swallowVibration(this.settings, typeof navigator !== 'undefined' && typeof navigator.vibrate === 'function');
+    const p = F.playerIndex(s);
+    if (ms <= 0 || p < 0) return;
+    const id = s.amoebaId(p);
+    for (let i = 0; i < s.eventCount; i++) {
+      if (s.eventType(i) === EventType.Absorbed && s.eventCell(i) === id) {
+        navigator.vibrate(ms);
+        return;
+      }
+    }
+  }
+
   private afterStep(s: StateBuffer, steps: number, stepMs: number, wallMs: number): void {
     const p = F.playerIndex(s);
     this.ui.touch.ready = p >= 0 && s.amoebaAgarInside(p) + s.amoebaRigidInside(p) > 0;
+    const cells = F.playerCells(s);
+    this.ui.hud.setCells(cells.length);
+    this.ui.touch.splitReady = cells.some((i) => (s.amoebaFlags(i) & AmoebaFlag.CanDivide) !== 0);
     const round = this.round;
     if (round && this.input?.move) round.noteMove();
     if (steps > 0) this.quality.sample(stepMs, steps * s.timeStep * 1000, wallMs);
+    if (steps > 0) this.labTools?.sample(s);
     this.d.sound?.frame(s, round ? round.timeLeft(s) : null);
     if (round) {
       round.show(s, this.tipInputs(), steps * s.timeStep);
@@ -405,6 +535,15 @@ export class Session implements UiActions {
   }
 
   private afterFrame(s: StateBuffer, now: number): void {
+    const m = this.microscope();
+    // The time-lapse factor shows where it is true: the lab (at ×1 when it runs in real time).
+    const time = this.labTools
+      ? this.labTools.realTime
+        ? '×1 real time'
+        : `${formatTimeFactor(m.timeFactor)} ${m.timeFactor < 1 ? 'slow motion' : 'time-lapse'}`
+      : '';
+    this.ui.scaleBar.update(this.camera.zoom, m.micrometresPerUnit, time);
+    this.labTools?.refresh();
     this.ui.fps.update(
       {
         timings: this.loop!.timings,
@@ -421,7 +560,12 @@ export class Session implements UiActions {
   private applyHints(): void {
     // Thesis B.1: the simulation mode has "no hints".
     const on = (this.hintsOn = this.mode === 'game' && this.state !== 'menu' && this.state !== 'over');
-    this.renderer?.setHints({ absorbableArrows: on, consumeMarker: on, consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q' });
+    this.renderer?.setHints({
+      absorbableArrows: on,
+      consumeMarker: on,
+      consumeKeyLabel: this.touchUsed ? 'hold EAT' : 'hold Q',
+      dangerMarkers: on,
+    });
   }
 
   private tipInputs(): TipInputs {
@@ -443,6 +587,7 @@ export class Session implements UiActions {
       appState: this.state,
       score: round?.score ?? 0,
       timeLeft: game && round && s ? round.timeLeft(s) : null,
+      dangerMarkers: this.renderer?.dangersShown ?? 0,
       timeLimit: game ? this.d.params.timeLimit : null,
       best: game ? (round?.best ?? 0) : null,
       seed: this.life.seed,
@@ -452,7 +597,15 @@ export class Session implements UiActions {
       qualityAuto: this.quality.isAuto,
       hints: this.hintsOn,
       rims: s && this.renderer ? this.renderer.rimReport(s) : null,
+      optics: this.renderer?.optics ?? this.settings.optics,
+      microscope: this.life.sceneText ? this.microscopeReport() : null,
+      lab: this.labTools?.snapshot() ?? null,
     });
+  }
+
+  private microscopeReport(): MicroscopeReport {
+    const m = this.microscope();
+    return { micrometresPerUnit: m.micrometresPerUnit, timeFactor: m.timeFactor, scaleBar: this.ui.scaleBar.current };
   }
 
   /** The input log of the current world since it was created (docs/replay.md). */
@@ -508,6 +661,16 @@ export class Session implements UiActions {
   resizeView(): void {
     this.renderer?.resize();
   }
+}
+
+/** Offers `text` as a file download. */
+function saveText(filename: string, text: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type: 'text/csv' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = filename;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 function randomSeed(): number {

@@ -11,14 +11,26 @@ function memoryStore(): KeyValueStore & { data: Map<string, string> } {
 describe('settings', () => {
   it('round-trips through the store', () => {
     const store = memoryStore();
-    const s = { quality: 'low', effects: false, reducedMotion: true, showFps: true, volume: 0.35, sounds: false, ambience: true, muted: true };
+    const s = {
+      quality: 'low',
+      effects: false,
+      reducedMotion: true,
+      showFps: true,
+      volume: 0.35,
+      sounds: false,
+      ambience: true,
+      muted: true,
+      optics: 'dic' as const,
+      chemistry: true,
+      vibrate: true,
+    };
     saveSettings(store, s);
     expect(loadSettings(store, defaultSettings())).toEqual(s);
   });
 
   it('falls back field by field on bad values, and on a store that throws', () => {
     const store = memoryStore();
-    store.setItem(SETTINGS_KEY, JSON.stringify({ quality: '../x', effects: 'yes', showFps: true, volume: 7, muted: 'no' }));
+    store.setItem(SETTINGS_KEY, JSON.stringify({ quality: '../x', effects: 'yes', showFps: true, volume: 7, muted: 'no', optics: 'sepia' }));
     expect(loadSettings(store, defaultSettings(true))).toEqual({ ...defaultSettings(true), showFps: true });
     store.setItem(SETTINGS_KEY, '{not json');
     expect(loadSettings(store, defaultSettings())).toEqual(defaultSettings());
@@ -41,6 +53,15 @@ describe('settings', () => {
       expect([d.sounds, d.ambience, d.muted]).toEqual([true, false, false]);
       expect(d.volume).toBeGreaterThan(0);
     }
+  });
+});
+
+describe('vibration', () => {
+  it('is off by default, whatever the motion preference, and remembered when turned on', () => {
+    for (const reduced of [false, true]) expect(defaultSettings(reduced).vibrate).toBe(false);
+    const store = memoryStore();
+    saveSettings(store, { ...defaultSettings(), vibrate: true });
+    expect(loadSettings(store, defaultSettings()).vibrate).toBe(true);
   });
 });
 

@@ -1,9 +1,12 @@
 // window.phago.snapshot(): the stable inspection API (docs/snapshot.md). Plain JSON in world
 // units; fields are only ever added, never renamed or removed.
 import type { StateBuffer } from '../core/state_buffer';
-import { HeaderWord, SoftBodyFlag, SoftBodyKind, Stage } from '../core/state_layout';
+import { AmoebaFlag, HeaderWord, Remodel, SoftBodyFlag, SoftBodyKind, Stage } from '../core/state_layout';
 import type { RimReport } from '../render/amoeba_layer';
 import type { Camera } from '../render/camera';
+import type { Optics } from '../render/optics';
+import type { LabSnapshot } from './lab';
+import type { ScaleBar } from './scale_bar_length';
 import * as F from './state_fields';
 import { fnv1aWords, hashHex } from './state_hash';
 import type { Mode } from './url_params';
@@ -28,12 +31,43 @@ export interface NearestRigidCell {
   absorbable: boolean;
 }
 
+export interface PlayerCell {
+  id: number;
+  x: number;
+  y: number;
+  area: number;
+  particles: number;
+  /** A split pressed now would divide it. */
+  canDivide: boolean;
+  /** Division or fusion under way: 'dividing', 'fusing' or null; `progress` 0..1. */
+  remodel: 'dividing' | 'fusing' | null;
+  progress: number;
+  /** Seconds before it may fuse with a sister (0: it may). */
+  fuseCooldown: number;
+}
+
+/** An AI rival cell (issue 17) as the player sees it. */
+export interface RivalInfo {
+  x: number;
+  y: number;
+  area: number;
+  /** Big enough to engulf the player now: the red marker. */
+  canEatPlayer: boolean;
+  /** Small enough for the player to engulf now: a green marker. */
+  playerCanEat: boolean;
+  engulfingPlayer: boolean;
+  /** Inside another cell (engulfed). */
+  engulfed: boolean;
+}
+
 export interface Snapshot {
   frame: number;
   time: number;
   mode: Mode;
   player: { x: number; y: number; area: number; particles: number; links: number } | null;
-  counts: { amoebas: number; platelets: number; agar: number; particles: number; bodies: number; rigidCells: number };
+  /** Every cell of the player's (issue 16: division adds them, fusion joins them): `player` is the first. */
+  playerCells: PlayerCell[];
+  counts: { amoebas: number; platelets: number; agar: number; particles: number; bodies: number; rigidCells: number; bacteria: number };
   leaked: number;
   camera: { x: number; y: number; zoom: number };
   error: string | null;
@@ -66,6 +100,28 @@ export interface Snapshot {
   notice: string | null;
   /** What the last frame drew of the amoeba rims (issue 11): crossings 0 = every rim simple. */
   rims: RimReport | null;
+  /** The imaging mode the view shows (issue 18): brightfield, phase, darkfield or dic. */
+  optics: Optics;
+  // Rivals (issue 17).
+  rivals: RivalInfo[];
+  /** The player's cell is being pulled into another, or is inside one. */
+  playerEngulfed: { being: boolean; done: boolean };
+  /** Red danger arrows the last frame drew. */
+  dangerMarkers: number;
+  /** The chemical field (issue 17), or null in a scene without chemistry: its grid and attractant 0
+   * at the player's centroid, as the core senses it. */
+  chemistry: { columns: number; rows: number; attractants: number; atPlayer: number } | null;
+  // The microscope to scale and the lab (issue 18, docs/lab.md).
+  /** The scene's scale and time-lapse, and the scale bar the last frame showed. */
+  microscope: MicroscopeReport | null;
+  /** The lab's tools, in lab mode only. */
+  lab: LabSnapshot | null;
+}
+
+export interface MicroscopeReport {
+  micrometresPerUnit: number;
+  timeFactor: number;
+  scaleBar: ScaleBar | null;
 }
 
 /** What the page knows besides the state buffer. */
@@ -87,6 +143,10 @@ export interface SnapshotContext {
   qualityAuto: boolean;
   hints: boolean;
   rims?: RimReport | null;
+  optics: Optics;
+  microscope?: MicroscopeReport | null;
+  lab?: LabSnapshot | null;
+  dangerMarkers?: number;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -109,6 +169,10 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     hints: c.hints,
     notice: c.notice,
     rims: c.rims ?? null,
+    optics: c.optics,
+    microscope: c.microscope ?? null,
+    lab: c.lab ?? null,
+    dangerMarkers: c.dangerMarkers ?? 0,
   };
   if (!s) {
     return {
@@ -116,7 +180,8 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
       frame: 0,
       time: 0,
       player: null,
-      counts: { amoebas: 0, platelets: 0, agar: 0, particles: 0, bodies: 0, rigidCells: 0 },
+      playerCells: [],
+      counts: { amoebas: 0, platelets: 0, agar: 0, particles: 0, bodies: 0, rigidCells: 0, bacteria: 0 },
       leaked: 0,
       absorbed: { agar: 0, rigidCells: 0 },
       consumed: { agar: 0, rigidCells: 0 },
@@ -128,6 +193,9 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
       nearestAgar: null,
       nearestRigidCell: null,
       absorbableRigidCells: 0,
+      rivals: [],
+      playerEngulfed: { being: false, done: false },
+      chemistry: null,
     };
   }
   const p = F.playerIndex(s);
@@ -140,6 +208,17 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     frame: s.frame,
     time: s.time,
     player: p >= 0 ? { x: px, y: py, area: s.amoebaArea(p), particles: s.amoebaParticleCount(p), links: s.amoebaVertexCount(p) } : null,
+    playerCells: F.playerCells(s).map((i) => ({
+      id: s.amoebaId(i),
+      x: s.amoebaCentroidX(i),
+      y: s.amoebaCentroidY(i),
+      area: s.amoebaArea(i),
+      particles: s.amoebaParticleCount(i),
+      canDivide: (s.amoebaFlags(i) & AmoebaFlag.CanDivide) !== 0,
+      remodel: s.amoebaRemodel(i) === Remodel.Dividing ? 'dividing' : s.amoebaRemodel(i) === Remodel.Fusing ? 'fusing' : null,
+      progress: s.amoebaRemodelProgress(i),
+      fuseCooldown: s.amoebaFuseCooldown(i),
+    })),
     counts: {
       amoebas: s.amoebaCount,
       platelets,
@@ -147,6 +226,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
       particles: s.particlesInWorld,
       bodies: s.dynamicBodies,
       rigidCells: F.rigidCellCount(s),
+      bacteria: s.bacteriumCount,
     },
     leaked: s.leaked,
     absorbed: p >= 0 ? { agar: s.amoebaAgarInside(p), rigidCells: s.amoebaRigidInside(p) } : { agar: 0, rigidCells: 0 },
@@ -159,7 +239,37 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     nearestAgar: p >= 0 ? nearestAgar(s, px, py) : null,
     nearestRigidCell: p >= 0 ? nearestRigidCell(s, px, py) : null,
     absorbableRigidCells: F.absorbableRigidCells(s),
+    rivals: rivals(s),
+    playerEngulfed: {
+      being: p >= 0 && (s.amoebaFlags(p) & AmoebaFlag.BeingEngulfed) !== 0,
+      done: p >= 0 && (s.amoebaFlags(p) & AmoebaFlag.Engulfed) !== 0,
+    },
+    chemistry: s.chemistryColumns > 0 ? chemistry(s) : null,
   };
+}
+
+function rivals(s: StateBuffer): RivalInfo[] {
+  const out: RivalInfo[] = [];
+  for (let i = 0; i < s.amoebaCount; i++) {
+    const f = s.amoebaFlags(i);
+    if (!(f & AmoebaFlag.Rival)) continue;
+    out.push({
+      x: s.amoebaCentroidX(i),
+      y: s.amoebaCentroidY(i),
+      area: s.amoebaArea(i),
+      canEatPlayer: (f & AmoebaFlag.CanEatPlayer) !== 0,
+      playerCanEat: (f & AmoebaFlag.PlayerCanEat) !== 0,
+      engulfingPlayer: (f & AmoebaFlag.EngulfingPlayer) !== 0,
+      engulfed: (f & AmoebaFlag.Engulfed) !== 0,
+    });
+  }
+  return out;
+}
+
+function chemistry(s: StateBuffer): NonNullable<Snapshot['chemistry']> {
+  const columns = s.chemistryColumns,
+    rows = s.chemistryRows;
+  return { columns, rows, attractants: Math.round(s.chemistryCellCount / (columns * rows)), atPlayer: s.playerConcentration };
 }
 
 /** FNV-1a over every word of the state buffer (the core's hash word taken as 0); equals the

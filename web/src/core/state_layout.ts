@@ -25,11 +25,13 @@ export const Section = {
   Agar: 3,
   Particles: 4,
   Events: 5,
+  Bacteria: 6,
+  Chemistry: 7,
 } as const;
 export type Section = (typeof Section)[keyof typeof Section];
 
 /** Words per record now, by section index (0: unused section). */
-export const STRIDE: readonly number[] = [2, 20, 17, 8, 8, 8, 0, 0];
+export const STRIDE: readonly number[] = [2, 23, 17, 8, 8, 8, 10, 1];
 
 /** Header words. */
 export const HeaderWord = {
@@ -53,6 +55,10 @@ export const HeaderWord = {
   dormantRigidCells: 49, // u32
   substeps: 50, // u32
   hash: 51, // u32
+  chemistryColumns: 52, // u32
+  chemistryRows: 53, // u32
+  playerConcentration: 54, // f32 (amount/m²)
+  playerCells: 55, // u32
 } as const;
 export type HeaderWord = (typeof HeaderWord)[keyof typeof HeaderWord];
 
@@ -85,6 +91,9 @@ export const AmoebaWord = {
   rigidConsumed: 17, // u32
   areaConsumed: 18, // f32 (m²)
   startParticles: 19, // u32 (particles)
+  remodel: 20, // u32
+  remodelProgress: 21, // f32
+  fuseCooldown: 22, // f32 (s)
 } as const;
 export type AmoebaWord = (typeof AmoebaWord)[keyof typeof AmoebaWord];
 
@@ -146,14 +155,49 @@ export const EventWord = {
 } as const;
 export type EventWord = (typeof EventWord)[keyof typeof EventWord];
 
+/** Words of a bacteria record (section 6), from the record's first word. */
+export const BacteriumWord = {
+  id: 0, // u32
+  x: 1, // f32 (m)
+  y: 2, // f32 (m)
+  angle: 3, // f32 (rad)
+  length: 4, // f32 (m)
+  width: 5, // f32 (m)
+  segments: 6, // u32
+  stage: 7, // u32
+  owner: 8, // u32
+  flags: 9, // u32
+} as const;
+export type BacteriumWord = (typeof BacteriumWord)[keyof typeof BacteriumWord];
+
+/** Words of a chemistry record (section 7), from the record's first word. */
+export const ChemistryCellWord = {
+  concentration: 0, // f32 (amount/m²)
+} as const;
+export type ChemistryCellWord = (typeof ChemistryCellWord)[keyof typeof ChemistryCellWord];
+
 /** Bits of the amoebaFlags word. */
 export const AmoebaFlag = {
   Player: 1, // the player's cell
   Moving: 2, // moving this step
   Consuming: 4, // consuming
-  Frozen: 8, // frozen while it swallows a rigid cell
+  Frozen: 8, // frozen while it swallows a rigid cell or engulfs an amoeba, or while it is engulfed
+  CanDivide: 16, // a split pressed now would divide it (big enough, not swallowing, room for another cell)
+  Rival: 32, // a rival: an AI cell that hunts and can engulf cells smaller by the absorption ratio
+  CanEatPlayer: 64, // big enough to engulf the player's cell now (the red marker)
+  PlayerCanEat: 128, // small enough for the player's cell to engulf it now
+  Engulfing: 256, // pulling another amoeba in now
+  EngulfingPlayer: 512, // pulling the player's cell in now
+  BeingEngulfed: 1024, // being pulled into another amoeba now
+  Engulfed: 2048, // inside another amoeba (engulfed, or being digested)
 } as const;
 export type AmoebaFlag = (typeof AmoebaFlag)[keyof typeof AmoebaFlag];
+
+/** Bits of the bacteriumFlags word. */
+export const BacteriumFlag = {
+  Tumbling: 1, // tumbling (turning in place) rather than running
+} as const;
+export type BacteriumFlag = (typeof BacteriumFlag)[keyof typeof BacteriumFlag];
 
 /** Bits of the softBodyFlags word. */
 export const SoftBodyFlag = {
@@ -186,6 +230,11 @@ export const EventType = {
   Consumed: 4, // consumed: the object shrank to its smallest scale and is gone; the cell grows by `size` times the scene's growth
   ImproperEntry: 5, // improper entry: an object is inside a cell without having been absorbed (thesis 4.2.2)
   AbsorptionFailed: 6, // absorption failed: the object ended wholly outside and is free again
+  Divided: 7, // divided: the cell `cell` was cut in two; `subject` is the new daughter, `size` its area, (x, y) the seam
+  Fused: 8, // fused: the cell `subject` joined the cell `cell` and is gone; `size` its area, (x, y) the seam
+  EngulfingStarted: 9, // engulfing started: an amoeba (`cell`) began to pull another (`subject`, kind amoeba) in
+  Engulfed: 10, // engulfed: the amoeba `subject` ended wholly inside the amoeba `cell`; `size` is its full-size area
+  EngulfingFailed: 11, // engulfing failed: the amoeba `subject` ended outside and is free again
 } as const;
 export type EventType = (typeof EventType)[keyof typeof EventType];
 
@@ -194,8 +243,18 @@ export const ObjectKind = {
   Agar: 1, // agar
   RigidCell: 2, // rigid cell
   Particle: 3, // particle
+  Bacterium: 4, // bacterium
+  Amoeba: 5, // amoeboid cell
 } as const;
 export type ObjectKind = (typeof ObjectKind)[keyof typeof ObjectKind];
+
+/** Values of remodel. */
+export const Remodel = {
+  None: 0, // none
+  Dividing: 1, // dividing: the furrow is being drawn in
+  Fusing: 2, // fusing: the touching links are being drawn together
+} as const;
+export type Remodel = (typeof Remodel)[keyof typeof Remodel];
 
 /** Typed readers of every field by name. StateBuffer sets the views, the base word and the
  * section table (absolute offsets, counts, strides) after validating them. */
@@ -250,6 +309,14 @@ export abstract class StateLayoutReader {
   get substeps(): number { return this.u32[this.base + 50]!; }
   /** state hash: FNV-1a (32-bit, offset basis 2166136261, prime 16777619) over every byte of the buffer, little-endian, with this word taken as 0. Same scene, seed and inputs give the same hash; replays compare it */
   get hash(): number { return this.u32[this.base + 51]!; }
+  /** columns of the chemical field's grid over the dish bounds (words 10–13), or 0 without chemistry; a cell is (boundsMaxX − boundsMinX) / columns wide */
+  get chemistryColumns(): number { return this.u32[this.base + 52]!; }
+  /** rows of the chemical field's grid, or 0 without chemistry */
+  get chemistryRows(): number { return this.u32[this.base + 53]!; }
+  /** attractant 0 at the player's centroid (bilinear, as the core senses it), or 0 (amount/m²) */
+  get playerConcentration(): number { return this.f32[this.base + 54]!; }
+  /** the player's cells now (division adds them, fusion removes them; their records have the `player` flag) */
+  get playerCells(): number { return this.u32[this.base + 55]!; }
 
   // 0 vertices
   get vertexCount(): number { return this.cnt[0]!; }
@@ -300,6 +367,12 @@ export abstract class StateLayoutReader {
   amoebaAreaConsumed(i: number): number { return this.f32[this.off[1]! + i * this.str[1]! + 18]!; }
   /** particles the cell started with (the rest were added by growth) (particles) */
   amoebaStartParticles(i: number): number { return this.u32[this.off[1]! + i * this.str[1]! + 19]!; }
+  /** division or fusion under way (below) */
+  amoebaRemodel(i: number): number { return this.u32[this.off[1]! + i * this.str[1]! + 20]!; }
+  /** how far the furrow or the zipper is drawn, 0..1 */
+  amoebaRemodelProgress(i: number): number { return this.f32[this.off[1]! + i * this.str[1]! + 21]!; }
+  /** time left before the cell may fuse with a sister (0: it may) (s) */
+  amoebaFuseCooldown(i: number): number { return this.f32[this.off[1]! + i * this.str[1]! + 22]!; }
 
   // 2 softBodies
   get softBodyCount(): number { return this.cnt[2]!; }
@@ -388,4 +461,32 @@ export abstract class StateLayoutReader {
   eventSize(i: number): number { return this.f32[this.off[5]! + i * this.str[5]! + 5]!; }
   /** the amoeba involved (its id) */
   eventCell(i: number): number { return this.u32[this.off[5]! + i * this.str[5]! + 6]!; }
+
+  // 6 bacteria
+  get bacteriumCount(): number { return this.cnt[6]!; }
+  /** object id */
+  bacteriumId(i: number): number { return this.u32[this.off[6]! + i * this.str[6]! + 0]!; }
+  /** centre x (m) */
+  bacteriumX(i: number): number { return this.f32[this.off[6]! + i * this.str[6]! + 1]!; }
+  /** centre y (m) */
+  bacteriumY(i: number): number { return this.f32[this.off[6]! + i * this.str[6]! + 2]!; }
+  /** the axis's angle (tail to head) (rad) */
+  bacteriumAngle(i: number): number { return this.f32[this.off[6]! + i * this.str[6]! + 3]!; }
+  /** end to end, at the current scale (m) */
+  bacteriumLength(i: number): number { return this.f32[this.off[6]! + i * this.str[6]! + 4]!; }
+  /** circle diameter, at the current scale (m) */
+  bacteriumWidth(i: number): number { return this.f32[this.off[6]! + i * this.str[6]! + 5]!; }
+  /** circles fused along the axis */
+  bacteriumSegments(i: number): number { return this.u32[this.off[6]! + i * this.str[6]! + 6]!; }
+  /** stage, as for agar */
+  bacteriumStage(i: number): number { return this.u32[this.off[6]! + i * this.str[6]! + 7]!; }
+  /** the amoeba's id from the start of absorption, else 0 */
+  bacteriumOwner(i: number): number { return this.u32[this.off[6]! + i * this.str[6]! + 8]!; }
+  /** flags (below) */
+  bacteriumFlags(i: number): number { return this.u32[this.off[6]! + i * this.str[6]! + 9]!; }
+
+  // 7 chemistry
+  get chemistryCellCount(): number { return this.cnt[7]!; }
+  /** concentration at the cell's centre (amount/m²) */
+  chemistryCellConcentration(i: number): number { return this.f32[this.off[7]! + i * this.str[7]! + 0]!; }
 }

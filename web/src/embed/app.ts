@@ -12,7 +12,9 @@ import { markStartup } from '../app/startup_marks';
 import { sceneFor, type LaunchParams, type Mode } from '../app/url_params';
 import { loadPhagoCore, wasmAssetUrl, type PhagoCore } from '../core/phago_core';
 import { Camera } from '../render/camera';
+import { DEFAULT_OPTICS, type Optics } from '../render/optics';
 import { prepareTextureImages } from '../render/texture_images';
+import type { LabActions } from '../ui/lab_panel';
 import { Ui } from '../ui/ui';
 import { Emitter } from './events';
 import { EmbedOptionError } from './options';
@@ -67,6 +69,7 @@ export class PhagoApp {
     this.ui = new Ui(
       {
         choose: (m) => (this.session ? this.session.choose(m) : void (this.early.mode = m)),
+        play: (scene) => this.session?.play(scene),
         resume: () => this.session?.resume(),
         restart: () => this.session?.restart(),
         newDish: () => this.session?.newDish(),
@@ -74,7 +77,9 @@ export class PhagoApp {
         pause: () => this.session?.pause('user'),
         changeSettings: (p) => (this.session ? this.session.changeSettings(p) : void this.early.settings.push(p)),
         consumeButton: (h) => this.session?.consumeButton(h),
+        splitButton: (h) => this.session?.splitButton(h),
         toggleMute: () => this.session?.toggleMute(),
+        lab: forwardLab(() => this.session?.lab ?? null),
       },
       container,
     );
@@ -273,6 +278,7 @@ export class PhagoApp {
           quality: null,
           qualityAuto: false,
           hints: false,
+          optics: params?.optics ?? DEFAULT_OPTICS,
         });
   }
 
@@ -289,9 +295,21 @@ export class PhagoApp {
   }
 
   /** Mutes or unmutes the sound (the same setting as M and the speaker button). */
+  /** A split tap: pressed and released, so the next step sees it turn on once. */
+  split(): void {
+    this.session?.splitButton(true);
+    this.session?.splitButton(false);
+  }
+
   setMuted(muted: boolean): void {
     this.config.muted = muted;
     this.session?.changeSettings({ muted });
+  }
+
+  /** Switches the imaging mode (the same setting as O and the settings panel). */
+  setOptics(optics: Optics): void {
+    if (this.session) this.session.changeSettings({ optics });
+    else this.early.settings.push({ optics });
   }
 
   /** Frees the session (world, renderer, WebGL context, canvas, listeners), drops the wasm module
@@ -364,4 +382,19 @@ async function loadCore(progress: (f: number) => void): Promise<PhagoCore> {
   const core = await loadPhagoCore({ wasmModule });
   markStartup('core-ready');
   return core;
+}
+
+/** The lab's toolbar actions, forwarded to whichever session runs when they happen. */
+function forwardLab(lab: () => LabActions | null): LabActions {
+  return {
+    tool: (t) => lab()?.tool(t),
+    togglePause: () => lab()?.togglePause(),
+    step: () => lab()?.step(),
+    realTime: (on) => lab()?.realTime(on),
+    closeCard: () => lab()?.closeCard(),
+    nextObject: () => lab()?.nextObject(),
+    trackSelected: () => lab()?.trackSelected(),
+    stopTrack: () => lab()?.stopTrack(),
+    downloadCsv: () => lab()?.downloadCsv(),
+  };
 }

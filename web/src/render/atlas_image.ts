@@ -4,7 +4,19 @@
 // so mipmaps do not bleed between them.
 import { createRng } from './rng';
 import { membraneProfile } from './membrane';
-import { canvas2d, drawBlurredObjects, drawCocci, drawGranule, drawPlatelets, drawSoftDot, drawSplat, type Canvas2D, type Ctx2D } from './textures';
+import { drawMembraneOpl, drawParameciumOpl, drawRedCellOpl, drawSplatOpl } from './opl_images';
+import {
+  canvas2d,
+  drawBacillus,
+  drawBlurredObjects,
+  drawCocci,
+  drawGranule,
+  drawPlatelets,
+  drawSoftDot,
+  drawSplat,
+  type Canvas2D,
+  type Ctx2D,
+} from './textures';
 import { bodyLayout, drawCilium, drawFoodVacuole, drawNucleus, drawParameciumBody, drawRosette, drawVacuole, type BodyLayout } from './textures_paramecium';
 
 export const ATLAS_SIZE = 1024;
@@ -22,6 +34,7 @@ export const REGIONS = {
   white: { x: 952, y: 472, w: 16, h: 16 },
   arrow: { x: 512, y: 600, w: 64, h: 72 },
   chevron: { x: 584, y: 600, w: 64, h: 56 },
+  danger: { x: 800, y: 600, w: 64, h: 72 },
   splat: { x: 0, y: 520, w: 64, h: 64 },
   lobe: { x: 72, y: 520, w: 64, h: 64 },
   granule: { x: 144, y: 520, w: 32, h: 32 },
@@ -31,6 +44,7 @@ export const REGIONS = {
   puff: { x: 0, y: 656, w: 128, h: 128 },
   membrane: { x: 136, y: 656, w: 256, h: 64 },
   blurred: { x: 0, y: 792, w: 128, h: 128 },
+  bacillus: { x: 664, y: 600, w: 128, h: 48 },
 } as const;
 export type RegionName = keyof typeof REGIONS;
 /** Horizontal step between the out-of-focus object images, from REGIONS.blurred. */
@@ -94,8 +108,9 @@ function drawPuff(ctx: Ctx2D, ox: number, oy: number, size: number, seed: number
   ctx.putImageData(img, ox, oy);
 }
 
-/** The green arrow over an absorbable rigid cell, pointing down, with a dark outline. */
-function drawArrow(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {
+/** The green arrow over an absorbable rigid cell (or, in `danger` red, over a cell that can eat
+ * the player: Agar.io's colour rule), pointing down, with a dark outline. */
+function drawArrow(ctx: Ctx2D, ox: number, oy: number, w: number, h: number, danger = false): void {
   ctx.save();
   ctx.translate(ox + w / 2, oy);
   const path = new Path2D();
@@ -108,12 +123,12 @@ function drawArrow(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): vo
   path.lineTo(-9, h * 0.5);
   path.closePath();
   ctx.lineJoin = 'round';
-  ctx.strokeStyle = 'rgba(8,40,16,0.9)';
+  ctx.strokeStyle = danger ? 'rgba(48,6,6,0.9)' : 'rgba(8,40,16,0.9)';
   ctx.lineWidth = 5;
   ctx.stroke(path);
   const g = ctx.createLinearGradient(0, 6, 0, h - 6);
-  g.addColorStop(0, '#7df08f');
-  g.addColorStop(1, '#1fae45');
+  g.addColorStop(0, danger ? '#ff8a7a' : '#7df08f');
+  g.addColorStop(1, danger ? '#d91e1e' : '#1fae45');
   ctx.fillStyle = g;
   ctx.fill(path);
   ctx.restore();
@@ -138,15 +153,29 @@ function drawChevron(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): 
   ctx.restore();
 }
 
+/** What the atlas's texels say: how much light passes (bright field), or the optical path length
+ * (opl_images.ts: the other imaging modes), region for region in the same layout, so the layers'
+ * meshes and particles draw either without a change. */
+export type AtlasKind = 'transmission' | 'opl';
+
 /** Draws every region of the atlas for `seed` on a new ATLAS_SIZE² canvas (an OffscreenCanvas in
- * a worker). Pure drawing, no PixiJS: texture_worker.ts runs it off the main thread. */
-export function drawAtlasImage(seed: number): Canvas2D {
+ * a worker). Pure drawing, no PixiJS: texture_worker.ts runs it off the main thread. The OPL atlas
+ * redraws the bodies (red cells, paramecia, the amoeba's membrane band) as optical path lengths;
+ * the small things keep their bright-field images, whose absorbance stands for their OPL. */
+export function drawAtlasImage(seed: number, kind: AtlasKind = 'transmission'): Canvas2D {
   const [c, ctx] = canvas2d(ATLAS_SIZE, ATLAS_SIZE);
   const R = REGIONS;
-  drawPlatelets(ctx, R.platelets.x, R.platelets.y, seed, R.platelets.w / 2);
+  const opl = kind === 'opl';
   const body = parameciumBody();
-  drawParameciumBody(ctx, R.paramecium0.x, R.paramecium0.y, body, seed ^ 0x9a1);
-  drawParameciumBody(ctx, R.paramecium1.x, R.paramecium1.y, body, seed ^ 0x3c7);
+  if (opl) {
+    drawRedCellOpl(ctx, R.platelets.x, R.platelets.y, seed, R.platelets.w / 2);
+    drawParameciumOpl(ctx, R.paramecium0.x, R.paramecium0.y, body, seed ^ 0x9a1);
+    drawParameciumOpl(ctx, R.paramecium1.x, R.paramecium1.y, body, seed ^ 0x3c7);
+  } else {
+    drawPlatelets(ctx, R.platelets.x, R.platelets.y, seed, R.platelets.w / 2);
+    drawParameciumBody(ctx, R.paramecium0.x, R.paramecium0.y, body, seed ^ 0x9a1);
+    drawParameciumBody(ctx, R.paramecium1.x, R.paramecium1.y, body, seed ^ 0x3c7);
+  }
   drawNucleus(ctx, R.nucleus.x, R.nucleus.y, R.nucleus.w, R.nucleus.h, seed);
   drawVacuole(ctx, R.vacuole.x, R.vacuole.y, R.vacuole.w);
   drawRosette(ctx, R.rosette.x, R.rosette.y, R.rosette.w, seed);
@@ -156,13 +185,17 @@ export function drawAtlasImage(seed: number): Canvas2D {
   ctx.fillRect(R.white.x, R.white.y, R.white.w, R.white.h);
   drawArrow(ctx, R.arrow.x, R.arrow.y, R.arrow.w, R.arrow.h);
   drawChevron(ctx, R.chevron.x, R.chevron.y, R.chevron.w, R.chevron.h);
-  drawSplat(ctx, R.splat.x, R.splat.y, R.splat.w);
+  drawArrow(ctx, R.danger.x, R.danger.y, R.danger.w, R.danger.h, true);
+  if (opl) drawSplatOpl(ctx, R.splat.x, R.splat.y, R.splat.w);
+  else drawSplat(ctx, R.splat.x, R.splat.y, R.splat.w);
   drawSoftDot(ctx, R.lobe.x, R.lobe.y, R.lobe.w, 0.75);
   drawGranule(ctx, R.granule.x, R.granule.y, R.granule.w);
   drawCocci(ctx, R.coccus.x, R.coccus.y, R.diplococcus.x, R.diplococcus.y, R.coccus.w);
+  drawBacillus(ctx, R.bacillus.x, R.bacillus.y, R.bacillus.w, R.bacillus.h);
   drawRing(ctx, R.ring.x, R.ring.y, R.ring.w);
   drawPuff(ctx, R.puff.x, R.puff.y, R.puff.w, seed);
-  drawMembrane(ctx, R.membrane.x, R.membrane.y, R.membrane.w, R.membrane.h);
+  if (opl) drawMembraneOpl(ctx, R.membrane.x, R.membrane.y, R.membrane.w, R.membrane.h);
+  else drawMembrane(ctx, R.membrane.x, R.membrane.y, R.membrane.w, R.membrane.h);
   drawBlurredObjects(ctx, R.blurred.x, R.blurred.y, BLURRED_STEP, seed, R.blurred.w);
 
   return c;

@@ -8,9 +8,11 @@ import { h, setText } from './dom';
 import { FpsOverlay } from './fps_overlay';
 import { GameOverPanel } from './game_over';
 import { HelpPanel } from './help_panel';
+import { LabPanel, type LabActions } from './lab_panel';
 import { Hud } from './hud';
 import { LoadingView } from './loading';
 import { PauseMenu } from './pause_menu';
+import { ScaleBarView } from './scale_bar';
 import { SettingsPanel } from './settings_panel';
 import { StartScreen } from './start_screen';
 import { TouchControls } from './touch_controls';
@@ -18,6 +20,8 @@ import { adoptStyles } from './styles';
 
 export interface UiActions {
   choose(mode: Mode): void;
+  /** A game round in `scene` (the start screen's Chase, Survival). */
+  play(scene: string): void;
   resume(): void;
   restart(): void;
   newDish(): void;
@@ -25,7 +29,10 @@ export interface UiActions {
   pause(): void;
   changeSettings(patch: Partial<Settings>): void;
   consumeButton(held: boolean): void;
+  splitButton(held: boolean): void;
   toggleMute(): void;
+  /** The lab's toolbar and card (lab mode only). */
+  lab: LabActions;
 }
 
 export class Ui {
@@ -40,6 +47,8 @@ export class Ui {
   readonly fps: FpsOverlay;
   readonly touch: TouchControls;
   readonly loading: LoadingView;
+  readonly lab: LabPanel;
+  readonly scaleBar: ScaleBarView;
   private readonly notice: HTMLElement;
   private readonly noticeText: HTMLElement;
   private readonly errorBox: HTMLElement;
@@ -73,7 +82,7 @@ export class Ui {
     this.simHelp = h(
       'div',
       { class: 'phago-help-line', id: 'help-line', hidden: true },
-      'hold mouse or arrows / WASD: crawl · Q: consume · - + or wheel: zoom · Esc: pause · M: mute · F: FPS · H: help',
+      'hold mouse or arrows / WASD: crawl · Q: consume · Space: split · O: optics · - + or wheel: zoom · Esc: pause · M: mute · H: help',
     );
     const loadingEl = h(
       'div',
@@ -103,7 +112,10 @@ export class Ui {
       () => actions.toggleMute(),
     );
     this.fps = new FpsOverlay();
-    this.touch = new TouchControls((held) => actions.consumeButton(held));
+    this.touch = new TouchControls(
+      (held) => actions.consumeButton(held),
+      (held) => actions.splitButton(held),
+    );
     this.noticeText = h('span', {});
     this.notice = h(
       'div',
@@ -111,7 +123,10 @@ export class Ui {
       this.noticeText,
       h('button', { class: 'notice-close', 'aria-label': 'Dismiss', onclick: () => this.hideNotice() }, '×'),
     );
-    this.root.append(this.hud.el, this.fps.el, this.touch.el, this.notice);
+    this.lab = new LabPanel(actions.lab);
+    this.lab.visible = false;
+    this.scaleBar = new ScaleBarView();
+    this.root.append(this.lab.svg, this.scaleBar.el, this.lab.el, this.hud.el, this.fps.el, this.touch.el, this.notice);
 
     this.dialogs = new Dialogs(this.root);
     const closeSub = () => {
@@ -121,6 +136,7 @@ export class Ui {
     this.settings = new SettingsPanel((patch) => actions.changeSettings(patch), closeSub);
     this.start = new StartScreen({
       choose: (mode) => actions.choose(mode),
+      play: (scene) => actions.play(scene),
       settings: () => this.dialogs.push(this.settings),
       help: () => this.dialogs.push(this.help),
     });
@@ -179,5 +195,7 @@ export class Ui {
     this.hud.visible = false;
     this.touch.visible = false;
     this.simulationHelp = false;
+    this.lab.visible = false;
+    this.scaleBar.visible = false;
   }
 }
