@@ -234,9 +234,9 @@ void Division::beforeStep(Population& pop, b2World& world, bool splitPressed, b2
       if (cell.links()[(at + 1) % cell.links().size()] == b && cell.insertLinkAt(at)) break;
     }
     const float end = std::fmax(rules_.furrowTime, f.t0 + 0.2f);
-    draw(f.pulls, cell.restLength(), (f.elapsed - f.t0) / (end - f.t0));
+    draw(f.pulls, cell.cortexLength(), (f.elapsed - f.t0) / (end - f.t0));
   }
-  for (Zipper& z : zippers_) draw(z.pulls, pop.amoeba(z.cell)->restLength(), z.elapsed / rules_.fuseTime);
+  for (Zipper& z : zippers_) draw(z.pulls, pop.amoeba(z.cell)->cortexLength(), z.elapsed / rules_.fuseTime);
   // A daughter whose new links could not all be placed (no clear gap) catches up, a link a step.
   for (auto& a : pop.amoebas)
     if (!a->remodelling && a->dividedAt > -1e29) a->growMembrane();
@@ -246,6 +246,8 @@ void Division::afterStep(Population& pop, b2World& world, uint32_t& nextId, floa
   // A furrow or zipper that has not closed this long after its schedule gives up rather than
   // cut a chain across a gap its links cannot span.
   constexpr float kGrace = 0.6f;
+  // The pulls draw toward the cortex's length, well inside the rope's, so the joint that closes
+  // each loop does not snap its links together (and a particle out past them).
   for (size_t k = 0; k < furrows_.size();) {
     Furrow& f = furrows_[k];
     f.elapsed += dt;
