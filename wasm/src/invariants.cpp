@@ -103,7 +103,8 @@ std::optional<Violation> checkInvariants(const World& w) {
     std::vector<b2Vec2> ring;
     for (const b2Body* b : r->outer()) ring.push_back(b->GetPosition());
     if (!pointInPolygon(ring.data(), ring.size(), r->position()))
-      return Violation{"kernel inside its ring", "rigid cell " + std::to_string(r->id()), ""};
+      return Violation{"kernel inside its ring", "rigid cell " + std::to_string(r->id()),
+                       "stage " + std::to_string(int(r->stage)) + " at scale " + str(r->scale())};
   }
   return checkState(w);
 }
