@@ -158,8 +158,8 @@ TEST(Area, ConsumingWhatIsInsideNeverShrinksTheCell) {
 
 TEST(Area, ASwallowedCellMakesRoomForItselfInsteadOfSqueezingTheCytoplasm) {
   // A paramecium pulled in takes its place in the chain beside the cytoplasm (a phagosome):
-  // the target rises by its area at its current scale, a little each step, and falls as it
-  // is digested, while the cytoplasm's share never changes.
+  // the target rises by its area at its current scale, a little each step, and falls once it
+  // is being digested (its ring shrinks, World::inclusions), while the cytoplasm's share never changes.
   auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":100},
     "amoebas":[{"x":-20,"y":0,"radius":9,"player":true,"speed":4}],
     "rigidCells":[{"at":[[-4,0]],"length":12,"speed":0}]})");
