@@ -392,7 +392,7 @@ ${rows(
 
 - area drift: largest |polygon area − held| / held of the player's chain over the session, where held is its initial
   area plus the area of the agar it took in on the way (the area target makes room for what the cell holds, \`wasm/src/cell_area.h\`);
-- link stretch: largest link length / rest length (the rope cap is ${JSON.parse(readFileSync(scene('demo'), 'utf8')).amoebas[0].chain.maxStretch});
+- link stretch: largest link length / rest length (the rope holds a link at its rest length; the cap every step is checked against is ${JSON.parse(readFileSync(scene('demo'), 'utf8')).amoebas[0].chain.maxStretch} + 0.02);
 - platelet return error: distance of a platelet's kernel from its anchor 5 s after a 0.5 s push, world units;
 - path deviation: distance between the player's centroid and the reference's after 10 s of the same input;
 - energy drift: |kinetic energy ratio after 10 s − the reference's| in a closed undamped box of agar;
