@@ -128,7 +128,16 @@ void Absorption::PreSolve(b2Contact* contact, const b2Manifold*) {
 
 bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, int32) {
   const b2Body* b = fixture->GetBody();
-  if (!pop_ || kindOf(b) != Kind::Chain) return true;
+  if (!pop_) return true;
+  if (kindOf(b) == Kind::RigidCell) {
+    // A rigid cell being digested is smaller than its digester's particles near the end: pressed
+    // by them its kernel left its ring. Its ring still holds them off; its own joints hold the kernel.
+    const RigidCell* r = pop_->rigidCell(idOf(b));
+    if (!r || r->stage != Stage::Consuming || b != r->kernel()) return true;
+    const Amoeba* cell = pop_->amoeba(r->owner);
+    return !(cell && &cell->particles() == particles);
+  }
+  if (kindOf(b) != Kind::Chain) return true;
   const Amoeba* chain = pop_->amoeba(idOf(b));
   for (const auto& a : pop_->amoebas) {
     if (&a->particles() != particles) continue;
@@ -145,6 +154,7 @@ void Absorption::updateFilters(Population& pop) {
   for (auto& a : pop.amoebas) {
     bool holds = false;
     for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage >= Stage::Absorbed);
+    for (const auto& r : pop.rigidCells) holds = holds || (r->owner == a->id() && r->stage == Stage::Consuming);
     a->setParticleFilter(a->stage != Stage::Free || holds);
   }
 }
@@ -494,6 +504,7 @@ void Absorption::consume(Population& pop, bool playerConsumes, EventList& events
   for (uint32_t id : doneAgar) pop.remove(pop.agar, id);
   for (uint32_t id : doneRigid) pop.remove(pop.rigidCells, id);
   for (uint32_t id : doneBacteria) pop.remove(pop.bacteria, id);
+  updateFilters(pop); // a rigid cell's kernel being digested passes its digester's particles
   // Engulfed rivals shrink the same way; the player's cell is never digested (its round is over).
   std::vector<uint32_t> doneAmoebas;
   for (auto& prey : pop.amoebas) {

@@ -54,9 +54,9 @@ bool World::populate(uint32_t seed, std::string& error) {
     placer.reserve(b2Vec2(spec.x, spec.y), keepClear);
   }
   if (player_) goal_ = player_->centroid();
-  // An engulfed cell's particles pass through its captor's links (absorption.cpp).
-  for (const auto& a : pop_.amoebas)
-    if (a->isRival()) world_.SetContactFilter(&absorption_);
+  // An engulfed cell's particles pass through its captor's links, a digester's through the
+  // kernel it digests (absorption.cpp).
+  world_.SetContactFilter(&absorption_);
   // Objects given by position are reserved first, at their largest size (as positions.cpp
   // checks them), so no object placed by count lands on one of any kind.
   for (const auto& g : scene_.rigidCells)
