@@ -314,6 +314,7 @@ void Absorption::consume(Population& pop, bool playerConsumes, EventList& events
   for (uint32_t id : doneAgar) pop.remove(pop.agar, id);
   for (uint32_t id : doneRigid) pop.remove(pop.rigidCells, id);
   for (uint32_t id : doneBacteria) pop.remove(pop.bacteria, id);
+  updateFilters(pop); // a rigid cell's kernel being digested passes its digester's particles
   consumeAmoebas(pop, playerConsumes, events);
 }
 

@@ -106,17 +106,23 @@ uint32_t Amoeba::linkSerial(const b2Body* link) {
 }
 
 void Amoeba::joinLinks(b2Body* a, b2Body* b) {
+  // The cortex (scene.h ChainSpec): a spring toward the circle's spacing, not a rigid rod at the
+  // membrane's rest length, which with the area held would pin the outline to one perimeter.
   b2DistanceJointDef link;
   link.Initialize(a, b, a->GetPosition(), b->GetPosition());
-  link.length = restLength_;
+  link.length = cortexLength();
+  link.frequencyHz = spec_.chain.tensionHz;
+  link.dampingRatio = spec_.chain.tensionDamping;
   world_.CreateJoint(&link);
-  // Thesis 4.2.2: a distance joint alone stretches under load and opens gaps; a rope caps it.
+  // Thesis 4.2.2: a spring alone stretches under load and opens gaps; a rope caps it. The rope is
+  // the membrane itself, unfolded: at its rest length. Past that the solver only lets a pile
+  // press it by its slop (ChainSpec::maxStretch), not by the cortex's own give as well.
   b2RopeJointDef cap;
   cap.bodyA = a;
   cap.bodyB = b;
   cap.localAnchorA.SetZero();
   cap.localAnchorB.SetZero();
-  cap.maxLength = restLength_ * spec_.chain.maxStretch;
+  cap.maxLength = restLength_;
   world_.CreateJoint(&cap);
 }
 
@@ -191,7 +197,7 @@ double Amoeba::heldRoomFactor() const {
 
 void Amoeba::holdInside(float area) {
   if (!area_) return;
-  area_->addArea(area);
+  area_->addRoom(area);
   held_ += area;
   growMembrane();
 }
@@ -494,9 +500,8 @@ void Amoeba::setRestLength(float rest) {
   for (b2Body* b : links_)
     for (b2JointEdge* e = b->GetJointList(); e; e = e->next) {
       if (e->joint->GetBodyA() != b) continue; // each joint once
-      if (e->joint->GetType() == e_distanceJoint) static_cast<b2DistanceJoint*>(e->joint)->SetLength(restLength_);
-      else if (e->joint->GetType() == e_ropeJoint)
-        static_cast<b2RopeJoint*>(e->joint)->SetMaxLength(restLength_ * spec_.chain.maxStretch);
+      if (e->joint->GetType() == e_distanceJoint) static_cast<b2DistanceJoint*>(e->joint)->SetLength(cortexLength());
+      else if (e->joint->GetType() == e_ropeJoint) static_cast<b2RopeJoint*>(e->joint)->SetMaxLength(restLength_);
     }
 }
 

@@ -127,12 +127,18 @@ public:
   b2Vec2 goal() const { return goal_; }
   bool moving() const { return moving_; }
   float restLength() const { return restLength_; }
+  // The cortex springs' length: the circle's spacing, the membrane's rest length without its reserve.
+  float cortexLength() const { return restLength_ / spec_.chain.reserve; }
   float maxStretch() const { return maxStretch_; } // largest link length / rest length
   uint32_t outside() const { return uint32_t(outsideIds_.size()); }
   // Thesis 3.3.1: the cell's area is the sum of its particles' areas.
   float area() const;
   // The chain's area constraint (cell_area.h); null when the spec does not hold the area.
   const CellArea* areaConstraint() const { return area_.get(); }
+  // The area of the objects it holds inside, this step (CellArea::setInclusions).
+  void holdInclusions(float area) {
+    if (area_) area_->setInclusions(area);
+  }
   b2ParticleSystem& particles() const { return *particles_; }
   int32_t particleCount() const { return particles_->GetParticleCount(); }
   int32_t initialParticles() const { return particleTarget0(initialParticles_); } // at the current quality

@@ -120,10 +120,10 @@ std::unique_ptr<Amoeba> Amoeba::divide(size_t i, size_t j, uint32_t id) {
   d->pendingParticles_ = int(std::lround(pendingParticles_ * share));
   pendingParticles_ -= d->pendingParticles_;
   if (area_) {
-    const float target = area_->target(), per = area_->perParticle();
-    const float theirs = float(target * share);
-    area_ = std::make_unique<CellArea>(world_, links_, target - theirs, per);
-    d->area_ = std::make_unique<CellArea>(world_, d->links_, theirs, per);
+    const CellArea::Held held = area_->held();
+    const float per = area_->perParticle();
+    area_ = std::make_unique<CellArea>(world_, links_, held * float(1 - share), per);
+    d->area_ = std::make_unique<CellArea>(world_, d->links_, held * float(share), per);
   }
   return d;
 }
@@ -159,8 +159,8 @@ void Amoeba::fuse(Amoeba& other, size_t a, size_t b) {
   other.cytoplasm_ = 0;
   other.pendingParticles_ = 0;
   if (area_) {
-    const float target = area_->target() + (other.area_ ? other.area_->target() : 0);
-    area_ = std::make_unique<CellArea>(world_, links_, target, area_->perParticle());
+    const CellArea::Held held = other.area_ ? area_->held() + other.area_->held() : area_->held();
+    area_ = std::make_unique<CellArea>(world_, links_, held, area_->perParticle());
   }
   other.area_.reset();
   held_ += other.held_;

@@ -52,7 +52,8 @@ void readAmoeba(JsonReader& r, const json& j, const std::string& p, AmoebaSpec& 
     r.integer(*c, "attractant", p + ".chemotaxis", a.chemotaxis.attractant, -1, SceneLimits::maxAttractants - 1);
     r.number(*c, "sensitivity", p + ".chemotaxis", a.chemotaxis.sensitivity, 0.001f, 1);
   }
-  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density", "friction", "reserve"})) {
+  if (const json* c = r.child(j, "chain", p, {"linkRadius", "linkSpacing", "maxStretch", "density", "friction", "reserve",
+                                                   "tensionHz", "tensionDamping"})) {
     const std::string cp = p + ".chain";
     r.number(*c, "linkRadius", cp, a.chain.linkRadius, 0.1f, 5);
     r.number(*c, "linkSpacing", cp, a.chain.linkSpacing, 0.05f, 10);
@@ -60,6 +61,8 @@ void readAmoeba(JsonReader& r, const json& j, const std::string& p, AmoebaSpec& 
     r.number(*c, "density", cp, a.chain.density, 0.01f, 100);
     r.number(*c, "friction", cp, a.chain.friction, 0, 10);
     r.number(*c, "reserve", cp, a.chain.reserve, 1, 1.5f);
+    r.number(*c, "tensionHz", cp, a.chain.tensionHz, 0.05f, 30);
+    r.number(*c, "tensionDamping", cp, a.chain.tensionDamping, 0, 10);
   }
   if (const json* c = r.child(j, "cytoplasm", p, {"particleRadius", "fill", "damping", "viscosity", "growthPerStep"})) {
     const std::string cp = p + ".cytoplasm";

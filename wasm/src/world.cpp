@@ -54,9 +54,9 @@ bool World::populate(uint32_t seed, std::string& error) {
     placer.reserve(b2Vec2(spec.x, spec.y), keepClear);
   }
   if (player_) goal_ = player_->centroid();
-  // An engulfed cell's particles pass through its captor's links (absorption.cpp).
-  for (const auto& a : pop_.amoebas)
-    if (a->isRival()) world_.SetContactFilter(&absorption_);
+  // An engulfed cell's particles pass through its captor's links, a digester's through the
+  // kernel it digests (absorption.cpp).
+  world_.SetContactFilter(&absorption_);
   // Objects given by position are reserved first, at their largest size (as positions.cpp
   // checks them), so no object placed by count lands on one of any kind.
   for (const auto& g : scene_.rigidCells)
@@ -219,6 +219,20 @@ int World::fullDetailPlatelets() const {
   return n;
 }
 
+float World::inclusions(uint32_t cell) const {
+  // What is being digested is left out: its ring shrinks, and room held for it would fill with
+  // cytoplasm that crowds in and pushes a paramecium's kernel out of its ring (GreedyFeeding).
+  float area = 0;
+  auto add = [&](const auto& o) {
+    if (o.owner == cell && (o.stage == Stage::Absorbing || o.stage == Stage::Absorbed))
+      area += o.area() * o.scale() * o.scale();
+  };
+  for (const auto& g : pop_.agar) add(*g);
+  for (const auto& r : pop_.rigidCells) add(*r);
+  for (const auto& b : pop_.bacteria) add(*b);
+  return area;
+}
+
 void World::stepOnce() {
   const float dt = timeStep();
   updateDetail();
@@ -227,6 +241,7 @@ void World::stepOnce() {
   splitHeld_ = split;
   for (auto& a : pop_.amoebas) {
     if (a->stage == Stage::Free) a->applyGrowth(); // an engulfed cell only shrinks
+    a->holdInclusions(inclusions(a->id()));
     const float speed = absorption_.consuming(*a) ? scene_.absorption.consumeSlowdown : 1.0f;
     if (a->isPlayer()) {
       a->drive(goal_, buttons_ & PHAGO_BUTTON_MOVE, speed);

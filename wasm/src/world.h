@@ -64,6 +64,8 @@ private:
   explicit World(const SceneSpec& scene);
   bool populate(uint32_t seed, std::string& error);
   void stepOnce();
+  // The area of the objects amoeba `cell` holds inside: its area target makes room for them.
+  float inclusions(uint32_t cell) const;
   // Issue 17: where a rival crawls: to a cell it could engulf in sight, else up its attractant's
   // gradient, else to the nearest food in sight, else where its wanderer goes.
   b2Vec2 rivalGoal(const Amoeba& rival, float dt);
