@@ -313,7 +313,7 @@ TEST(Division, ReplayWithDivisionsReachesTheSameHash) {
 
 namespace {
 
-// The chain's length over `reserve` times the circumference of a circle of its area: 1 for a cell
+// The chain's length over `reserve` times the circumference of a circle of its area: the same for a cell
 // whose membrane is what the growth law gives its cytoplasm (the starting cell's), about sqrt 2
 // for a chain that holds two cells' membranes.
 float membraneRatio(const Amoeba& a) {
@@ -343,8 +343,10 @@ TEST(Division, AFusedCellShedsTheSecondMembraneToWithin5PercentOfOneCells) {
   const float settled = membraneRatio(*w->player());
   std::printf("membrane / (reserve x circumference of the area): parent %.3f, fused %.3f (%zu links), 4 s later %.3f (%zu links)\n",
               parent, fused, fusedLinks, settled, w->player()->links().size());
-  EXPECT_GT(fused, 1.25f) << "the joined chain holds both membranes";
-  EXPECT_NEAR(settled, 1.0f, 0.05f);
+  // Against the parent's own ratio: the cortex draws a free cell's outline in below its membrane's
+  // rest length (docs/scenes.md), so a single cell's ratio is under 1.
+  EXPECT_GT(fused / parent, 1.25f) << "the joined chain holds both membranes";
+  EXPECT_NEAR(settled / parent, 1.0f, 0.05f);
   EXPECT_LT(w->player()->links().size(), fusedLinks * 4 / 5) << "the surplus links were shed";
   EXPECT_EQ(w->particleCount(), before.particles);
   EXPECT_EQ(w->particlesOutside(), 0u);
