@@ -314,6 +314,18 @@ b2Vec2 Amoeba::insertionPoint(size_t at) const {
   return 0.5f * (pa + pb) + out * b2Vec2(edge.y, -edge.x);
 }
 
+bool Amoeba::foldsFree(size_t at, b2Vec2 born) const {
+  // Born out of a gap in a concave bend (a daughter's waist at the seam just cut), a link sticking
+  // out at rest length can reach past the next links: its joints would cross the chain.
+  std::vector<b2Vec2> o;
+  o.reserve(links_.size() + 1);
+  for (size_t k = 0; k < links_.size(); ++k) {
+    o.push_back(links_[k]->GetPosition());
+    if (k == at) o.push_back(born);
+  }
+  return isSimplePolygon(o.data(), o.size());
+}
+
 bool Amoeba::clearForLink(b2Vec2 at) const {
   // A link born overlapping an agar pellet, a platelet or a wall would shove it across the
   // chain: a pellet pressed on the front ends up inside without being absorbed.
@@ -351,11 +363,11 @@ void Amoeba::insertLink() {
 }
 
 bool Amoeba::insertLinkAt(size_t at) {
-  if (!clearForLink(insertionPoint(at))) return false;
+  const b2Vec2 born = insertionPoint(at);
+  if (!clearForLink(born) || !foldsFree(at, born)) return false;
   const size_t n = links_.size();
   b2Body* a = links_[at];
   b2Body* b = links_[(at + 1) % n];
-  const b2Vec2 born = insertionPoint(at);
   if (area_) area_->detach(); // it joins links 0 and 1 as well
   unjoin(a, b);
   b2Body* c = createLink(born);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "body_tag.h"
@@ -111,6 +112,10 @@ public:
   // reserve stretches past its caps around a big prey (survival soak).
   void holdInside(float area);
   float heldByOwner = 0; // as an engulfed amoeba: the room its owner holds for it
+  // As an engulfed amoeba: where it rides inside its owner (engulfing.cpp), the owner's centroid
+  // unless division.cpp set it this step: while the owner divides, the centre of the daughter-to-be
+  // it is in, out of the furrow, which would close through it and press its cytoplasm out.
+  std::optional<b2Vec2> rideToward;
 
   uint32_t id() const { return id_; }
   bool isPlayer() const { return spec_.player; }
@@ -171,6 +176,7 @@ private:
   Amoeba(Amoeba& parent, uint32_t id); // an empty daughter: the parent's rules, no links or particles
   b2Vec2 insertionPoint(size_t at) const; // where a link between links at and at + 1 is born
   bool clearForLink(b2Vec2 at) const;
+  bool foldsFree(size_t at, b2Vec2 born) const; // the chain stays a simple loop with a link born there
   b2Body* createLink(b2Vec2 at);
   void joinLinks(b2Body* a, b2Body* b);
   b2Vec2 spawnPoint();

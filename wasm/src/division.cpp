@@ -55,6 +55,18 @@ void handOverObjects(Population& pop, const Amoeba& from, const Amoeba& to) {
     if (a->owner == from.id() && a->stage >= Stage::Absorbed && holds(a->centroid())) a->owner = to.id();
 }
 
+// The two loops the furrow's closing pull i-j cuts the chain into, as in Amoeba::divide: i..j
+// stays, j + 1..i - 1 goes.
+void halves(const Amoeba& cell, size_t i, size_t j, std::vector<b2Vec2> out[2]) {
+  const auto& links = cell.links();
+  const size_t n = links.size();
+  for (size_t k = i;; k = (k + 1) % n) {
+    out[0].push_back(links[k]->GetPosition());
+    if (k == j) break;
+  }
+  for (size_t k = (j + 1) % n; k != i; k = (k + 1) % n) out[1].push_back(links[k]->GetPosition());
+}
+
 // A chord i-j that cuts the outline into two simple loops with 30-70 % of the area each.
 bool fairCut(const std::vector<b2Vec2>& o, size_t i, size_t j) {
   const size_t n = o.size();
@@ -234,6 +246,23 @@ void Division::planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j) {
       if (k < side.size()) f.inserts.push_back(side[k]);
 }
 
+void Division::steerHeld(Population& pop, const Amoeba& cell, const Furrow& f) {
+  // An engulfed amoeba rides toward the centre of the daughter-to-be it is in (or the nearer one),
+  // not the mother's centroid, where the furrow closes: pressed flat there between the closing
+  // links, its soft cortex let its cytoplasm out. handOverObjects gives it to that daughter.
+  std::vector<b2Vec2> loop[2];
+  halves(cell, indexOf(cell, f.pulls[1].a), indexOf(cell, f.pulls[1].b), loop);
+  if (loop[0].size() < 3 || loop[1].size() < 3) return;
+  const b2Vec2 centre[2] = {polygonCentroid(loop[0].data(), loop[0].size()), polygonCentroid(loop[1].data(), loop[1].size())};
+  for (auto& a : pop.amoebas) {
+    if (a->owner != cell.id() || a->stage < Stage::Absorbed) continue;
+    const b2Vec2 p = a->centroid();
+    const bool in[2] = {pointInPolygon(loop[0].data(), loop[0].size(), p), pointInPolygon(loop[1].data(), loop[1].size(), p)};
+    const int side = in[0] != in[1] ? int(in[1]) : int((p - centre[1]).LengthSquared() < (p - centre[0]).LengthSquared());
+    a->rideToward = centre[side];
+  }
+}
+
 void Division::beforeStep(Population& pop, b2World& world, bool splitPressed, b2Vec2 goal, double time) {
   // A split pressed while a pellet passes a cell's gate waits for it to be through: with short
   // gates (holdTime 0.15 s, agarGateTime 0.45 s) a cell eating its way along is nearly always
@@ -260,6 +289,7 @@ void Division::beforeStep(Population& pop, b2World& world, bool splitPressed, b2
   // AI cells divide across their own heading, in list order (deterministic).
   for (auto& a : pop.amoebas)
     if (dueToDivide(pop, *a, time)) startFurrow(*a, world, a->goal());
+  for (auto& a : pop.amoebas) a->rideToward.reset();
   for (Furrow& f : furrows_) {
     Amoeba& cell = *pop.amoeba(f.cell);
     // One new link a step; one whose neighbours have been parted since (a link in between) is skipped.
@@ -271,6 +301,7 @@ void Division::beforeStep(Population& pop, b2World& world, bool splitPressed, b2
     }
     const float end = std::fmax(rules_.furrowTime, f.t0 + 0.2f);
     draw(f.pulls, cell.cortexLength(), (f.elapsed - f.t0) / (end - f.t0));
+    steerHeld(pop, cell, f);
   }
   for (Zipper& z : zippers_) draw(z.pulls, pop.amoeba(z.cell)->cortexLength(), z.elapsed / rules_.fuseTime);
   // A daughter whose new links could not all be placed (no clear gap) catches up, a link a step.

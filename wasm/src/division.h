@@ -82,6 +82,7 @@ private:
   bool startFurrow(Amoeba& cell, b2World& world, b2Vec2 goal);
   void drawFurrow(Furrow& f, Amoeba& cell, b2World& world, size_t i, size_t j);
   static void planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j);
+  static void steerHeld(Population& pop, const Amoeba& cell, const Furrow& f);
   bool tryZipper(Population& pop, Amoeba& a, Amoeba& b, b2World& world, double time);
   static Pull pull(b2World& world, b2Body* a, b2Body* b, float hz);
   static void draw(std::vector<Pull>& pulls, float rest, float t);

@@ -73,7 +73,7 @@ void Absorption::pullEngulfed(Population& pop) {
     if (prey->stage < Stage::Absorbed) continue;
     const Amoeba* cell = pop.amoeba(prey->owner);
     if (!cell) continue;
-    b2Vec2 d = cell->centroid() - prey->centroid();
+    b2Vec2 d = prey->rideToward.value_or(cell->centroid()) - prey->centroid();
     const float distance = d.Normalize();
     // No faster than the cell crawls: pressed harder, it stretches its captor's chain from inside.
     prey->pull(std::fmin(distance * rules_.rigidPullRate, cell->spec().speed) * d);
