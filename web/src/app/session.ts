@@ -281,13 +281,21 @@ export class Session implements UiActions {
 
   /** The lab's own pause: the world holds still with the tools in reach (no pause menu). */
   private holdStill(): void {
-    if (this.state !== 'playing') return;
+    if (!this.halt()) return;
+    this.labMode.refresh();
+  }
+
+  /** Stops a playing world (false if it was not playing): both pauses start here. */
+  private halt(): boolean {
+    if (this.state !== 'playing') return false;
     this.state = 'paused';
     this.d.sound?.setPlaying(false);
+    // Rewrite the buffer without stepping: the events of the last call have been read, and a
+    // paused world's state (and hash) then holds the physics only, however the steps were grouped.
     this.life.world?.step(0);
     this.loop?.refresh();
     this.input?.releaseAll();
-    this.labMode.refresh();
+    return true;
   }
 
   /** The current scene's microscope block (scale, time-lapse, names). */
@@ -298,14 +306,7 @@ export class Session implements UiActions {
   }
 
   pause(reason: PauseReason = 'user'): void {
-    if (this.state !== 'playing') return;
-    this.state = 'paused';
-    this.d.sound?.setPlaying(false);
-    // Rewrite the buffer without stepping: the events of the last call have been read, and a
-    // paused world's state (and hash) then holds the physics only, however the steps were grouped.
-    this.life.world?.step(0);
-    this.loop?.refresh();
-    this.input?.releaseAll();
+    if (!this.halt()) return;
     this.ui.pause.configure(this.mode, reason);
     this.ui.dialogs.replace(this.ui.pause);
   }
