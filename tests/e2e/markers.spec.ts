@@ -26,5 +26,9 @@ test('the consumption marker goes over the paramecium the player swallowed, foun
   const eaten = await holdKey(page, 'q', (s) => s.consumed.rigidCells >= 1, 60_000, 'consuming the paramecium');
   await until(page, (s, a) => s.player!.area > a + 5, inside.player!.area, 20_000, 'growth');
   expect(eaten.absorbed.rigidCells).toBe(0);
+  // The meal's "+N" (amber too) rises over the world and under the score box; the cortex cell
+  // grows at once, so the growth wait can end while it shows. Wait for both to fade.
+  await until(page, (s) => s.scorePopups === 0, null, 20_000, 'the score popup over the world fades');
+  await expect(page.locator('#hud-gain'), 'the "+N" under the score box fades').toHaveText('');
   expect(await saturatedPixels(page, await picture('grown.png'), 'amber'), 'no marker once eaten').toBeLessThan(5);
 });

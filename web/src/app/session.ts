@@ -560,6 +560,7 @@ export class Session implements UiActions {
       timeLeft: game && round && s ? round.timeLeft(s) : null,
       dangerMarkers: this.renderer?.dangersShown ?? 0,
       swallowCues: this.renderer?.swallowCues ?? [],
+      scorePopups: this.renderer?.scoresShown ?? 0,
       timeLimit: game ? this.d.params.timeLimit : null,
       best: game ? (round?.best ?? 0) : null,
       seed: this.life.seed,

@@ -112,6 +112,8 @@ export interface Snapshot {
   /** The swallow cues (issue 15) the last frame drew: where (world units), the ring's radius and
    * its opacity. Empty with the effects off or reduced motion. */
   swallowCues: SwallowCueReport[];
+  /** The "+N" score popups the last frame drew over the world (each rises and fades over 2 s). */
+  scorePopups: number;
   /** The chemical field (issue 17), or null in a scene without chemistry: its grid and attractant 0
    * at the player's centroid, as the core senses it. */
   chemistry: { columns: number; rows: number; attractants: number; atPlayer: number } | null;
@@ -152,6 +154,7 @@ export interface SnapshotContext {
   lab?: LabSnapshot | null;
   dangerMarkers?: number;
   swallowCues?: SwallowCueReport[];
+  scorePopups?: number;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -179,6 +182,7 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     lab: c.lab ?? null,
     dangerMarkers: c.dangerMarkers ?? 0,
     swallowCues: c.swallowCues ?? [],
+    scorePopups: c.scorePopups ?? 0,
   };
   if (!s) {
     return {

@@ -53,6 +53,8 @@ export class MarkerLayer {
   arrowsShown = 0;
   /** Red arrows (cells that can eat the player) drawn by the last update. */
   dangersShown = 0;
+  /** "+N" score popups still rising or fading after the last update. */
+  scoresShown = 0;
 
   constructor(private readonly atlas: Atlas) {}
 
@@ -195,6 +197,7 @@ export class MarkerLayer {
       g.text.position.set(Math.round(pt.x), Math.round(y));
       g.text.alpha = pop.alpha;
     }
+    this.scoresShown = this.scores.length;
   }
 
   private addChevron(camera: Camera, x: number, y: number, radius: number, stage: number, count: number): number {

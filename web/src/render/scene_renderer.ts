@@ -258,6 +258,11 @@ export class SceneRenderer {
     return this.markers.dangersShown;
   }
 
+  /** "+N" score popups the last frame drew. */
+  get scoresShown(): number {
+    return this.markers.scoresShown;
+  }
+
   /** The swallow cues the last frame drew. */
   get swallowCues(): SwallowCueReport[] {
     return this.swallow.drawn.map((c) => ({ ...c }));
