@@ -43,10 +43,24 @@ function lcg(seed: number): () => number {
   return () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32;
 }
 
+/** The cortex cell's chain at its trailing edge as the page drew it (the demo, crawling right,
+ * t = 5.75 s): links 1.08 apart fold into a slot about two link radii wide and two links deep,
+ * whose membrane line's fold spans more segments than the offset alone would suggest. */
+const TRAILING_FOLD = new Float64Array([
+  -39.132, -0.277, -39.226, 0.818, -39.273, 1.95, -39.57, 3.043, -39.853, 4.129, -40.303, 5.157, -40.894, 6.109, -41.656, 6.929, -42.567, 7.579, -43.58, 8.053,
+  -44.664, 8.332, -45.78, 8.391, -46.88, 8.204, -47.902, 7.757, -48.789, 7.081, -49.486, 6.21, -50.103, 5.355, -50.684, 4.534, -51.29, 3.779, -51.81, 2.956,
+  -51.195, 2.23, -50.944, 1.308, -51.748, 0.777, -52.496, 1.381, -53.359, 1.776, -54.023, 1.107, -54.96, 1.053, -55.248, 0.151, -56.18, -0.006, -56.335, -0.961,
+  -55.49, -1.413, -55.085, -2.281, -54.506, -3.064, -54.558, -4.097, -54.683, -5.227, -54.564, -6.361, -54.183, -7.441, -53.554, -8.404, -52.755, -9.243,
+  -51.82, -9.938, -50.771, -10.463, -49.644, -10.814, -48.47, -10.995, -47.275, -11.015, -46.084, -10.888, -44.914, -10.633, -43.774, -10.264, -42.679, -9.78,
+  -41.591, -9.286, -40.539, -8.768, -39.532, -8.214, -38.582, -7.609, -37.718, -6.923, -37.012, -6.105, -36.66, -5.104, -36.986, -4.097, -37.511, -3.175,
+  -38.016, -2.218, -38.523, -1.207,
+]);
+
 const SHAPES: [string, Float64Array][] = [
   ['a V-shaped dent where a pellet enters', dentedChain(12, 1, 1.5, (t) => 5 * (1 - Math.abs(2 * t - 1)))],
   ['a narrow, deep notch', dentedChain(10, 2, 2.25, (t) => 6 * Math.sin(Math.PI * t))],
   ['a sawtooth trailing edge', dentedChain(11, 2.6, 3.8, (t) => 1.6 * Math.abs(Math.sin(t * Math.PI * 5)))],
+  ["the cortex cell's trailing fold, a slot two link radii wide", TRAILING_FOLD],
 ];
 
 describe('offsetClosed', () => {

@@ -45,11 +45,14 @@ export function normalsClosed(p: ArrayLike<number>, m: number, nrm: Float64Array
   }
 }
 
-/** Scratch of offsetClosed: per scan position, whether a shrunk segment lies within reach. */
+/** Scratch of offsetClosed: per scan position, how many segments ahead a crossing is looked for
+ * (0: none, no shrunk segment lies within reach). */
 let near = new Int32Array(0);
 
 /** How many segments ahead a fold's crossing is looked for, per offset distance over the mean
- * segment length (a fold of a curve bent back on itself spans about 2 offsets each way). */
+ * segment length (a fold of a curve bent back on itself spans about 2 offsets each way), beyond
+ * the shrunk segments ahead: a slot narrower than two offsets (the cortex's trailing folds) folds
+ * along its whole depth, so its loop is longer than the offset alone suggests. */
 const FOLD_REACH = 3;
 
 /** The closed curve `p` (m points, counter-clockwise) offset by `d` along the normals `nrm`,
@@ -72,9 +75,11 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
   // The scan starts at the rightmost point: on the convex hull, so never inside a fold.
   const reach = Math.min(m - 3, Math.ceil((FOLD_REACH * d * m) / Math.max(perimeter, 1e-9)) + 2);
   // A fold needs the offset to shrink segments to nothing (d × curvature ≥ 1): only segments
-  // within reach before one shrunk below half its length (in scan order) are searched.
+  // within reach before one shrunk below half its length (in scan order) are searched, up to
+  // reach past the last of the shrunk segments that follow each other within reach.
   if (near.length < m) near = new Int32Array(m);
-  let next = Infinity;
+  let next = Infinity,
+    last = Infinity;
   for (let k = m - 1; k >= 0; k--) {
     const i = (start + k) % m,
       i1 = (i + 1) % m;
@@ -82,8 +87,11 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
       py = p[i1 * 2 + 1]! - p[i * 2 + 1]!;
     const ox = out[i1 * 2]! - out[i * 2]!,
       oy = out[i1 * 2 + 1]! - out[i * 2 + 1]!;
-    if (ox * px + oy * py < 0.5 * (px * px + py * py)) next = k;
-    near[k] = next - k <= reach + 1 ? 1 : 0;
+    if (ox * px + oy * py < 0.5 * (px * px + py * py)) {
+      if (next - k > reach + 1) last = k;
+      next = k;
+    }
+    near[k] = next - k <= reach + 1 ? Math.min(last - k + reach, m >> 1) : 0;
   }
   for (let k = 0; k < m; k++) {
     if (!near[k]) continue;
@@ -101,7 +109,7 @@ export function offsetClosed(p: ArrayLike<number>, nrm: ArrayLike<number>, m: nu
     let hit = -1,
       hx = 0,
       hy = 0;
-    for (let s = 2; s <= reach && k + s < m; s++) {
+    for (let s = 2, far = near[k]!; s <= far && k + s < m; s++) {
       const j = (i + s) % m,
         j1 = (j + 1) % m;
       const cx = out[j * 2]!,
