@@ -109,7 +109,10 @@ test('the page makes the same core calls at the same steps at 10 fps and at 60 f
   const before = (r: Run) => r.entries.filter((e) => e[1] < upTo);
   // The camera follows the crawling player and feeds the core a goal and a view: calls after step 0.
   expect(before(fast).filter((e) => e[1] > 0).length, 'calls after the first step').toBeGreaterThan(10);
-  expect(before(fast).some((e) => e[0] === 'v' && e[1] > 0), 'the view eased out with the camera').toBe(true);
+  expect(
+    before(fast).some((e) => e[0] === 'v' && e[1] > 0),
+    'the view eased out with the camera',
+  ).toBe(true);
   expect(before(slow)).toEqual(before(fast));
 
   const common = steps(slow).filter((s) => s in fast.hashes);
