@@ -1,7 +1,6 @@
 // node scripts/micrograph_figure.mjs [out.jpg]: docs/optics-micrographs.jpg (docs/optics.md), our
-// four imaging modes of the same cell beside a real micrograph of the same kind where a freely
-// licensed one was found (docs/micrographs/README.md), and beside the description of
-// ../shared/VISUAL-REFERENCE.md where none was. The built site (dist/) in headless Chromium: the
+// four imaging modes of the same cell, each beside a freely licensed real micrograph of the same
+// kind (docs/micrographs/README.md). The built site (dist/) in headless Chromium: the
 // blood film of the lab, seed 1, the page's panels hidden, each mode shot after 60 frames; then the
 // figure is laid out as a page in the same browser and shot. Every caption is text of this script.
 import { readFileSync } from 'node:fs';
@@ -14,7 +13,7 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 const out = process.argv[2] ?? join(root, 'docs/optics-micrographs.jpg');
 const SHOT = { width: 400, height: 300 };
 
-/** Per mode: the real micrograph (docs/micrographs/) or none, and what the reference says. */
+/** Per mode: the real micrograph (docs/micrographs/) and what the reference says. */
 const ROWS = [
   {
     mode: 'brightfield',
@@ -28,8 +27,11 @@ const ROWS = [
   {
     mode: 'phase',
     title: 'Phase contrast',
-    real: null,
-    ours: 'Reference: a mid-grey field; cells and inclusions darker, a bright halo around every edge; large flat areas fade back toward the background (shade-off).',
+    real: {
+      file: 's-aureus-phase-ehooke.jpg',
+      caption: 'Staphylococcus aureus cocci (about 1 µm) in phase contrast: dark cells, a bright halo round each (napari-eHooke sample image, BSD-3 licence).',
+    },
+    ours: 'A mid-grey field; cells and inclusions darker, a bright halo around every edge; large flat areas fade back toward the background (shade-off).',
   },
   {
     mode: 'darkfield',
@@ -43,8 +45,12 @@ const ROWS = [
   {
     mode: 'dic',
     title: 'DIC',
-    real: null,
-    ours: 'Reference: a grey field and a relief look, as if lit obliquely from one side: one edge bright, the opposite dark; no halo.',
+    real: {
+      file: 'red-cells-dic-bbbc009-6hr-001.jpg',
+      caption:
+        'Human red blood cells (about 8 µm) in DIC: a grey field, each rim bright on one side and dark on the other (Cell Image Library 27221 / BBBC009, public domain).',
+    },
+    ours: 'A grey field and a relief look, as if lit obliquely from one side: one edge bright, the opposite dark; no halo.',
   },
 ];
 
@@ -60,12 +66,11 @@ const shots = await withPreviewBrowser({ portBase: 4590 }, async (browser, base)
   }
 
   const dataUrl = (file) => `data:image/jpeg;base64,${readFileSync(join(root, 'docs/micrographs', file)).toString('base64')}`;
-  const cell = (img, caption) =>
-    `<figure>${img ? `<img src="${img}">` : '<div class="none">No freely licensed micrograph of this kind was found.</div>'}<figcaption>${caption}</figcaption></figure>`;
+  const cell = (img, caption) => `<figure><img src="${img}"><figcaption>${caption}</figcaption></figure>`;
   const rows = ROWS.map(
     (r) =>
       `<h2>${r.title}</h2>${cell(`data:image/png;base64,${got[r.mode]}`, `Phago, the blood film (?optics=${r.mode}). ${r.ours}`)}` +
-      cell(r.real && dataUrl(r.real.file), r.real ? r.real.caption : 'See docs/optics.md for the published descriptions held against it.'),
+      cell(dataUrl(r.real.file), r.real.caption),
   ).join('');
   const page = await browser.newPage({ viewport: { width: 1000, height: 400 } });
   await page.setContent(`<style>
@@ -73,8 +78,7 @@ const shots = await withPreviewBrowser({ portBase: 4590 }, async (browser, base)
            display: grid; grid-template-columns: 120px ${SHOT.width}px ${SHOT.width}px; gap: 8px 16px; width: max-content }
     h2 { font-size: 16px; margin: 4px 0 }
     figure { margin: 0; width: ${SHOT.width}px }
-    img, .none { width: ${SHOT.width}px; height: ${SHOT.height}px; object-fit: cover; display: block }
-    .none { background: #eee; display: flex; align-items: center; justify-content: center; text-align: center; color: #555 }
+    img { width: ${SHOT.width}px; height: ${SHOT.height}px; object-fit: cover; display: block }
     figcaption { margin-top: 4px }
   </style>${rows}`);
   await page.screenshot({ path: out, fullPage: true, type: 'jpeg', quality: 85 });
