@@ -4,8 +4,9 @@
 // so mipmaps do not bleed between them.
 import { createRng } from './rng';
 import { membraneProfile } from './membrane';
-import { drawMembraneOpl, drawParameciumOpl, drawRedCellOpl, drawSplatOpl } from './opl_images';
+import { drawBacillusOpl, drawMembraneOpl, drawParameciumOpl, drawRedCellOpl, drawSplatOpl } from './opl_images';
 import {
+  BACILLUS_MARGIN,
   canvas2d,
   drawBacillus,
   drawBlurredObjects,
@@ -217,7 +218,8 @@ export function drawAtlasImage(seed: number, kind: AtlasKind = 'transmission'): 
   drawSoftDot(ctx, R.lobe.x, R.lobe.y, R.lobe.w, 0.75);
   drawGranule(ctx, R.granule.x, R.granule.y, R.granule.w);
   drawCocci(ctx, R.coccus.x, R.coccus.y, R.diplococcus.x, R.diplococcus.y, R.coccus.w);
-  drawBacillus(ctx, R.bacillus.x, R.bacillus.y, R.bacillus.w, R.bacillus.h);
+  if (opl) drawBacillusOpl(ctx, R.bacillus.x, R.bacillus.y, R.bacillus.w, R.bacillus.h, BACILLUS_MARGIN);
+  else drawBacillus(ctx, R.bacillus.x, R.bacillus.y, R.bacillus.w, R.bacillus.h);
   drawRing(ctx, R.ring.x, R.ring.y, R.ring.w);
   drawPuff(ctx, R.puff.x, R.puff.y, R.puff.w, seed);
   drawVesicle(ctx, R.vesicle.x, R.vesicle.y, R.vesicle.w, opl ? 0.45 : 0.18);

@@ -31,6 +31,10 @@ export interface OplDef {
   paramecium: number;
   /** Endoplasm granules of the paramecium, each. */
   parameciumGranule: number;
+  /** A bacillus on its axis: a rod about 1 µm thick, cytoplasm n ≈ 1.39 against water's 1.333
+   * (Δn ≈ 0.055), so 0.1 waves; across it the thickness of a cylinder, solid, not the
+   * bright-field image's outline. */
+  bacillus: number;
   /** The cytoplasm splat's grey (its tint and fade come from the particle, as in bright field):
    * below 1 each splat adds OPL of its own, the dense cytoplasm's bulk. */
   splatGrey: number;
@@ -42,6 +46,7 @@ export const DEFAULT_OPL: OplDef = {
   amoebaCortex: 0.06,
   paramecium: 0.45,
   parameciumGranule: 0.05,
+  bacillus: 0.1,
   splatGrey: 0.7,
 };
 
@@ -164,6 +169,29 @@ export function drawSplatOpl(ctx: Ctx2D, ox: number, oy: number, size = 64, def:
       const p = (y * size + x) * 4;
       img.data[p] = img.data[p + 1] = img.data[p + 2] = g;
       img.data[p + 3] = Math.round(Math.exp(-(r * r) / (2 * 0.36 * 0.36)) * (1 - smooth(0.8, 1, r)) * 255);
+    }
+  ctx.putImageData(img, ox, oy);
+}
+
+/** A rod's thickness at distance `d` from its axis segment, as a share of its radius's: a
+ * cylinder with hemispherical caps, √(1 − (d/r)²), softened over the outermost 3 %. */
+export function rodThickness(d: number, r: number): number {
+  const q = Math.min(1, d / r);
+  return Math.sqrt(1 - q * q) * smooth(1, 0.97, q);
+}
+
+/** A bacterium (bacillus) as OPL, in the region of textures.ts drawBacillus (the rod fills `w` × `h`
+ * but for `margin` px on every side): the solid rod whose thickness rodThickness gives. */
+export function drawBacillusOpl(ctx: Ctx2D, ox: number, oy: number, w: number, h: number, margin: number, def: OplDef = DEFAULT_OPL): void {
+  const img = ctx.createImageData(w, h);
+  const r = h / 2 - margin,
+    x0 = margin + r,
+    x1 = w - margin - r;
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++) {
+      const cx = Math.min(x1, Math.max(x0, x + 0.5));
+      const t = rodThickness(Math.hypot(x + 0.5 - cx, y + 0.5 - h / 2), r);
+      if (t > 0) put(img.data, (y * w + x) * 4, def.bacillus * t);
     }
   ctx.putImageData(img, ox, oy);
 }

@@ -1,6 +1,6 @@
 // The imaging modes' names and cycle, and the optical-path-length images they draw from.
 import { describe, expect, it } from 'vitest';
-import { membraneOpl, oplTexel, OPL_ENCODING, redCellThickness, DEFAULT_OPL } from './opl_images';
+import { membraneOpl, oplTexel, OPL_ENCODING, redCellThickness, rodThickness, DEFAULT_OPL } from './opl_images';
 import { isOptics, nextOptics, OPTICS_MODES, type Optics } from './optics';
 
 describe('imaging modes', () => {
@@ -46,6 +46,17 @@ describe('optical path length images', () => {
     expect(centre).toBeGreaterThan(0.3);
     expect(centre).toBeLessThan(0.4);
     expect(redCellThickness(1)).toBe(0);
+  });
+
+  it('draws a bacillus solid, thickest on its axis and thinning like a cylinder to nothing at its rim', () => {
+    expect(rodThickness(0, 10)).toBe(1);
+    expect(rodThickness(5, 10)).toBeCloseTo(Math.sqrt(0.75), 3);
+    for (let d = 0; d < 10; d += 0.5) expect(rodThickness(d + 0.5, 10)).toBeLessThanOrEqual(rodThickness(d, 10));
+    expect(rodThickness(10, 10)).toBe(0);
+    expect(rodThickness(12, 10)).toBe(0);
+    // 1 µm of cytoplasm, Δn ≈ 0.055, in waves of 550 nm: between a thin lamella and a red cell's ring.
+    expect(DEFAULT_OPL.bacillus).toBeGreaterThan(DEFAULT_OPL.amoebaEdge);
+    expect(DEFAULT_OPL.bacillus).toBeLessThan(DEFAULT_OPL.redCell);
   });
 
   it('gives the amoeba no OPL outside its outline and its lamella inside, matching the fill', () => {

@@ -23,7 +23,9 @@ import { DUST_TILE_WORLD, LAMP_GLSL, VIEW_VERTEX_GLSL } from './slide_background
 /** The passes' tunables (docs/optics.md explains each). */
 export interface OpticsDef {
   /** Phase contrast: radius of the surround the phase ring compares with, world units; the gain
-   * (brightness per wave of OPL above the surround) and the background's brightness. */
+   * (the field's brightness falls as exp(−gain · the OPL's excess over the surround, in waves):
+   * an exponential, so halos near white and thick cells near black both stay graded) and the
+   * background's brightness. */
   haloRadius: number;
   phaseGain: number;
   phaseBackground: number;
@@ -47,7 +49,7 @@ export interface OpticsDef {
 
 export const DEFAULT_OPTICS_DEF: OpticsDef = {
   haloRadius: 3,
-  phaseGain: 3.5,
+  phaseGain: 7,
   phaseBackground: 0.58,
   phaseAbsolute: 0.6,
   darkGradient: 2.2,
@@ -117,7 +119,7 @@ void main(void) {
   float lod = log2(max(1.0, R * uRes * 0.5));
   float here = opl(px, 0.0) + wall(px, 0.12);
   float surround = 0.2 * opl(px, lod) + 0.2 * (${ring(4, 'R * 0.6', 0.5, 'lod')}) + wall(px, ${f(d.haloRadius)} * 0.8);
-  float v = ${f(d.phaseBackground)} * (1.0 - ${f(d.phaseGain)} * (here - surround) - ${f(d.phaseAbsolute)} * here) - 0.25 * dust(px);
+  float v = ${f(d.phaseBackground)} * exp(-${f(d.phaseGain)} * (here - surround)) * (1.0 - ${f(d.phaseAbsolute)} * here) - 0.25 * dust(px);
   vec3 c = vec3(v) * vec3(0.95, 0.98, 0.97);
   gl_FragColor = vec4(finish(clamp(c, 0.0, 1.0) * lamp(px / uView)), 1.0);
 }`,
