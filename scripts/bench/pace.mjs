@@ -24,7 +24,6 @@ scene.agar = [];
 scene.rigidCells = [];
 // The display names are per entry of the lists just emptied (the microscope block, docs/lab.md).
 if (scene.microscope) delete scene.microscope.names;
-const dt = scene.physics.timeStep;
 const w = checked(
   m,
   withString(m, JSON.stringify(scene), (p, n) => m._phago_world_create(p, n, 1)),
@@ -47,6 +46,9 @@ const read = () => {
   return { x: m.HEAPF32[r + AmoebaWord.centroidX], area: m.HEAPF32[r + AmoebaWord.area], leaked: m.HEAPU32[b + HeaderWord.leaked] };
 };
 checked(m, m._phago_world_step(w, 0), 'step');
+// The world's own step: the scene's divided by the level's substeps (state header), so every level
+// is timed in simulated seconds.
+const dt = m.HEAPF32[(m._phago_world_state(w) >>> 2) + HeaderWord.timeStep];
 const bodyLength = 2 * Math.sqrt(read().area / Math.PI);
 // Crawl right for 6 s; the speed is taken between 2 and 5 s, once the crawl is steady.
 checked(m, m._phago_world_set_input(w, 1e3, 0, 1), 'input');

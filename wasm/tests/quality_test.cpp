@@ -24,6 +24,27 @@ bool finite(const World& w) {
   return true;
 }
 
+// The game's player alone in its dish crawling right: body lengths per simulated second between
+// 2 and 5 s, once the crawl is steady (as scripts/bench/pace.mjs measures it).
+float crawlSpeed(const QualitySpec& q) {
+  auto scene = nlohmann::json::parse(readScene("game"));
+  for (const char* list : {"platelets", "agar", "rigidCells"}) scene[list] = nlohmann::json::array();
+  scene["microscope"].erase("names"); // display names per entry of the lists just emptied
+  auto w = makeWorld(scene.dump(), 1);
+  std::string error;
+  EXPECT_TRUE(w->setQuality(q, error)) << error;
+  const float body = 2 * std::sqrt(w->player()->area() / b2_pi);
+  const int start = int(std::lround(2 / w->timeStep())), end = int(std::lround(5 / w->timeStep()));
+  float x0 = 0;
+  for (int i = 1; i <= end; ++i) {
+    w->setInput(w->player()->centroid() + b2Vec2(1e3f, 0), PHAGO_BUTTON_MOVE);
+    w->step(1);
+    if (i == start) x0 = w->player()->centroid().x;
+  }
+  EXPECT_EQ(w->particlesOutside(), 0u) << q.name;
+  return (w->player()->centroid().x - x0) / 3 / body;
+}
+
 } // namespace
 
 TEST(Quality, FileHasTheFourNamedLevels) {
@@ -86,6 +107,21 @@ TEST(Quality, InvalidLevelIsRefusedAndChangesNothing) {
   EXPECT_EQ(world->player()->links().size(), links);
   const std::string bad = R"({"substeps":0})";
   EXPECT_EQ(parseQuality(bad.data(), uint32_t(bad.size())).error, "quality: substeps: must be an integer between 1 and 8");
+}
+
+// The drive sets the crawl velocity and its damping scales with the step, so how far the cell gets
+// is a function of simulated time, not of how many physics steps it is cut into.
+TEST(Quality, CrawlSpeedPerSimulatedSecondIsTheSameAtOneAndTwoSubsteps) {
+  QualitySpec one = levels()[2], two = one; // high, then high cut into two substeps
+  two.substeps = 2;
+  const float v1 = crawlSpeed(one), v2 = crawlSpeed(two);
+  EXPECT_GT(v1, 0.2f) << "the player must actually crawl";
+  EXPECT_NEAR(v2 / v1, 1, 0.1) << v1 << " vs " << v2 << " body lengths/s";
+}
+
+TEST(Quality, EveryLevelCrawlsAtTheSameBodyLengthsPerSecondWithin10Percent) {
+  const float high = crawlSpeed(levels()[2]);
+  for (const QualitySpec& q : levels()) EXPECT_NEAR(crawlSpeed(q) / high, 1, 0.1) << q.name << " against high " << high;
 }
 
 TEST(LevelOfDetail, FarPlateletsBecomeDiscsAndReturnWithoutPopOrLoss) {
