@@ -6,7 +6,7 @@ import { formatTimeLeft } from '../app/game_rules';
 import type { Mode } from '../app/url_params';
 import { ScoreAnnouncer } from './announcer';
 import { h, setText } from './dom';
-import { juiceOn, VIGNETTE_MAX, vignetteAmount, type JuiceSettings } from './juice';
+import { juiceOn, lastSecondsBeat, VIGNETTE_MAX, vignetteAmount, type JuiceSettings } from './juice';
 
 export class Hud {
   readonly el: HTMLElement;
@@ -106,7 +106,8 @@ export class Hud {
     this.timeBox.classList.toggle('low', !elapsed && timeLeft < 10);
     setText(this.timeLabel, elapsed ? 'Time' : 'Time left');
     setText(this.best, best > 0 ? `best ${best}` : '');
-    this.setVignette(vignetteAmount(timeLeft, this.juice));
+    // A clock that counts up (Chase, Survival) has no last seconds.
+    this.setVignette(elapsed ? 0 : vignetteAmount(timeLeft, this.juice), elapsed ? 0 : lastSecondsBeat(timeLeft, this.juice));
   }
 
   /** The settings the feedback effects follow (effects, reduced motion). */
@@ -115,12 +116,16 @@ export class Hud {
     if (!juiceOn(juice)) this.setVignette(0);
   }
 
-  private setVignette(amount: number): void {
+  private setVignette(amount: number, beat = 0): void {
     this.vignette.hidden = amount <= 0;
     this.vignette.dataset.amount = amount.toFixed(3);
-    // The clear middle shrinks from 75 % to 45 % of the view; the edges darken to VIGNETTE_MAX.
-    this.vignette.style.setProperty('--vignette-clear', `${Math.round(75 - 30 * amount)}%`);
-    this.vignette.style.setProperty('--vignette-alpha', (VIGNETTE_MAX * amount).toFixed(3));
+    this.vignette.dataset.beat = beat.toFixed(3);
+    // The clear middle shrinks from 80 % to 42 % of the half-view (to the nearest edge), the edges
+    // darken to VIGNETTE_MAX; a beat closes it a little more and darkens it for a moment.
+    const tight = Math.min(1, amount + 0.12 * beat);
+    this.vignette.style.setProperty('--vignette-clear', `${(80 - 38 * tight).toFixed(1)}%`);
+    this.vignette.style.setProperty('--vignette-alpha', (VIGNETTE_MAX * tight).toFixed(3));
+    this.timeBox.style.setProperty('--beat', beat.toFixed(3));
   }
 
   /** Shows whether the sound is muted on the speaker button. */
