@@ -53,6 +53,10 @@ const points = (kind, area) =>
 const scene = readFileSync(`${root}public/scenes/game.json`, 'utf8');
 const dt = JSON.parse(scene).physics.timeStep;
 
+// The cell's area this long after a meal is digested, less its area when the swallow started, is
+// the growth a player sees (the new particles go in a few a step).
+const GROWTH_SETTLE = 1;
+
 const count = (u32, b, s) => u32[b + SECTION_TABLE + s * TABLE_ENTRY_WORDS + TableEntry.count];
 
 function play(seed, strategy) {
@@ -61,10 +65,12 @@ function play(seed, strategy) {
     withString(m, scene, (p, n) => m._phago_world_create(p, n, seed)),
     'create',
   );
-  const meals = []; // { kind, size, reach, absorb, digest }
+  const meals = []; // { kind, size, reach, absorb, digest, grew }
+  const settling = []; // meals digested less than GROWTH_SETTLE ago, with the area before the swallow
   let phaseStart = 0,
     started = 0,
     absorbed = 0,
+    before = 0,
     current = null,
     leaks = 0;
   try {
@@ -78,19 +84,29 @@ function play(seed, strategy) {
       const cx = f32[me + AmoebaWord.centroidX],
         cy = f32[me + AmoebaWord.centroidY];
       leaks = Math.max(leaks, u32[b + HeaderWord.leaked]);
+      const area = f32[me + AmoebaWord.area];
+      while (settling.length && t >= settling[0].until) {
+        const s = settling.shift();
+        s.meal.grew = area - s.before;
+      }
       for (let i = 0, n = count(u32, b, Section.Events); i < n; i++) {
         const e = recordWord(u32, b, Section.Events, i);
         if (u32[e + EventWord.cell] !== u32[me + AmoebaWord.id]) continue;
         const type = u32[e + EventWord.type],
           kind = u32[e + EventWord.kind];
         if (kind === ObjectKind.Particle) continue;
-        if (type === EventType.AbsorptionStarted) started = t;
+        if (type === EventType.AbsorptionStarted) {
+          started = t;
+          before = area;
+        }
         else if (type === EventType.Absorbed) {
           absorbed = t;
-          current = { kind, size: f32[e + EventWord.size], reach: started - phaseStart, absorb: t - started };
+          current = { kind, size: f32[e + EventWord.size], reach: started - phaseStart, absorb: t - started, before };
         } else if (type === EventType.Consumed && current) {
           current.digest = t - absorbed;
           meals.push(current);
+          settling.push({ meal: current, before: current.before, until: t + GROWTH_SETTLE });
+          delete current.before;
           current = null;
           phaseStart = t;
         } else if (type === EventType.AbsorptionFailed) started = 0;
@@ -180,6 +196,7 @@ for (const strategy of ['agar', 'small', 'large']) {
 for (const [kind, meals] of Object.entries(all)) {
   const f = (k) => meals.map((x) => x[k]);
   const total = meals.map((x) => x.reach + x.absorb + x.digest);
+  const grown = meals.filter((x) => x.grew !== undefined);
   out.kinds[kind] = {
     n: meals.length,
     reachMedian: round(quantile(f('reach'), 0.5)),
@@ -189,6 +206,9 @@ for (const [kind, meals] of Object.entries(all)) {
     digestMedian: round(quantile(f('digest'), 0.5)),
     totalMean: round(total.reduce((a, b) => a + b, 0) / Math.max(1, total.length)),
     sizeMean: round(meals.reduce((a, x) => a + x.size, 0) / Math.max(1, meals.length)),
+    // the cell's area gained per meal (units²) and per point scored
+    grewMedian: round(quantile(grown.map((x) => x.grew), 0.5)),
+    grewPerPointMedian: round(quantile(grown.map((x) => x.grew / points(x.kind, x.size)), 0.5)),
   };
 }
 if (process.argv.includes('--meals')) out.rigidMeals = all.rigid.map((x) => [round(x.size, 1), round(x.reach), round(x.absorb), round(x.digest)]);

@@ -301,7 +301,7 @@ void Absorption::consume(Population& pop, bool playerConsumes, EventList& events
     }
     const float area = object.area();
     done.push_back(object.id());
-    cell->grow(rules_.growth * area);
+    cell->grow(growthFor(kind, area));
     cell->consumedArea += area;
     if (kind == ObjectKind::Agar) cell->consumedAgar++;
     else if (kind == ObjectKind::RigidCell) cell->consumedRigid++;

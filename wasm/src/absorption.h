@@ -39,6 +39,10 @@ public:
   uint32_t engulfing(const Amoeba& cell) const;
   bool consuming(const Amoeba& cell) const;
   uint32_t improperEntries() const { return improper_; }
+  // The cytoplasm area a cell gains by digesting an object of `kind` and `area`.
+  float growthFor(ObjectKind kind, float area) const {
+    return rules_.growth * (kind == ObjectKind::Agar ? rules_.agarYield : 1.0f) * area;
+  }
 
   // The gate: contacts between a cell's links and an object it is absorbing are disabled.
   void PreSolve(b2Contact* contact, const b2Manifold* oldManifold) override;

@@ -246,7 +246,7 @@ void checkAttractants(JsonReader& r, const SceneSpec& s) {
 void readAbsorption(JsonReader& r, const json& j, AbsorptionSpec& a) {
   const std::string p = "absorption";
   if (!r.object(j, p, {"holdTime", "towardAngle", "agarGateTime", "minContacts", "rigidTime", "rigidPullRate", "ratio",
-                       "fit", "consumeTime", "minScale", "consumeSlowdown", "growth"}))
+                       "fit", "consumeTime", "minScale", "consumeSlowdown", "growth", "agarYield"}))
     return;
   r.number(j, "holdTime", p, a.holdTime, 0, 10);
   r.number(j, "towardAngle", p, a.towardAngle, 1, 180);
@@ -260,6 +260,7 @@ void readAbsorption(JsonReader& r, const json& j, AbsorptionSpec& a) {
   r.number(j, "minScale", p, a.minScale, 0.01f, 0.9f);
   r.number(j, "consumeSlowdown", p, a.consumeSlowdown, 0, 1);
   r.number(j, "growth", p, a.growth, 0, 100);
+  r.number(j, "agarYield", p, a.agarYield, 0, 100);
 }
 
 void readWander(JsonReader& r, const json& j, WanderSpec& w) {

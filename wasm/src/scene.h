@@ -187,6 +187,9 @@ struct AbsorptionSpec {
   float minScale = 0.2f;      // consumed objects are destroyed at this scale
   float consumeSlowdown = 0.35f; // speed factor while consuming
   float growth = 1.0f;        // particle area added per unit of consumed area
+  // Agar is a nutrient gel, denser in food than the cell's own cytoplasm: a pellet adds this many
+  // times the growth its area alone would (docs/game.md "Growth").
+  float agarYield = 1.0f;
 };
 
 // The seeded random AI of every cell the player does not control (thesis 3.3.1).

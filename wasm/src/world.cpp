@@ -279,7 +279,7 @@ void World::stepOnce() {
             events_[i].type == EventType::Consumed && eater && eater->isPlayer())
         for (auto& a : pop_.amoebas)
           if (a->isRival() && a->stage == Stage::Free)
-            a->grow(scene_.absorption.growth * scene_.hunt.growWithPlayer * events_[i].size);
+            a->grow(scene_.hunt.growWithPlayer * absorption_.growthFor(events_[i].kind, events_[i].size));
   stepBacteria(dt);
   const size_t divisions = events_.size();
   division_.afterStep(pop_, world_, nextId_, dt, time_ + dt, events_);

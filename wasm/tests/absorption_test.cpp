@@ -203,6 +203,27 @@ TEST(Consumption, HoldingConsumeDestroysTheObjectAndGrowsTheCell) {
   EXPECT_EQ(grown, cell.particleCount() - particles0);
 }
 
+// Under the area constraint the cell's drawn area follows its target, so what digestion promises
+// is what the player sees: a pellet grows the cell by agarYield times its own area.
+TEST(Consumption, AnAgarPelletGrowsTheCellByItsYieldTimesItsArea) {
+  for (float yield : {1.0f, 8.0f}) {
+    auto world = makeWorld(scene(R"("agar":[{"at":[[-5,0]],"radius":0.6}],"absorption":{"agarYield":)" +
+                                 std::to_string(yield) + "}"));
+    const Amoeba& cell = *world->player();
+    const float pellet = world->agar()[0]->area(), before = cell.area();
+    const int particles0 = cell.particleCount();
+    ASSERT_TRUE(driveUntil(*world, b2Vec2(30, 0), 10, [&] { return world->agar()[0]->stage == Stage::Absorbed; }));
+    ASSERT_TRUE(driveUntil(*world, cell.centroid(), 5, [&] { return world->agar().empty(); },
+                           PHAGO_BUTTON_CONSUME));
+    driveUntil(*world, cell.centroid(), 1, [] { return false; }, 0);
+    const float r2 = cell.spec().cytoplasm.particleRadius * cell.spec().cytoplasm.particleRadius * b2_pi;
+    EXPECT_EQ(cell.particleCount(), particles0 + int(std::lround(yield * pellet / r2))) << "yield " << yield;
+    EXPECT_NEAR((cell.area() - before) / (yield * pellet), 1, 0.25) << "yield " << yield << ": grew "
+                                                                  << cell.area() - before << " of " << before;
+    EXPECT_EQ(world->particlesOutside(), 0u);
+  }
+}
+
 TEST(Consumption, ConsumingSlowsTheCellMarkedly) {
   auto run = [](uint32_t buttons) {
     auto world = makeWorld(rigidScene(8));

@@ -203,6 +203,7 @@ TEST(Scene, TunablesAreRangeChecked) {
   EXPECT_EQ(error(R"("wander":{"interval":[8,3]})"), "scene: wander.interval: must be [min, max] with 0.05 <= min <= max <= 600");
   EXPECT_EQ(error(R"("wander":{"pause":1})"), "scene: wander.pause: unknown field");
   EXPECT_EQ(error(R"("absorption":{"rigidPullRate":0})"), "scene: absorption.rigidPullRate: must be between 0.1 and 100");
+  EXPECT_EQ(error(R"("absorption":{"agarYield":-1})"), "scene: absorption.agarYield: must be between 0 and 100");
   const std::string level = R"({"name":"x","detailHysteresis":0.5})";
   EXPECT_EQ(parseQuality(level.data(), uint32_t(level.size())).error,
             "quality: detailHysteresis: must be between 1 and 4");

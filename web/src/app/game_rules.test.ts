@@ -1,4 +1,5 @@
 // The rules of a round: the scoring table of docs/game.md, the clock, the record of what was eaten.
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { formatArea, formatTimeLeft, GameRound, KIND_AGAR, KIND_RIGID_CELL, pointsFor, rigidCellArea, SCORING } from './game_rules';
 
@@ -28,12 +29,12 @@ describe('scoring (docs/game.md)', () => {
 
   it('keeps the measured balance: whichever food a bot goes for first, it scores about as much per second', () => {
     // docs/game.md, "Balance": what the seeded bot (scripts/bench/balance.mjs, dishes 1000 and
-    // 1001, 60 s each, the game dish at 8 units/s) ate per round going for agar, for the smallest
-    // or for the largest paramecium it could swallow.
+    // 1001, 60 s each, the game dish at 8 units/s, agarYield 8) ate per round going for agar, for
+    // the smallest or for the largest paramecium it could swallow.
     const measured = {
-      agar: { agar: 15, rigidAreas: [21.6, 19] },
-      small: { agar: 9, rigidAreas: [21.6, 55.3, 18.6, 89.3, 23.7, 31, 19, 20, 22.8, 27.4] },
-      large: { agar: 5.5, rigidAreas: [58.5, 54.4, 99, 89.3, 61.9, 86.1, 94.8] },
+      agar: { agar: 17, rigidAreas: [21.6, 19, 42.9] },
+      small: { agar: 8, rigidAreas: [21.6, 55.3, 18.6, 89.3, 23.7, 19, 20, 22.8, 27.4] },
+      large: { agar: 8, rigidAreas: [58.5, 54.4, 99, 89.3, 55.3, 61.9, 94.8, 86.1, 51.9, 22.8] },
     };
     const dishes = 2;
     const score = (m: { agar: number; rigidAreas: number[] }) =>
@@ -45,6 +46,22 @@ describe('scoring (docs/game.md)', () => {
     expect(pointsFor(KIND_RIGID_CELL, rigidCellArea(18))).toBeGreaterThan(pointsFor(KIND_RIGID_CELL, rigidCellArea(7)));
     expect(pointsFor(KIND_RIGID_CELL, rigidCellArea(18))).toBeLessThan(2 * pointsFor(KIND_RIGID_CELL, rigidCellArea(7)));
     expect(pointsFor(KIND_RIGID_CELL, rigidCellArea(7))).toBeGreaterThan(2 * pointsFor(KIND_AGAR, 1));
+  });
+
+  it('grows the cell about as much per point from a pellet as from the paramecia a new cell can swallow', () => {
+    // docs/game.md, "Growth": a consumed object adds its area of cytoplasm (absorption.growth 1),
+    // a pellet agarYield times its area. The game dish's pellets (radius 0.45–0.75, 0.6 on
+    // average) must grow the cell per point within the range of paramecia 7–10 long; with a yield
+    // of 1 a pellet grew it by 1.2 units², 0.5 % of its area, and the bots saw nothing.
+    const game = JSON.parse(readFileSync(new URL('../../../public/scenes/game.json', import.meta.url), 'utf8'));
+    const pellet = Math.PI * 0.6 * 0.6;
+    expect(game.agar[0].radius).toEqual([0.45, 0.75]);
+    const perPoint = (grown: number, points: number) => grown / points;
+    const agar = perPoint((game.absorption.agarYield ?? 1) * pellet, pointsFor(KIND_AGAR, pellet));
+    const small = perPoint(rigidCellArea(7), pointsFor(KIND_RIGID_CELL, rigidCellArea(7)));
+    const larger = perPoint(rigidCellArea(10), pointsFor(KIND_RIGID_CELL, rigidCellArea(10)));
+    expect(agar).toBeGreaterThan(small);
+    expect(agar).toBeLessThan(larger);
   });
 
   it('gives nothing for anything else (particles, unknown kinds): absorbing alone never scores', () => {
