@@ -159,3 +159,42 @@ export async function saturatedPixels(page: Page, png: Buffer, hue: 'amber' | 'r
     { b64: png.toString('base64'), hue },
   );
 }
+
+/** Mean luminance (0–255) of a screenshot's side bands (the outer `edge` of its width, left and
+ * right, between the HUD and the tip line) and of its middle (the central fifth each way), counted
+ * in the page as saturatedPixels does. */
+export async function edgeAndMiddleLuminance(page: Page, png: Buffer, edge = 0.05): Promise<{ edges: number; middle: number }> {
+  return page.evaluate(
+    async ({ b64, edge }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height).data;
+      const mean = (x0: number, x1: number, y0: number, y1: number) => {
+        let sum = 0,
+          n = 0;
+        for (let y = Math.round(y0); y < Math.round(y1); y++)
+          for (let x = Math.round(x0); x < Math.round(x1); x++) {
+            const i = (y * c.width + x) * 4;
+            sum += 0.2126 * d[i]! + 0.7152 * d[i + 1]! + 0.0722 * d[i + 2]!;
+            n++;
+          }
+        return sum / n;
+      };
+      const w = c.width,
+        h = c.height,
+        top = 90,
+        bottom = h - 70;
+      return {
+        edges: (mean(0, w * edge, top, bottom) + mean(w * (1 - edge), w, top, bottom)) / 2,
+        middle: mean(w * 0.4, w * 0.6, h * 0.4, h * 0.6),
+      };
+    },
+    { b64: png.toString('base64'), edge },
+  );
+}
