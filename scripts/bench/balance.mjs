@@ -98,8 +98,7 @@ function play(seed, strategy) {
         if (type === EventType.AbsorptionStarted) {
           started = t;
           before = area;
-        }
-        else if (type === EventType.Absorbed) {
+        } else if (type === EventType.Absorbed) {
           absorbed = t;
           current = { kind, size: f32[e + EventWord.size], reach: started - phaseStart, absorb: t - started, before };
         } else if (type === EventType.Consumed && current) {
@@ -197,6 +196,7 @@ for (const [kind, meals] of Object.entries(all)) {
   const f = (k) => meals.map((x) => x[k]);
   const total = meals.map((x) => x.reach + x.absorb + x.digest);
   const grown = meals.filter((x) => x.grew !== undefined);
+  const grewMedian = (f) => round(quantile(grown.map(f), 0.5));
   out.kinds[kind] = {
     n: meals.length,
     reachMedian: round(quantile(f('reach'), 0.5)),
@@ -207,8 +207,8 @@ for (const [kind, meals] of Object.entries(all)) {
     totalMean: round(total.reduce((a, b) => a + b, 0) / Math.max(1, total.length)),
     sizeMean: round(meals.reduce((a, x) => a + x.size, 0) / Math.max(1, meals.length)),
     // the cell's area gained per meal (units²) and per point scored
-    grewMedian: round(quantile(grown.map((x) => x.grew), 0.5)),
-    grewPerPointMedian: round(quantile(grown.map((x) => x.grew / points(x.kind, x.size)), 0.5)),
+    grewMedian: grewMedian((x) => x.grew),
+    grewPerPointMedian: grewMedian((x) => x.grew / points(x.kind, x.size)),
   };
 }
 if (process.argv.includes('--meals')) out.rigidMeals = all.rigid.map((x) => [round(x.size, 1), round(x.reach), round(x.absorb), round(x.digest)]);

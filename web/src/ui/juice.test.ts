@@ -1,15 +1,6 @@
 // The juice rules: what shows with which settings, and how the vignette tightens.
 import { describe, expect, it } from 'vitest';
-import {
-  BEAT_SECONDS,
-  juiceOn,
-  lastSecondsBeat,
-  swallowVibration,
-  SWALLOW_VIBRATION_MS,
-  VIGNETTE_ONSET,
-  VIGNETTE_SECONDS,
-  vignetteAmount,
-} from './juice';
+import { BEAT_SECONDS, juiceOn, lastSecondsBeat, swallowVibration, SWALLOW_VIBRATION_MS, VIGNETTE_ONSET, VIGNETTE_SECONDS, vignetteAmount } from './juice';
 
 const on = { effects: true, reducedMotion: false, vibrate: false };
 
