@@ -10,7 +10,8 @@
 // something is inside (standing still: the cell crawls slowly while it digests anyway) and picks
 // the next target once it is empty. Prints one JSON object: per kind the median and mean times
 // and how many were eaten, and per strategy what it ate and its points per second under the
-// SCORING table of game_rules.ts (read from that file, so the table has one home).
+// SCORING table of game_rules.ts (read from that file, so the table has one home), and per kind
+// the area the cell gained by a meal (docs/game.md, "Growth").
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { checked, withString } from '../core_calls.mjs';
