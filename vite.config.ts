@@ -3,6 +3,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
 import { bakedTextures } from './scripts/bake_textures.mjs';
+import { pixiLibAlias } from './scripts/pixi_lib_alias.mjs';
 import { defineConfig } from 'vitest/config';
 
 /** With PHAGO_TEST_SCENES=1 (the e2e tests and the bench), the dev and preview servers also serve
@@ -57,10 +58,11 @@ function bundleStats(): Plugin {
 
 /** The first frame's dynamic chunks, in the order they are needed: the wasm glue, the session
  * (PixiJS and the renderer: the world is built by its code), then Pixi's WebGL renderer, asked for
- * inside Application.init. Hinted after the page's own script, stylesheet and first chunk, so
+ * inside Application.init, each followed by the chunks it imports (whatever names the bundler
+ * gives them). Hinted after the page's own script, stylesheet and first chunk, so
  * the start screen's code is asked for first; without the hint the session chunk was requested
  * only once the page's script ran, behind the renderer's images, and arrived last. */
-const FIRST_FRAME_DYNAMIC = ['phago_core', 'session_module', 'WebGLRenderer', 'RenderTargetSystem', 'getTexelRangeRects', 'Filter'];
+const FIRST_FRAME_DYNAMIC = ['phago_core', 'session_module', 'WebGLRenderer'];
 const chunkName = (file: string) => /^assets\/([A-Za-z_]+)-[^/]*\.js$/.exec(file)?.[1] ?? '';
 
 /** Preload hints in the page's <head> for the wasm core and the first frame's dynamic chunks:
@@ -73,13 +75,23 @@ function preloadWasm(): Plugin {
     transformIndexHtml: {
       order: 'post',
       handler(_html, ctx) {
-        const files = Object.keys(ctx.bundle ?? {});
+        const bundle = ctx.bundle ?? {};
+        const files = Object.keys(bundle);
         const wasm = files.find((f) => /phago_core-[^/]*\.wasm$/.test(f));
         if (!wasm) return [];
         // Fetched and compiled while the core downloads instead of when the renderer asks for them.
-        const chunks = files
-          .filter((f) => FIRST_FRAME_DYNAMIC.includes(chunkName(f)))
-          .sort((a, b) => FIRST_FRAME_DYNAMIC.indexOf(chunkName(a)) - FIRST_FRAME_DYNAMIC.indexOf(chunkName(b)));
+        // (The entries' own static imports are hinted by Vite already.)
+        const hinted = new Set<string>();
+        const chunks: string[] = [];
+        const walk = (f: string, into: string[] | null) => {
+          const c = bundle[f];
+          if (hinted.has(f) || c?.type !== 'chunk') return;
+          hinted.add(f);
+          into?.push(f);
+          for (const i of c.imports) walk(i, into);
+        };
+        for (const [f, c] of Object.entries(bundle)) if (c.type === 'chunk' && c.isEntry) walk(f, null);
+        for (const name of FIRST_FRAME_DYNAMIC) files.filter((f) => chunkName(f) === name).forEach((f) => walk(f, chunks));
         return [
           { tag: 'link', attrs: { rel: 'preload', href: `./${wasm}`, as: 'fetch', type: 'application/wasm', crossorigin: '' }, injectTo: 'head-prepend' },
           ...chunks.map((f) => ({ tag: 'link', attrs: { rel: 'modulepreload', href: `./${f}`, crossorigin: '' }, injectTo: 'head' as const })),
@@ -95,6 +107,7 @@ export default defineConfig({
   // Relative base so dist/ can be served from any path; scene fetches use import.meta.env.BASE_URL.
   base: './',
   publicDir: 'public',
+  resolve: { alias: [pixiLibAlias] },
   plugins: [bundleStats(), preloadWasm(), bakedTextures(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
   build: {
     outDir: 'dist',

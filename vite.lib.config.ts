@@ -1,5 +1,6 @@
 import { defineConfig } from 'vite';
 import { bakedTextures } from './scripts/bake_textures.mjs';
+import { pixiLibAlias } from './scripts/pixi_lib_alias.mjs';
 
 // The embeddable library (docs/embedding.md): dist/lib/phago.js, one ES module, plus the wasm core
 // it locates relative to itself (new URL(..., import.meta.url)) and a copy of public/ (scenes/,
@@ -9,6 +10,7 @@ export default defineConfig({
   root: '.',
   base: './',
   publicDir: 'public',
+  resolve: { alias: [pixiLibAlias] },
   plugins: [bakedTextures()],
   build: {
     outDir: 'dist/lib',

@@ -7,7 +7,7 @@
 // absorbances add, so they read as one continuous, blurred cytoplasm without a filter pass, and
 // particles of another tint (grown by consumption) keep it. Over them crisp fine granules and a
 // lobed nucleus (visual only). Particles toward the heading fade, so the leading edge stays clear.
-import { Container } from 'pixi.js';
+import { Container } from './pixi';
 import earcut from 'earcut';
 import type { StateBuffer } from '../core/state_buffer';
 import { AmoebaFlag, ParticleWord, Section, VertexWord } from '../core/state_layout';

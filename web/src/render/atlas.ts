@@ -3,7 +3,7 @@
 // granules, nucleus lobes, cocci, absorption cues, out-of-focus objects and the on-world markers.
 // The image is drawn by atlas_image.ts (off the main thread when it can, texture_images.ts);
 // this makes the texture, a frame per region and the UV lookups.
-import { Rectangle, Texture } from 'pixi.js';
+import { Rectangle, Texture } from './pixi';
 import { ATLAS_SIZE, BLURRED_STEP, PARAMECIUM_VARIANTS, REGIONS, parameciumBody, type RegionName } from './atlas_image';
 import type { EllipseUV } from './paramecium';
 import { BLURRED_OBJECTS } from './textures';

@@ -3,7 +3,7 @@
 // section. Logarithmic up to the frame's peak (a point source's plume spans decades, so its tail
 // still shows) and drawn with normal blending over the focal plane. Nothing is drawn in scenes
 // without chemistry.
-import { Sprite, Texture } from 'pixi.js';
+import { Sprite, Texture } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { Section } from '../core/state_layout';
 

@@ -3,7 +3,7 @@
 // than the camera, as if farther away. One ParticleContainer (one draw call), blended normally,
 // each tinted by the lamp's vignette where it shows (the slide pass applies the vignette to
 // everything multiplied; see slide_background.ts).
-import { Container, Particle, ParticleContainer, type Texture } from 'pixi.js';
+import { Container, Particle, ParticleContainer, type Texture } from './pixi';
 import type { Camera } from './camera';
 import { createRng, gauss, range, type Rng } from './rng';
 import { vignetteAt } from './slide_background';

@@ -6,7 +6,8 @@
 // player (amoeba flag canEatPlayer), a green one over every rival the player can eat, and a red
 // warning over a cell engulfing the player. All off until enabled (`SceneRenderer.setHints`).
 // The placement and timing rules are in marker_rules.ts.
-import { BitmapFont, BitmapText, Container, Sprite } from 'pixi.js';
+import type { BitmapText } from 'pixi.js';
+import { Container, Sprite } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarWord, AmoebaFlag, Section, SoftBodyFlag, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
@@ -24,13 +25,14 @@ import {
   type Hints,
 } from './marker_rules';
 
-const FONT = 'PhagoMarker';
 const MAX_SCORES = 16;
 
 interface ScoreGain {
   x: number;
   y: number;
-  text: BitmapText;
+  points: number;
+  /** Null until the text's module has loaded (marker_text.ts). */
+  text: BitmapText | null;
   start: number;
 }
 
@@ -45,7 +47,8 @@ export class MarkerLayer {
   private label: BitmapText | null = null;
   private readonly scores: ScoreGain[] = [];
   private readonly idleTexts: BitmapText[] = [];
-  private fontReady = false;
+  private textModule: typeof import('./marker_text') | null = null;
+  private textLoad: Promise<void> | null = null;
   private clock = 0;
   private readonly pt = { x: 0, y: 0 };
   private readonly labelBox = { x: 0, y: 0, w: 0, h: 0 };
@@ -65,16 +68,36 @@ export class MarkerLayer {
     return { ...this.hints };
   }
 
+  /** Loads the texts' module (marker_text.ts) once; the renderer asks after the first frame. Texts
+   * asked for before it arrives show from then on: a score gain keeps its start time. */
+  loadText(): Promise<void> {
+    this.textLoad ??= import('./marker_text').then((m) => {
+      this.textModule = m;
+    });
+    return this.textLoad;
+  }
+
   /** Queues a "+points" number rising from the world point (x, y). */
   showScoreGain(x: number, y: number, points: number): void {
-    this.ensureFont();
     if (this.scores.length >= MAX_SCORES) this.retire(this.scores.shift()!);
-    const text = this.idleTexts.pop() ?? new BitmapText({ text: '', style: { fontFamily: FONT, fontSize: 26 } });
-    text.anchor.set(0.5, 1);
+    this.scores.push({ x, y, points, text: null, start: this.clock });
+  }
+
+  /** The score gain's text, made once the texts' module is there. */
+  private scoreText(g: ScoreGain): BitmapText | null {
+    if (g.text || !this.textReady()) return g.text;
+    const text = this.idleTexts.pop() ?? this.textModule!.markerText('', 26);
     text.tint = 0xfff1a8;
-    text.text = `+${Math.round(points)}`;
+    text.text = `+${Math.round(g.points)}`;
     this.view.addChild(text);
-    this.scores.push({ x, y, text, start: this.clock });
+    g.text = text;
+    return text;
+  }
+
+  /** Whether texts can be made now; starts loading their module if not. */
+  private textReady(): boolean {
+    if (!this.textModule) void this.loadText();
+    return this.textModule !== null;
   }
 
   /** `elapsed`: wall seconds since the last frame (popups keep their pace however fast the
@@ -140,12 +163,10 @@ export class MarkerLayer {
         if (!this.onScreen(camera, at.x, at.y, 40)) continue;
         if (danger) this.place(this.dangers, dangers++, 'danger', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
         else this.place(this.arrows, arrows++, 'arrow', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
-        if (eating && !warned) {
+        if (eating && !warned && (this.warning || this.textReady())) {
           warned = true;
-          this.ensureFont();
           if (!this.warning) {
-            this.warning = new BitmapText({ text: ENGULFING_WARNING, style: { fontFamily: FONT, fontSize: 24 } });
-            this.warning.anchor.set(0.5, 1);
+            this.warning = this.textModule!.markerText(ENGULFING_WARNING, 24);
             this.warning.tint = 0xff5a4a;
             this.view.addChild(this.warning);
           }
@@ -160,12 +181,10 @@ export class MarkerLayer {
     hideFrom(this.arrows, arrows);
     this.arrowsShown = arrows;
     hideFrom(this.chevrons, chevrons);
-    const at = chevrons > 0 ? labelPlacement(this.chevronXY, chevrons) : null;
+    const at = chevrons > 0 && (this.label || this.textReady()) ? labelPlacement(this.chevronXY, chevrons) : null;
     if (at) {
-      this.ensureFont();
       if (!this.label) {
-        this.label = new BitmapText({ text: this.hints.consumeKeyLabel, style: { fontFamily: FONT, fontSize: 20 } });
-        this.label.anchor.set(0.5, 1);
+        this.label = this.textModule!.markerText(this.hints.consumeKeyLabel, 20);
         this.view.addChild(this.label);
       }
       this.label.visible = true;
@@ -188,12 +207,14 @@ export class MarkerLayer {
         this.scores.splice(i--, 1);
         continue;
       }
+      const text = this.scoreText(g);
+      if (!text) continue;
       const pop = scorePopup(progress, reducedMotion);
       camera.worldToScreen(g.x, g.y, pt);
       // A rising "+N" keeps clear of the key label ("hold Q") rather than run through it.
-      const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, g.text.width, g.text.height, label ? lb : null);
-      g.text.position.set(Math.round(pt.x), Math.round(y));
-      g.text.alpha = pop.alpha;
+      const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, text.width, text.height, label ? lb : null);
+      text.position.set(Math.round(pt.x), Math.round(y));
+      text.alpha = pop.alpha;
     }
   }
 
@@ -230,26 +251,9 @@ export class MarkerLayer {
   }
 
   private retire(g: ScoreGain): void {
+    if (!g.text) return;
     g.text.removeFromParent();
     this.idleTexts.push(g.text);
-  }
-
-  private ensureFont(): void {
-    if (this.fontReady) return;
-    this.fontReady = true;
-    BitmapFont.install({
-      name: FONT,
-      style: {
-        fontFamily: 'system-ui, "DejaVu Sans", Arial, sans-serif',
-        fontSize: 40,
-        fontWeight: 'bold',
-        fill: '#ffffff',
-        stroke: { color: '#1b1710', width: 7, join: 'round' },
-      },
-      chars: [['a', 'z'], ['A', 'Z'], ['0', '9'], ' +-:!?.,/()←→↑↓'],
-      resolution: Math.min(2, globalThis.devicePixelRatio || 1),
-      padding: 6,
-    });
   }
 }
 

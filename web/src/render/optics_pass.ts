@@ -12,7 +12,7 @@
 // - DIC: the OPL's derivative along the shear (two images sheared by a fraction of a micrometre
 //   interfering), on a grey bias: relief lit from the upper left, no halo.
 // Everything runs on the GPU; per frame the CPU sets a few uniforms.
-import { Geometry, GlProgram, Mesh, RenderTexture, Shader, UniformGroup, type Texture } from 'pixi.js';
+import { Geometry, GlProgram, Mesh, RenderTexture, Shader, UniformGroup, type Texture } from './pixi';
 import type { Camera } from './camera';
 import type { Bounds } from './depth_layer';
 import { OPL_ENCODING } from './opl_images';

@@ -6,7 +6,7 @@
 // and a "stable" batch for the cytoplasm (splats and granules, most of all sprites) where a slot's
 // texture, size and rotation only change when its particle does: only positions and colours go to
 // the GPU each frame, and the rest once when a slot's key changes (`markChanged`).
-import { Particle, ParticleContainer, type Texture } from 'pixi.js';
+import { Particle, ParticleContainer, type Texture } from './pixi';
 
 export class ParticleBatch {
   readonly view: ParticleContainer;

@@ -6,7 +6,7 @@
 // is rounded (rim.ts `roundCorners`; a round platelet is left exactly as it is). All platelets share one geometry and the atlas, so they cost one draw call.
 // The fan's centre is the (mobile) kernel and maps to the texture's pale centre, so the central
 // pallor follows the kernel as it moves.
-import { Container } from 'pixi.js';
+import { Container } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { Section, SoftBodyKind, SoftBodyWord, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';

@@ -15,7 +15,7 @@
 // again; the physical ellipse is symmetric, so only the inclusions move.
 // Absorbed cells (stages 2, 3) keep drawing at their scale inside the amoeba, their cilia slowing
 // and fading, and pale as they are digested.
-import { Container } from 'pixi.js';
+import { Container } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { Section, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas, RegionName } from './atlas';

@@ -8,7 +8,7 @@
 // In the other imaging modes (optics.ts, docs/optics.md) the focal plane is drawn the same way but
 // with the atlas's optical-path-length images, into a render texture, and one full-screen pass
 // (optics_pass.ts) makes the picture in place of the slide, the depth layer and the focal plane.
-import { Application, Container, isWebGLSupported, RenderTexture, type Renderer } from 'pixi.js';
+import { Application, Container, isWebGLSupported, RenderTexture, type Renderer } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
 import { BacteriaLayer } from './bacteria_layer';
@@ -381,8 +381,9 @@ export class SceneRenderer {
   /** Compiles the programs the first frame may not have needed (the particle batches', the
    * transmission mesh's) by drawing one of each into a tiny target off the screen, so their first
    * use later does not stall a frame. The session calls it once the first frame is shown: the
-   * first frame itself compiles and uploads only what it draws. */
+   * first frame itself compiles and uploads only what it draws. The markers' text loads now too. */
   warmUp(): void {
+    void this.markers.loadText();
     const probe = new Container();
     for (const stable of [false, true]) {
       const b = new ParticleBatch(this.atlas.texture, stable);

@@ -10,7 +10,7 @@
 // as multiplying them over the finished picture, without a second full-screen pass. The one layer
 // drawn with normal blending (the out-of-focus depth layer) takes the vignette as its tint
 // (`vignetteAt`), so it is lit like the rest.
-import { Geometry, GlProgram, Mesh, Shader, type Texture } from 'pixi.js';
+import { Geometry, GlProgram, Mesh, Shader, type Texture } from './pixi';
 import type { Camera } from './camera';
 import type { Bounds } from './depth_layer';
 import { createRng, type Rng } from './rng';

@@ -1,7 +1,7 @@
 // Textures from drawn images: a canvas drawn on the page, or an ImageBitmap the texture worker
 // made (texture_images.ts). Both keep the canvas's own premultiplied texels, so either uploads the
 // same picture.
-import { CanvasSource, ImageSource, Texture } from 'pixi.js';
+import { CanvasSource, ImageSource, Texture } from './pixi';
 
 export type TextureImage = HTMLCanvasElement | OffscreenCanvas | ImageBitmap;
 

@@ -6,7 +6,7 @@
 //
 // Buffers are plain typed arrays owned here. Layers write into them every frame and call
 // `upload*()`; `allocate()` replaces the geometry only when the vertex or index count changes.
-import { Geometry, GlProgram, Mesh, Shader, type Texture } from 'pixi.js';
+import { Geometry, GlProgram, Mesh, Shader, type Texture } from './pixi';
 
 const vertex = `
 attribute vec2 aPosition;
