@@ -1,15 +1,19 @@
 // ms per physics step of the real wasm build in Node, on the same session as the native bench.
-// Usage: node scripts/bench/wasm_cost.mjs <scene.json> <level.json> <seconds>
+// Usage: node scripts/bench/wasm_cost.mjs <scene.json> <level.json> <seconds> [--core <dir>]
+//   --core: a directory with another build's phago_core.{js,wasm} (e.g. build/wasm-x), to compare builds.
 import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { routeGoal, VIEW_HALF_HEIGHT, VIEW_HALF_WIDTH } from './scenario.mjs';
 import { checked, withString as withText } from '../core_calls.mjs';
 import { AmoebaWord, HeaderWord, recordWord, Section } from '../state_layout.mjs';
 
-const generated = fileURLToPath(new URL('../../web/src/core/generated/', import.meta.url));
+const args = process.argv.slice(2);
+const coreAt = args.indexOf('--core');
+const generated = coreAt >= 0 ? `${resolve(args.splice(coreAt, 2)[1])}/` : fileURLToPath(new URL('../../web/src/core/generated/', import.meta.url));
 const { default: createPhagoCore } = await import(`${generated}phago_core.js`);
 const m = await createPhagoCore({ wasmBinary: readFileSync(`${generated}phago_core.wasm`) });
-const [scenePath, levelPath, secondsText] = process.argv.slice(2);
+const [scenePath, levelPath, secondsText] = args;
 
 const withString = (text, f) => withText(m, text, f);
 const check = (rc, what) => checked(m, rc, what);

@@ -6,12 +6,12 @@
 // player (amoeba flag canEatPlayer), a green one over every rival the player can eat, and a red
 // warning over a cell engulfing the player. All off until enabled (`SceneRenderer.setHints`).
 // The placement and timing rules are in marker_rules.ts.
-import type { BitmapText } from 'pixi.js';
 import { Container, Sprite } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarWord, AmoebaFlag, Section, SoftBodyFlag, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import type { Camera } from './camera';
+import { MarkerText } from './marker_text';
 import {
   ARROW_PX,
   arrowPlacement,
@@ -30,9 +30,7 @@ const MAX_SCORES = 16;
 interface ScoreGain {
   x: number;
   y: number;
-  points: number;
-  /** Null until the text's module has loaded (marker_text.ts). */
-  text: BitmapText | null;
+  text: MarkerText;
   start: number;
 }
 
@@ -42,13 +40,11 @@ export class MarkerLayer {
   private readonly arrows: Sprite[] = [];
   private readonly chevrons: Sprite[] = [];
   private readonly dangers: Sprite[] = [];
-  private warning: BitmapText | null = null;
+  private warning: MarkerText | null = null;
   private readonly chevronXY: { x: number; y: number }[] = [];
-  private label: BitmapText | null = null;
+  private label: MarkerText | null = null;
   private readonly scores: ScoreGain[] = [];
-  private readonly idleTexts: BitmapText[] = [];
-  private textModule: typeof import('./marker_text') | null = null;
-  private textLoad: Promise<void> | null = null;
+  private readonly idleTexts: MarkerText[] = [];
   private clock = 0;
   private readonly pt = { x: 0, y: 0 };
   private readonly labelBox = { x: 0, y: 0, w: 0, h: 0 };
@@ -68,36 +64,14 @@ export class MarkerLayer {
     return { ...this.hints };
   }
 
-  /** Loads the texts' module (marker_text.ts) once; the renderer asks after the first frame. Texts
-   * asked for before it arrives show from then on: a score gain keeps its start time. */
-  loadText(): Promise<void> {
-    this.textLoad ??= import('./marker_text').then((m) => {
-      this.textModule = m;
-    });
-    return this.textLoad;
-  }
-
   /** Queues a "+points" number rising from the world point (x, y). */
   showScoreGain(x: number, y: number, points: number): void {
     if (this.scores.length >= MAX_SCORES) this.retire(this.scores.shift()!);
-    this.scores.push({ x, y, points, text: null, start: this.clock });
-  }
-
-  /** The score gain's text, made once the texts' module is there. */
-  private scoreText(g: ScoreGain): BitmapText | null {
-    if (g.text || !this.textReady()) return g.text;
-    const text = this.idleTexts.pop() ?? this.textModule!.markerText('', 26);
-    text.tint = 0xfff1a8;
-    text.text = `+${Math.round(g.points)}`;
-    this.view.addChild(text);
-    g.text = text;
-    return text;
-  }
-
-  /** Whether texts can be made now; starts loading their module if not. */
-  private textReady(): boolean {
-    if (!this.textModule) void this.loadText();
-    return this.textModule !== null;
+    const text = this.idleTexts.pop() ?? new MarkerText(26, '');
+    text.view.tint = 0xfff1a8;
+    text.text = `+${Math.round(points)}`;
+    this.view.addChild(text.view);
+    this.scores.push({ x, y, text, start: this.clock });
   }
 
   /** `elapsed`: wall seconds since the last frame (popups keep their pace however fast the
@@ -163,35 +137,35 @@ export class MarkerLayer {
         if (!this.onScreen(camera, at.x, at.y, 40)) continue;
         if (danger) this.place(this.dangers, dangers++, 'danger', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
         else this.place(this.arrows, arrows++, 'arrow', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
-        if (eating && !warned && (this.warning || this.textReady())) {
+        if (eating && !warned) {
           warned = true;
           if (!this.warning) {
-            this.warning = this.textModule!.markerText(ENGULFING_WARNING, 24);
-            this.warning.tint = 0xff5a4a;
-            this.view.addChild(this.warning);
+            this.warning = new MarkerText(24, ENGULFING_WARNING);
+            this.warning.view.tint = 0xff5a4a;
+            this.view.addChild(this.warning.view);
           }
-          this.warning.visible = true;
-          this.warning.position.set(Math.round(at.x), Math.round(at.y - ARROW_PX.h - 4));
+          this.warning.view.visible = true;
+          this.warning.view.position.set(Math.round(at.x), Math.round(at.y - ARROW_PX.h - 4));
         }
       }
     }
-    if (this.warning && !warned) this.warning.visible = false;
+    if (this.warning && !warned) this.warning.view.visible = false;
     hideFrom(this.dangers, dangers);
     this.dangersShown = dangers;
     hideFrom(this.arrows, arrows);
     this.arrowsShown = arrows;
     hideFrom(this.chevrons, chevrons);
-    const at = chevrons > 0 && (this.label || this.textReady()) ? labelPlacement(this.chevronXY, chevrons) : null;
+    const at = chevrons > 0 ? labelPlacement(this.chevronXY, chevrons) : null;
     if (at) {
       if (!this.label) {
-        this.label = this.textModule!.markerText(this.hints.consumeKeyLabel, 20);
-        this.view.addChild(this.label);
+        this.label = new MarkerText(20, this.hints.consumeKeyLabel);
+        this.view.addChild(this.label.view);
       }
-      this.label.visible = true;
-      this.label.position.set(Math.round(at.x), Math.round(at.y));
-    } else if (this.label) this.label.visible = false;
+      this.label.view.visible = true;
+      this.label.view.position.set(Math.round(at.x), Math.round(at.y));
+    } else if (this.label) this.label.view.visible = false;
     const lb = this.labelBox,
-      label = at && this.label ? this.label : null;
+      label = at && this.label ? this.label.view : null;
     if (label) {
       lb.x = label.x;
       lb.y = label.y;
@@ -207,11 +181,10 @@ export class MarkerLayer {
         this.scores.splice(i--, 1);
         continue;
       }
-      const text = this.scoreText(g);
-      if (!text) continue;
       const pop = scorePopup(progress, reducedMotion);
       camera.worldToScreen(g.x, g.y, pt);
       // A rising "+N" keeps clear of the key label ("hold Q") rather than run through it.
+      const text = g.text.view;
       const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, text.width, text.height, label ? lb : null);
       text.position.set(Math.round(pt.x), Math.round(y));
       text.alpha = pop.alpha;
@@ -251,8 +224,7 @@ export class MarkerLayer {
   }
 
   private retire(g: ScoreGain): void {
-    if (!g.text) return;
-    g.text.removeFromParent();
+    g.text.view.removeFromParent();
     this.idleTexts.push(g.text);
   }
 }

@@ -2,7 +2,8 @@
 // index: the index also registers what this app never uses (the asset loader and spritesheets,
 // masks, video sources: rendering/init and spritesheet/init), all of it in the first frame's
 // JavaScript. Each class brings the extensions it needs (Application its resize and ticker
-// of the package's lib folder (vite.config.ts, tsconfig.json); types come from the index as usual.
+// plugins, Mesh and ParticleContainer their render pipes). `pixi.js/lib/*` is an alias of the
+// package's lib folder (scripts/pixi_lib_alias.mjs); types come from the index as usual.
 export { Application } from 'pixi.js/lib/app/Application';
 export { Rectangle } from 'pixi.js/lib/maths/shapes/Rectangle';
 export { GlProgram } from 'pixi.js/lib/rendering/renderers/gl/shader/GlProgram';

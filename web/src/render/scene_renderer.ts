@@ -381,9 +381,8 @@ export class SceneRenderer {
   /** Compiles the programs the first frame may not have needed (the particle batches', the
    * transmission mesh's) by drawing one of each into a tiny target off the screen, so their first
    * use later does not stall a frame. The session calls it once the first frame is shown: the
-   * first frame itself compiles and uploads only what it draws. The markers' text loads now too. */
+   * first frame itself compiles and uploads only what it draws. */
   warmUp(): void {
-    void this.markers.loadText();
     const probe = new Container();
     for (const stable of [false, true]) {
       const b = new ParticleBatch(this.atlas.texture, stable);
