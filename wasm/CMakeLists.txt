@@ -19,6 +19,8 @@ set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten bu
 set(PHAGO_WASM_SIZE_SOURCES scene.cpp quality.cpp json.cpp budget.cpp placement.cpp positions.cpp dish.cpp)
 if(EMSCRIPTEN)
   set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
+  # No RTTI in the browser module: nothing uses dynamic_cast or typeid (with emmalloc, below).
+  string(APPEND CMAKE_CXX_FLAGS " -fno-rtti")
 endif()
 
 set(LIQUIDFUN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../build/third_party/liquidfun-0.8.0/liquidfun-cpp"
@@ -59,6 +61,8 @@ if(EMSCRIPTEN)
   set(PHAGO_EXPORTS "['_phago_api_version','_phago_world_create','_phago_world_destroy','_phago_world_set_input','_phago_world_step','_phago_world_set_quality','_phago_world_set_view','_phago_world_state','_phago_last_error','_malloc','_free']")
   # ABORTING_MALLOC: an allocation that cannot be served aborts the module (LiquidFun never checks
   # for NULL); the scene budget (src/budget.h) keeps every accepted world far from that point.
+  # emmalloc and no RTTI (above): 4.4 kB gzip less than dlmalloc with RTTI, the same step time
+  # in Node within its noise and the same state hashes (docs/performance.md, start-up and sizes).
   # The core's objects go straight into the module so the linker keeps every exported symbol.
   add_executable(phago_core $<TARGET_OBJECTS:phago>)
   target_link_libraries(phago_core PRIVATE liquidfun)
@@ -66,7 +70,7 @@ if(EMSCRIPTEN)
   target_link_options(phago_core PRIVATE
     ${PHAGO_WASM_OPT} -flto ${PHAGO_WASM_LINK_EXTRA}
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createPhagoCore
-    -sALLOW_MEMORY_GROWTH=1 -sABORTING_MALLOC=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
+    -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc -sABORTING_MALLOC=1 -sINITIAL_MEMORY=33554432 -sFILESYSTEM=0 -sTOTAL_STACK=1048576
     "-sEXPORTED_FUNCTIONS=${PHAGO_EXPORTS}"
     "-sEXPORTED_RUNTIME_METHODS=['HEAPU8','HEAPU32','HEAPF32','UTF8ToString','stringToUTF8','lengthBytesUTF8']")
   target_compile_options(phago PRIVATE -flto)
