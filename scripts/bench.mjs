@@ -555,13 +555,15 @@ printf for the error messages' numbers) ${pct('libc (musl, dlmalloc)')}. \`-Oz\`
 against 166.2 kB at \`-O3\` (4 % less) for a demo step 6 times slower in Node (6.3 ms against 1.0 ms median at medium);
 linking the \`-O3\` objects at \`-Oz\` or \`-O2\` changed the gzip by under 1 kB; so the step stays at \`-O3\`, and a \`wasm-opt -Oz\`
 pass after the link (binaryen 108, Debian's emscripten runs it at \`-O3\` already) shrinks the gzip by under 1 kB. 100 kB needs
-the step's code itself smaller (LiquidFun and the core inlined into \`phago_world_step\`). Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
-the renderer uses containers, meshes, particle containers, sprites and a bitmap font, but Pixi's WebGL renderer itself
-imports the graphics pipeline (\`GlGraphicsAdaptor\`, earcut) and its bitmap text draws with \`Graphics\`, text styles and
-canvas text metrics, so graphics and text stay with any import path. What the \`pixi.js\` index adds beyond the pieces used
-(the asset resolver and cache, spritesheets: about 4 kB gzip by this table) is what subpath imports would save (its package
-exports only the index and a few extension bundles, so that needs aliases to its \`lib/\` files); 120 kB needs a smaller
-WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed(0)} kB against our own code's
+the step's code itself smaller (LiquidFun and the core inlined into \`phago_world_step\`, 97.5 kB of code): \`-Os\` for the
+whole module gave 141.0 kB gzip against 168.1 kB (16 % less) for a demo step about 20 times slower in Node, and \`-Oz\` for
+the C API's file alone (\`api.cpp\`, which inlines the world's creation) 1.4 kB less, too little to tell its step time from
+the noise. Of libc what is left is mostly the number reader and printer (musl's \`strtod\` scans in 128-bit long double,
+software-emulated in wasm; \`snprintf\` for the error messages): about 12 kB of code, but replacing \`strtod\` risks the
+parsed numbers, so every replay hash. Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
+its WebGL renderer with the systems and render pipes it always sets up (batcher, shaders, render targets, filters and masks),
+containers, meshes, particle containers and sprites; the graphics, text and asset code is no longer loaded. 120 kB needs a
+smaller WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed(0)} kB against our own code's
 ${(r.sizes.firstFrameModules.filter((m) => m.name.startsWith('web/')).reduce((a, m) => a + m.gzipShare, 0) / 1000).toFixed(0)} kB).`;
 }
 
@@ -640,6 +642,17 @@ shown, drawn into a 4 x 4 target off the screen (\`SceneRenderer.warmUp\`); the 
 first opened (\`web/src/ui/lazy_panel.ts\`, 1.6 kB gzip less before the first frame); what only builds a world (budget,
 placement, positions, dish) is compiled with \`-Oz\` too (1.2 kB gzip less; the demo step time in Node and every golden
 hash unchanged).
+
+Then a breakdown of the bundle (\`build/bundle-stats.json\`, the table below) and of the wasm by function (a build with
+names, \`build/wasm-names\`) showed what was loaded for nothing. PixiJS's pieces are now imported one by one
+(\`web/src/render/pixi.ts\`, an alias to the package's \`lib/\` files): its index also registered the asset loader and
+resolver, spritesheets, masks and video sources (7.9 kB gzip less). The markers' three texts (a score gain, the engulfing
+warning, the key label) are drawn once on a canvas in the same face and outline and shown as sprites
+(\`web/src/render/marker_text.ts\`): Pixi's \`BitmapText\` draws with Pixi's \`Graphics\`, so it alone brought Pixi's graphics,
+text-style and text-metrics code and earcut (32.9 kB gzip less; a screenshot of the "hold Q" label before and after shows the
+same bold white text with its dark outline). The session chunk went from 133 to 87 kB gzip. The chunks the hinted chunks
+import are hinted too, whatever names the bundler gives them. The wasm uses emmalloc in place of dlmalloc and is built
+without RTTI (4.4 kB gzip less; the demo step time in Node the same within its noise, every golden hash unchanged).
 
 Sizes at commit 2f94f13, before the JSON reader and the baked images (\`node scripts/bench/sizes.mjs\` on its build): wasm
 150.96 kB gzip, first-frame JavaScript 200.8 kB gzip (the texture worker's 6.3 kB included, which the default seed's first
