@@ -7,7 +7,9 @@ import { holdKey, openAt, pastTarget, saturatedPixels, steer, until } from './ga
 
 test.use({ viewport: { width: 640, height: 400 } });
 
-test('the consumption marker goes over the paramecium the player swallowed, found by its owner field, with the key label above it', async ({ page }, testInfo) => {
+test('the consumption marker goes over the paramecium the player swallowed, found by its owner field, with the key label above it', async ({
+  page,
+}, testInfo) => {
   const picture = (name: string) => page.locator('#view canvas').screenshot({ path: testInfo.outputPath(name) });
   const s0 = await openAt(page, '/?mode=game&scene=test-swallow&timeLimit=300');
   expect(s0.hints).toBe(true);
