@@ -550,8 +550,8 @@ function sizeReasons(r) {
   const pixi = r.sizes.firstFrameModules.filter((m) => m.name.startsWith('pixi.js')).reduce((a, m) => a + m.gzipShare, 0);
   return `
 Why the size targets are not met: of the wasm's code, LiquidFun is ${pct('LiquidFun (Box2D + particles)')}, our core ${pct('Phago core')}
-(the API functions inline most of it, the scene reader included; nlohmann/json, 12 % before, is gone) and libc (dlmalloc,
-printf for the error messages' numbers) ${pct('libc (musl, dlmalloc)')}. \`-Oz\` for the whole module (compile and link) gave 160.2 kB gzip
+(the API functions inline most of it, the scene reader included; nlohmann/json, 12 % before, is gone) and libc (emmalloc,
+the number reader and printer) ${pct('libc (musl, emmalloc)')}. \`-Oz\` for the whole module (compile and link) gave 160.2 kB gzip
 against 166.2 kB at \`-O3\` (4 % less) for a demo step 6 times slower in Node (6.3 ms against 1.0 ms median at medium);
 linking the \`-O3\` objects at \`-Oz\` or \`-O2\` changed the gzip by under 1 kB; so the step stays at \`-O3\`, and a \`wasm-opt -Oz\`
 pass after the link (binaryen 108, Debian's emscripten runs it at \`-O3\` already) shrinks the gzip by under 1 kB. 100 kB needs
@@ -658,11 +658,11 @@ Sizes at commit 2f94f13, before the JSON reader and the baked images (\`node scr
 150.96 kB gzip, first-frame JavaScript 200.8 kB gzip (the texture worker's 6.3 kB included, which the default seed's first
 frame no longer loads).
 
-Why the first-frame targets are not met here: the machine has 2 cores shared by several sessions (load
-average above), so a page's wall time is several times its CPU time, and the loads of one page spread widely (the
-"loads" column). Compare the two alternating columns of one run, not runs: in this one the first frame came
+On the first-frame targets: the machine has 2 cores shared by several sessions (load average above), so a page's wall
+time is several times its CPU time, and the loads of one page spread widely (the "loads" column): a median under or over
+1 s on it says little by itself. Compare the two alternating columns of one run, not runs: in this one the first frame came
 ${sooner('simulation')} ms (simulation) and ${sooner('game')} ms (game) sooner than before, the start screen
-${sooner('start screen')} ms (its chunks now share the first connections with the session chunk's download). What remains on the critical path is
+${sooner('start screen')} ms. What remains on the critical path is
 CPU: parsing the session chunk, compiling the wasm, building the world (parsing the scene, creating and
 stepping it), creating the WebGL context and compiling the shaders on SwiftShader (software, on the CPU),
 uploading the textures and building their mipmaps (software too). Not yet tried: fewer shader programs, smaller baked PNGs

@@ -102,11 +102,11 @@ export function origin(name) {
   if (/^phago|phago::/.test(name)) return 'Phago core';
   if (/^std::|^void std::|^bool std::|std::__2/.test(name)) return 'C++ standard library';
   if (
-    /^(dlmalloc|dlfree|malloc|free|memcpy|memset|memmove|strlen|sbrk|emscripten|__|_emscripten|stackAlloc|stackSave|stackRestore|printf|snprintf|vsnprintf|fmt_|pop_arg|strtod|strtof|frexp|fmod|sin|cos|atan2|sqrt|exp|log|pow)/.test(
+    /^(emmalloc|dlmalloc|dlfree|malloc|free|memcpy|memset|memmove|strlen|sbrk|emscripten|__|_emscripten|stackAlloc|stackSave|stackRestore|printf|snprintf|vsnprintf|fmt_|pop_arg|strtod|strtof|frexp|fmod|sin|cos|atan2|sqrt|exp|log|pow)/.test(
       name,
     )
   )
-    return 'libc (musl, dlmalloc)';
+    return 'libc (musl, emmalloc)';
   return 'other';
 }
 
