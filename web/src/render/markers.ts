@@ -6,11 +6,12 @@
 // player (amoeba flag canEatPlayer), a green one over every rival the player can eat, and a red
 // warning over a cell engulfing the player. All off until enabled (`SceneRenderer.setHints`).
 // The placement and timing rules are in marker_rules.ts.
-import { BitmapFont, BitmapText, Container, Sprite } from 'pixi.js';
+import { Container, Sprite } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarWord, AmoebaFlag, Section, SoftBodyFlag, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import type { Camera } from './camera';
+import { MarkerText } from './marker_text';
 import {
   ARROW_PX,
   arrowPlacement,
@@ -24,13 +25,12 @@ import {
   type Hints,
 } from './marker_rules';
 
-const FONT = 'PhagoMarker';
 const MAX_SCORES = 16;
 
 interface ScoreGain {
   x: number;
   y: number;
-  text: BitmapText;
+  text: MarkerText;
   start: number;
 }
 
@@ -40,12 +40,11 @@ export class MarkerLayer {
   private readonly arrows: Sprite[] = [];
   private readonly chevrons: Sprite[] = [];
   private readonly dangers: Sprite[] = [];
-  private warning: BitmapText | null = null;
+  private warning: MarkerText | null = null;
   private readonly chevronXY: { x: number; y: number }[] = [];
-  private label: BitmapText | null = null;
+  private label: MarkerText | null = null;
   private readonly scores: ScoreGain[] = [];
-  private readonly idleTexts: BitmapText[] = [];
-  private fontReady = false;
+  private readonly idleTexts: MarkerText[] = [];
   private clock = 0;
   private readonly pt = { x: 0, y: 0 };
   private readonly labelBox = { x: 0, y: 0, w: 0, h: 0 };
@@ -69,13 +68,11 @@ export class MarkerLayer {
 
   /** Queues a "+points" number rising from the world point (x, y). */
   showScoreGain(x: number, y: number, points: number): void {
-    this.ensureFont();
     if (this.scores.length >= MAX_SCORES) this.retire(this.scores.shift()!);
-    const text = this.idleTexts.pop() ?? new BitmapText({ text: '', style: { fontFamily: FONT, fontSize: 26 } });
-    text.anchor.set(0.5, 1);
-    text.tint = 0xfff1a8;
+    const text = this.idleTexts.pop() ?? new MarkerText(26, '');
+    text.view.tint = 0xfff1a8;
     text.text = `+${Math.round(points)}`;
-    this.view.addChild(text);
+    this.view.addChild(text.view);
     this.scores.push({ x, y, text, start: this.clock });
   }
 
@@ -144,19 +141,17 @@ export class MarkerLayer {
         else this.place(this.arrows, arrows++, 'arrow', at.x, at.y, ARROW_PX.w, ARROW_PX.h, 1);
         if (eating && !warned) {
           warned = true;
-          this.ensureFont();
           if (!this.warning) {
-            this.warning = new BitmapText({ text: ENGULFING_WARNING, style: { fontFamily: FONT, fontSize: 24 } });
-            this.warning.anchor.set(0.5, 1);
-            this.warning.tint = 0xff5a4a;
-            this.view.addChild(this.warning);
+            this.warning = new MarkerText(24, ENGULFING_WARNING);
+            this.warning.view.tint = 0xff5a4a;
+            this.view.addChild(this.warning.view);
           }
-          this.warning.visible = true;
-          this.warning.position.set(Math.round(at.x), Math.round(at.y - ARROW_PX.h - 4));
+          this.warning.view.visible = true;
+          this.warning.view.position.set(Math.round(at.x), Math.round(at.y - ARROW_PX.h - 4));
         }
       }
     }
-    if (this.warning && !warned) this.warning.visible = false;
+    if (this.warning && !warned) this.warning.view.visible = false;
     hideFrom(this.dangers, dangers);
     this.dangersShown = dangers;
     hideFrom(this.arrows, arrows);
@@ -164,17 +159,15 @@ export class MarkerLayer {
     hideFrom(this.chevrons, chevrons);
     const at = chevrons > 0 ? labelPlacement(this.chevronXY, chevrons) : null;
     if (at) {
-      this.ensureFont();
       if (!this.label) {
-        this.label = new BitmapText({ text: this.hints.consumeKeyLabel, style: { fontFamily: FONT, fontSize: 20 } });
-        this.label.anchor.set(0.5, 1);
-        this.view.addChild(this.label);
+        this.label = new MarkerText(20, this.hints.consumeKeyLabel);
+        this.view.addChild(this.label.view);
       }
-      this.label.visible = true;
-      this.label.position.set(Math.round(at.x), Math.round(at.y));
-    } else if (this.label) this.label.visible = false;
+      this.label.view.visible = true;
+      this.label.view.position.set(Math.round(at.x), Math.round(at.y));
+    } else if (this.label) this.label.view.visible = false;
     const lb = this.labelBox,
-      label = at && this.label ? this.label : null;
+      label = at && this.label ? this.label.view : null;
     if (label) {
       lb.x = label.x;
       lb.y = label.y;
@@ -193,9 +186,10 @@ export class MarkerLayer {
       const pop = scorePopup(progress, reducedMotion);
       camera.worldToScreen(g.x, g.y, pt);
       // A rising "+N" keeps clear of the key label ("hold Q") rather than run through it.
-      const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, g.text.width, g.text.height, label ? lb : null);
-      g.text.position.set(Math.round(pt.x), Math.round(y));
-      g.text.alpha = pop.alpha;
+      const text = g.text.view;
+      const y = clearOfLabel(pt.x, pt.y - 12 - pop.rise, text.width, text.height, label ? lb : null);
+      text.position.set(Math.round(pt.x), Math.round(y));
+      text.alpha = pop.alpha;
     }
     this.scoresShown = this.scores.length;
   }
@@ -233,26 +227,8 @@ export class MarkerLayer {
   }
 
   private retire(g: ScoreGain): void {
-    g.text.removeFromParent();
+    g.text.view.removeFromParent();
     this.idleTexts.push(g.text);
-  }
-
-  private ensureFont(): void {
-    if (this.fontReady) return;
-    this.fontReady = true;
-    BitmapFont.install({
-      name: FONT,
-      style: {
-        fontFamily: 'system-ui, "DejaVu Sans", Arial, sans-serif',
-        fontSize: 40,
-        fontWeight: 'bold',
-        fill: '#ffffff',
-        stroke: { color: '#1b1710', width: 7, join: 'round' },
-      },
-      chars: [['a', 'z'], ['A', 'Z'], ['0', '9'], ' +-:!?.,/()←→↑↓'],
-      resolution: Math.min(2, globalThis.devicePixelRatio || 1),
-      padding: 6,
-    });
   }
 }
 

@@ -8,7 +8,7 @@
 // In the other imaging modes (optics.ts, docs/optics.md) the focal plane is drawn the same way but
 // with the atlas's optical-path-length images, into a render texture, and one full-screen pass
 // (optics_pass.ts) makes the picture in place of the slide, the depth layer and the focal plane.
-import { Application, Container, isWebGLSupported, RenderTexture, type Renderer } from 'pixi.js';
+import { Application, Container, isWebGLSupported, RenderTexture, type Renderer } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
 import { BacteriaLayer } from './bacteria_layer';
