@@ -14,6 +14,18 @@ export default defineConfig(
     languageOptions: { parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname } },
   },
   {
+    // Pixi's index registers what the app never uses, all of it in the first frame's JavaScript:
+    // the front end takes Pixi's classes from render/pixi.ts, which imports them one by one.
+    files: ['web/src/**/*.ts'],
+    ignores: ['web/src/render/pixi.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': [
+        'error',
+        { paths: [{ name: 'pixi.js', message: 'import from render/pixi.ts (one module per class)', allowTypeImports: true }] },
+      ],
+    },
+  },
+  {
     // Tests read JSON fixtures and, inside page.evaluate(), the globals their own test pages
     // define: untyped by nature, so `any` is allowed there and nowhere else.
     files: ['**/*.test.ts', 'tests/**/*.ts', 'wasm/tests/js/**/*.ts'],
