@@ -470,9 +470,10 @@ void Amoeba::measure(EventList& events) {
 
   const int32 count = particles_->GetParticleCount();
   const b2Vec2* pos = particles_->GetPositionBuffer();
+  bands_.build(outline_.data(), n);
   std::vector<uint32_t> now;
   for (int32 i = 0; i < count; ++i) {
-    if (pointInPolygon(outline_.data(), n, pos[i])) continue;
+    if (bands_.contains(pos[i])) continue;
     const uint32_t pid = particleTag(i).id;
     now.push_back(pid);
     if (!std::binary_search(outsideIds_.begin(), outsideIds_.end(), pid))

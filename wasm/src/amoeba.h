@@ -12,6 +12,7 @@
 #include "body_tag.h"
 #include "cell_area.h"
 #include "events.h"
+#include "polygon.h"
 #include "rng.h"
 #include "scene.h"
 
@@ -207,6 +208,7 @@ private:
   std::vector<b2Body*> links_;
   std::vector<Part> parts_;
   std::vector<b2Vec2> outline_;
+  PolygonBands bands_; // the outline's edges by height, for the leak test of every particle (measure)
   std::vector<uint32_t> outsideIds_; // particle ids (user data) outside the chain, sorted
   b2Vec2 centroid_{0, 0};
   b2Vec2 goal_{0, 0};

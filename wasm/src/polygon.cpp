@@ -6,21 +6,82 @@
 
 namespace phago {
 
+namespace {
+
+// One edge's part in the ray cast: 1 if the point is on it, -1 if the ray to +x crosses it, else 0.
+// An edge runs from a = v[i] to b = v[i - 1], in that order, wherever it is tested.
+inline int edgeRay(b2Vec2 a, b2Vec2 b, b2Vec2 p) {
+  if ((a.y > p.y) != (b.y > p.y)) {
+    // Half-open rule on y, so a ray through a vertex counts it once.
+    const float x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+    if (std::fabs(p.x - x) <= 1e-6f * (1 + std::fabs(x))) return 1; // on the edge
+    return p.x < x ? -1 : 0;
+  }
+  if (a.y == p.y && b.y == p.y && p.x >= std::fmin(a.x, b.x) && p.x <= std::fmax(a.x, b.x))
+    return 1; // on a horizontal edge
+  if (a.x == p.x && a.y == p.y) return 1; // on a vertex
+  return 0;
+}
+
+} // namespace
+
 bool pointInPolygon(const b2Vec2* v, size_t n, b2Vec2 p) {
   if (n < 3) return false;
   bool inside = false;
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
-    const b2Vec2 a = v[i], b = v[j];
-    if ((a.y > p.y) != (b.y > p.y)) {
-      // Half-open rule on y, so a ray through a vertex counts it once.
-      const float x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (std::fabs(p.x - x) <= 1e-6f * (1 + std::fabs(x))) return true; // on the edge
-      if (p.x < x) inside = !inside;
-    } else if (a.y == p.y && b.y == p.y && p.x >= std::fmin(a.x, b.x) && p.x <= std::fmax(a.x, b.x)) {
-      return true; // on a horizontal edge
-    } else if (a.x == p.x && a.y == p.y) {
-      return true; // on a vertex
+    const int e = edgeRay(v[i], v[j], p);
+    if (e > 0) return true;
+    if (e < 0) inside = !inside;
+  }
+  return inside;
+}
+
+void PolygonBands::build(const b2Vec2* v, size_t n) {
+  v_ = v;
+  n_ = n;
+  plain_ = false;
+  if (n < 3) return;
+  minY_ = maxY_ = v[0].y;
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y)) {
+      plain_ = true;
+      return;
     }
+    minY_ = std::fmin(minY_, v[i].y);
+    maxY_ = std::fmax(maxY_, v[i].y);
+  }
+  bands_ = maxY_ > minY_ ? int(n) : 1;
+  scale_ = maxY_ > minY_ ? float(bands_) / (maxY_ - minY_) : 0;
+  start_.assign(size_t(bands_) + 1, 0);
+  for (size_t i = 0, j = n - 1; i < n; j = i++)
+    for (int k = band(std::fmin(v[i].y, v[j].y)), last = band(std::fmax(v[i].y, v[j].y)); k <= last; ++k) ++start_[size_t(k) + 1];
+  for (size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+  edges_.resize(start_.back());
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (size_t i = 0, j = n - 1; i < n; j = i++)
+    for (int k = band(std::fmin(v[i].y, v[j].y)), last = band(std::fmax(v[i].y, v[j].y)); k <= last; ++k)
+      edges_[fill_[size_t(k)]++] = uint32_t(i);
+}
+
+int PolygonBands::band(float y) const {
+  // Monotonic in y, so an edge spanning [lo, hi] is filed in every band a y in it maps to.
+  return std::clamp(int((y - minY_) * scale_), 0, bands_ - 1);
+}
+
+bool PolygonBands::contains(b2Vec2 p) const {
+  if (n_ < 3) return false;
+  if (plain_) return pointInPolygon(v_, n_, p);
+  // Beyond the outline's y range no edge can cross the ray or hold the point (nor for a NaN).
+  if (!(p.y >= minY_ && p.y <= maxY_)) return false;
+  const int k = band(p.y);
+  // Every edge whose y range holds p.y is in its band; the others take no part in the ray cast,
+  // and the answer does not depend on the order the edges are tested in.
+  bool inside = false;
+  for (uint32_t at = start_[size_t(k)], end = start_[size_t(k) + 1]; at < end; ++at) {
+    const size_t i = edges_[at];
+    const int e = edgeRay(v_[i], v_[i == 0 ? n_ - 1 : i - 1], p);
+    if (e > 0) return true;
+    if (e < 0) inside = !inside;
   }
   return inside;
 }

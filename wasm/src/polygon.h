@@ -2,12 +2,34 @@
 #pragma once
 #include <Box2D/Box2D.h>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace phago {
 
 // Ray casting (thesis 3.1.3): a horizontal ray to +x crosses the outline an odd number of times
 // iff the point is inside. Points exactly on an edge count as inside.
 bool pointInPolygon(const b2Vec2* vertices, size_t count, b2Vec2 point);
+
+// pointInPolygon for many points against one outline (a cell's particles against its chain, each
+// step): the edges filed into horizontal bands, so a point tests only the edges whose y range
+// holds it. The same answer for every point; `vertices` must outlive the queries.
+class PolygonBands {
+public:
+  void build(const b2Vec2* vertices, size_t count);
+  bool contains(b2Vec2 point) const;
+
+private:
+  int band(float y) const;
+
+  const b2Vec2* v_ = nullptr;
+  size_t n_ = 0;
+  bool plain_ = false; // a vertex not finite: every query takes pointInPolygon
+  float minY_ = 0, maxY_ = 0, scale_ = 0;
+  int bands_ = 0;
+  // Band k's edges (by first vertex) are edges_[start_[k] .. start_[k + 1]); kept between builds.
+  std::vector<uint32_t> start_, fill_, edges_;
+};
 
 // Signed area (positive for counter-clockwise) and area centroid of a simple polygon.
 float polygonArea(const b2Vec2* vertices, size_t count);

@@ -98,3 +98,51 @@ TEST(SimplePolygon, SweepAgreesWithEveryPairOnRandomOutlines) {
   EXPECT_GT(simple, 50);
   EXPECT_GT(crossed, 50);
 }
+
+TEST(PolygonBands, AgreesWithPointInPolygonOnRandomOutlinesTheirVerticesAndEdges) {
+  uint32_t s = 777;
+  auto rnd = [&] { return float((s = s * 1664525u + 1013904223u) >> 8) / 16777216.0f; };
+  phago::PolygonBands bands; // reused across outlines, as a cell's is across steps
+  int inside = 0, outside = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 3 + int(rnd() * 80);
+    const float wobble = rnd() * 1.5f;
+    std::vector<b2Vec2> v;
+    for (int i = 0; i < n; ++i) {
+      const float a = i * 2 * b2_pi / n + wobble * (rnd() - 0.5f), r = 5 + 4 * wobble * (rnd() - 0.5f);
+      // Every fifth outline on a coarse grid: horizontal edges, shared heights, points on vertices.
+      b2Vec2 p(r * std::cos(a), r * std::sin(a));
+      if (trial % 5 == 0) p.Set(std::round(p.x), std::round(p.y));
+      v.push_back(p);
+    }
+    bands.build(v.data(), v.size());
+    std::vector<b2Vec2> probes;
+    for (int k = 0; k < 200; ++k) probes.emplace_back(12 * (rnd() - 0.5f) * 2, 12 * (rnd() - 0.5f) * 2);
+    for (int i = 0; i < n; ++i) {
+      const b2Vec2 a = v[size_t(i)], b = v[size_t((i + 1) % n)];
+      probes.push_back(a);
+      probes.push_back(0.5f * (a + b));
+      probes.push_back(b2Vec2(a.x + 0.25f, a.y)); // on a vertex's height, the half-open rule
+    }
+    for (const b2Vec2 p : probes) {
+      const bool expected = phago::pointInPolygon(v.data(), v.size(), p);
+      ASSERT_EQ(bands.contains(p), expected) << "trial " << trial << " at " << p.x << "," << p.y;
+      (expected ? inside : outside)++;
+    }
+  }
+  EXPECT_GT(inside, 10000);
+  EXPECT_GT(outside, 10000);
+  // Degenerate input answers as the plain test does.
+  const std::vector<b2Vec2> flat = {{0, 0}, {1, 0}, {2, 0}};
+  bands.build(flat.data(), flat.size());
+  EXPECT_EQ(bands.contains({1, 0}), phago::pointInPolygon(flat.data(), flat.size(), {1, 0}));
+  EXPECT_FALSE(bands.contains({1, 1}));
+  const float nan = std::nanf("");
+  const std::vector<b2Vec2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  bands.build(square.data(), square.size());
+  EXPECT_FALSE(bands.contains({nan, 0.5f}));
+  EXPECT_FALSE(bands.contains({0.5f, nan}));
+  const std::vector<b2Vec2> broken = {{0, 0}, {1, 0}, {nan, 1}, {0, 1}};
+  bands.build(broken.data(), broken.size());
+  EXPECT_EQ(bands.contains({0.5f, 0.5f}), phago::pointInPolygon(broken.data(), broken.size(), {0.5f, 0.5f}));
+}
