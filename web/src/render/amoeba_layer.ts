@@ -1,4 +1,5 @@
-// Amoeboid cells (neutrophils, thesis 3.2.2): the chain centres smoothed, offset outward by the
+// Amoeboid cells (neutrophils, thesis 3.2.2): the chain centres low-passed (folds a few links wide
+// drawn smooth, area kept) and smoothed, offset outward by the
 // link radius with every fold cut (rim.ts, so the rim stays simple at any bend), and drawn as one
 // mesh (multiplied): a band across the outline carrying the soft halo, the dark membrane line and
 // the refractive bright line just inside it (one texture profile), and the body's fill,
@@ -18,7 +19,7 @@ import { hash01 } from './rng';
 import { boosted, packColor, white } from './colour';
 import { particleSizeFactor, particleTint } from './cytoplasm';
 import { applyRipples, Ripples, ripplesOn } from './membrane_ripple';
-import { normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
+import { LOW_PASS_PASSES, lowPassClosed, normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
 import { TransmissionMesh } from './transmission_mesh';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
@@ -76,6 +77,7 @@ export class AmoebaLayer {
   private readonly mesh: TransmissionMesh;
   private readonly looks = new Map<number, CellLook>();
   private ring = new Float64Array(0);
+  private ringScratch = new Float64Array(0);
   private curve = new Float64Array(0);
   private normals = new Float64Array(0);
   private edge = new Float64Array(0);
@@ -306,7 +308,7 @@ export class AmoebaLayer {
   }
 
   /** Band and fill of one cell's outline into the mesh at `vertex`/`index` (its centre vertex at
-   * `centre`); returns its point count. The chain centres are smoothed, then offset outward three
+   * `centre`); returns its point count. The chain centres are low-passed and smoothed, then offset outward three
    * times (band edge, membrane line at the link radius, inner edge), each with its folds cut.
    * At simulated `time` (NaN: none) the cell's live ripples displace the smoothed curve first. */
   private drawOutline(s: StateBuffer, a: number, look: CellLook, vertex: number, centre: number, index: number, time: number): number {
@@ -317,12 +319,17 @@ export class AmoebaLayer {
       lr = s.amoebaLinkRadius(a);
     const vOff = s.record(Section.Vertices, first),
       vStride = s.stride(Section.Vertices);
-    if (this.ring.length < n * 2) this.ring = new Float64Array(n * 2);
+    if (this.ring.length < n * 2) {
+      this.ring = new Float64Array(n * 2);
+      this.ringScratch = new Float64Array(n * 2);
+    }
     const ring = this.ring;
     for (let i = 0; i < n; i++) {
       ring[i * 2] = f[vOff + i * vStride + VertexWord.x]!;
       ring[i * 2 + 1] = f[vOff + i * vStride + VertexWord.y]!;
     }
+    // Folds a few links wide (the cortex's crenellated rear) are drawn smoothed, area kept.
+    lowPassClosed(ring, n, LOW_PASS_PASSES, this.ringScratch);
     const m = n * SUBDIVISIONS;
     if (this.curve.length < m * 2) {
       this.curve = new Float64Array(m * 2);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { normalsClosed, offsetClosed, roundCorners, selfCrossings, sharpestTurn, smoothClosed } from './rim';
+import { LOW_PASS_PASSES, lowPassClosed, normalsClosed, offsetClosed, roundCorners, selfCrossings, sharpestTurn, smoothClosed } from './rim';
 
 const LINK_RADIUS = 0.78;
 /** The offsets the amoeba layer draws, in link radii: band edge, membrane line, inner edge. */
@@ -133,6 +133,84 @@ describe('offsetClosed', () => {
     const out = new Float64Array(m * 2);
     offsetClosed(curve, nrm, m, 2, out);
     expect(Array.from(out)).toEqual(Array.from(rawOffset(curve, nrm, m, 2)));
+  });
+});
+
+/** The signed area of the closed polygon `p` (positive counter-clockwise). */
+function area(p: Float64Array, m = p.length / 2): number {
+  let a = 0;
+  for (let i = 0, j = m - 1; i < m; j = i++) a += p[j * 2]! * p[i * 2 + 1]! - p[i * 2]! * p[j * 2 + 1]!;
+  return a / 2;
+}
+
+/** Teeth one link wide: neighbouring points of the chain that both turn more than 20°, opposite
+ * ways (the crenellated rear's slot walls). */
+function narrowTeeth(p: Float64Array): number {
+  const n = p.length / 2,
+    turn: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const a = ((i - 1 + n) % n) * 2,
+      b = i * 2,
+      c = ((i + 1) % n) * 2;
+    const ux = p[b]! - p[a]!,
+      uy = p[b + 1]! - p[a + 1]!,
+      vx = p[c]! - p[b]!,
+      vy = p[c + 1]! - p[b + 1]!;
+    turn.push((Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy) * 180) / Math.PI);
+  }
+  let teeth = 0;
+  for (let i = 0; i < n; i++) {
+    const t0 = turn[i]!,
+      t1 = turn[(i + 1) % n]!;
+    if (Math.abs(t0) > 20 && Math.abs(t1) > 20 && t0 * t1 < 0) teeth++;
+  }
+  return teeth;
+}
+
+function lowPassed(chain: Float64Array): Float64Array {
+  const n = chain.length / 2,
+    out = new Float64Array(chain);
+  lowPassClosed(out, n, LOW_PASS_PASSES, new Float64Array(n * 2));
+  return out;
+}
+
+/** The membrane line the layer draws (one link radius out) from a chain. */
+function membraneLine(chain: Float64Array): Float64Array {
+  const { curve, nrm, m } = smoothed(chain);
+  const out = new Float64Array(m * 2);
+  offsetClosed(curve, nrm, m, LINK_RADIUS, out);
+  return out;
+}
+
+describe('lowPassClosed', () => {
+  it('draws the captured crenellated rear without teeth one link wide, the area kept within 1 %', () => {
+    const drawn = lowPassed(TRAILING_FOLD);
+    expect(narrowTeeth(TRAILING_FOLD), 'teeth in the physics chain').toBeGreaterThanOrEqual(4);
+    expect(narrowTeeth(drawn), 'teeth drawn').toBe(0);
+    const n = TRAILING_FOLD.length / 2;
+    expect(sharpestTurn(TRAILING_FOLD, n)).toBeGreaterThan(70);
+    expect(sharpestTurn(drawn, n)).toBeLessThan(40);
+    expect(Math.abs(area(drawn) / area(TRAILING_FOLD) - 1), 'chain area change').toBeLessThan(0.001);
+    const line = membraneLine(drawn),
+      rawLine = membraneLine(TRAILING_FOLD);
+    expect(Math.abs(area(line) / area(rawLine) - 1), 'membrane line area change').toBeLessThan(0.01);
+    const { curve, nrm, m } = smoothed(drawn);
+    for (const k of OFFSETS) {
+      const out = new Float64Array(m * 2);
+      offsetClosed(curve, nrm, m, k * LINK_RADIUS, out);
+      expect(selfCrossings(out, m), `offset ${k}`).toBe(0);
+    }
+  });
+
+  it('keeps a round cell where it is and a broad lobe nearly as tall', () => {
+    const round = dentedChain(12, 0, 0, () => 0);
+    const kept = lowPassed(round);
+    for (let i = 0; i < kept.length; i++) expect(Math.abs(kept[i]! - round[i]!), `coordinate ${i}`).toBeLessThan(0.01 * LINK_RADIUS);
+    // A pseudopod 4 tall over 1.6 rad of a cell of radius 11 (about 11 links wide at its base).
+    const lobe = dentedChain(11, 1, 2.6, (t) => -4 * Math.sin(Math.PI * t));
+    const tip = (p: Float64Array) => Math.max(...Array.from({ length: p.length / 2 }, (_, i) => Math.hypot(p[i * 2]!, p[i * 2 + 1]!)));
+    expect(tip(lowPassed(lobe)) - 11, 'drawn lobe height').toBeGreaterThan(0.8 * 4);
+    expect(Math.abs(area(lowPassed(lobe)) / area(lobe) - 1)).toBeLessThan(0.001);
   });
 });
 

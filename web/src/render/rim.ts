@@ -7,6 +7,57 @@
 // outlines (platelet_layer.ts) get their pointed corners rounded by `roundCorners`. Pure, tested
 // in rim.test.ts.
 
+/** Binomial passes of `lowPassClosed`: each multiplies a wave along the chain of wavelength λ
+ * links by (1 + cos 2π/λ) / 2, so 4 passes (a Gaussian of σ ≈ 1.4 links) keep 0.4 % of a 3-link
+ * ripple, 6 % of a 4-link one, 18 % of a 5-link one, 53 % of an 8-link one and 90 % of a 20-link
+ * lobe. */
+export const LOW_PASS_PASSES = 4;
+
+/** Twice the signed area of the closed polygon `p` (n points; positive counter-clockwise). */
+function doubleArea(p: ArrayLike<number>, n: number): number {
+  let a = 0;
+  for (let i = 0, j = n - 1; i < n; j = i++) a += p[j * 2]! * p[i * 2 + 1]! - p[i * 2]! * p[j * 2 + 1]!;
+  return a;
+}
+
+/** The closed counter-clockwise chain `ring` (n points) low-passed in place, keeping its area:
+ * `passes` times every point moves to (previous + 2 × itself + next) / 4, then the whole chain
+ * moves along its normals by the area lost or gained over the perimeter. Folds a few links wide
+ * (the cortex cell's crenellated rear: slots two link radii wide, teeth 3–4 links apart) are
+ * drawn as a smooth or gently wrinkled edge; the broad front and real lobes keep their shape.
+ * Drawing only: the physics never sees it. `scratch` holds at least 2n numbers. */
+export function lowPassClosed(ring: Float64Array, n: number, passes: number, scratch: Float64Array): void {
+  if (n < 4 || passes <= 0) return;
+  const area = doubleArea(ring, n);
+  for (let pass = 0; pass < passes; pass++) {
+    for (let i = 0; i < n * 2; i++) scratch[i] = ring[i]!;
+    for (let i = 0; i < n; i++) {
+      const a = ((i - 1 + n) % n) * 2,
+        b = i * 2,
+        c = ((i + 1) % n) * 2;
+      ring[b] = (scratch[a]! + 2 * scratch[b]! + scratch[c]!) / 4;
+      ring[b + 1] = (scratch[a + 1]! + 2 * scratch[b + 1]! + scratch[c + 1]!) / 4;
+    }
+  }
+  // The area back, to first order: a move δ along the normals adds δ × perimeter.
+  let perimeter = 0;
+  for (let i = 0; i < n * 2; i++) scratch[i] = ring[i]!;
+  for (let i = 0; i < n; i++) {
+    const j = ((i + 1) % n) * 2;
+    perimeter += Math.hypot(scratch[j]! - scratch[i * 2]!, scratch[j + 1]! - scratch[i * 2 + 1]!);
+  }
+  const delta = (area - doubleArea(ring, n)) / 2 / Math.max(perimeter, 1e-9);
+  for (let i = 0; i < n; i++) {
+    const a = ((i - 1 + n) % n) * 2,
+      c = ((i + 1) % n) * 2;
+    const tx = scratch[c]! - scratch[a]!,
+      ty = scratch[c + 1]! - scratch[a + 1]!;
+    const l = Math.hypot(tx, ty) || 1;
+    ring[i * 2] = scratch[i * 2]! + (ty / l) * delta;
+    ring[i * 2 + 1] = scratch[i * 2 + 1]! - (tx / l) * delta;
+  }
+}
+
 /** Closed uniform Catmull-Rom through `n` points of `ring`, `sub` samples per span, into `out`
  * (n * sub points). */
 export function smoothClosed(ring: ArrayLike<number>, n: number, sub: number, out: Float64Array): void {
