@@ -70,6 +70,11 @@ public:
   // daughter (a new cell, id `id`) the loop j+1..i-1 (closed by a joint i-1 - j+1). Every
   // particle goes to the loop that holds it, the cytoplasm and area target by particle share.
   std::unique_ptr<Amoeba> divide(size_t i, size_t j, uint32_t id);
+  // While the furrow between links i and j closes, each lobe holds the area it has now
+  // (CellArea::pinch); unpinch() holds the whole cell's again (the furrow let go, or a quality
+  // change about to rebuild the chain).
+  void pinch(size_t i, size_t j);
+  void unpinch();
   // Takes `other`'s chain and cytoplasm into this cell: this chain opens between links a and
   // a + 1, the other's between b - 1 and b, and the two join (a - b, b - 1 - a + 1) into one loop.
   // `other` is left empty, to be removed.

@@ -1,5 +1,7 @@
 #include "cell_area.h"
 
+#include <algorithm>
+
 #include "polygon.h"
 
 namespace phago {
@@ -19,14 +21,49 @@ CellArea::CellArea(b2World& world, const std::vector<b2Body*>& links, const Held
 
 void CellArea::detach() {
   if (joint_) world_.DestroyJoint(joint_);
-  joint_ = nullptr;
+  if (lobe_) world_.DestroyJoint(lobe_);
+  joint_ = lobe_ = nullptr;
 }
 
 void CellArea::attach(const std::vector<b2Body*>& links) {
   detach();
-  b2ConstantVolumeJointDef def;
-  def.Initialize(links.data(), int32(links.size()), target());
-  joint_ = static_cast<b2ConstantVolumeJoint*>(world_.CreateJoint(&def));
+  auto hold = [&](const std::vector<b2Body*>& loop, float area) {
+    b2ConstantVolumeJointDef def;
+    def.Initialize(loop.data(), int32(loop.size()), area);
+    return static_cast<b2ConstantVolumeJoint*>(world_.CreateJoint(&def));
+  };
+  const size_t n = links.size();
+  const size_t a = size_t(std::find(links.begin(), links.end(), waist_[0]) - links.begin());
+  const size_t b = size_t(std::find(links.begin(), links.end(), waist_[1]) - links.begin());
+  if (a == n || b == n) {
+    joint_ = hold(links, target());
+    return;
+  }
+  // Both lobes hold the waist's two links: each loop is closed by the chord between them.
+  std::vector<b2Body*> lobes[2];
+  for (size_t k = a;; k = (k + 1) % n) {
+    lobes[0].push_back(links[k]);
+    if (k == b) break;
+  }
+  for (size_t k = b;; k = (k + 1) % n) {
+    lobes[1].push_back(links[k]);
+    if (k == a) break;
+  }
+  joint_ = hold(lobes[0], share_ * target());
+  lobe_ = hold(lobes[1], (1 - share_) * target());
+}
+
+void CellArea::pinch(const std::vector<b2Body*>& links, const b2Body* a, const b2Body* b, float share) {
+  waist_[0] = a;
+  waist_[1] = b;
+  share_ = share;
+  attach(links);
+}
+
+void CellArea::unpinch(const std::vector<b2Body*>& links) {
+  waist_[0] = waist_[1] = nullptr;
+  share_ = 1;
+  attach(links);
 }
 
 void CellArea::setInclusions(float area) {
@@ -36,7 +73,8 @@ void CellArea::setInclusions(float area) {
 
 void CellArea::setTarget(const Held& held) {
   held_ = held;
-  if (joint_) joint_->SetTargetArea(target());
+  if (joint_) joint_->SetTargetArea(share_ * target());
+  if (lobe_) lobe_->SetTargetArea((1 - share_) * target());
 }
 
 } // namespace phago

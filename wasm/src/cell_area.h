@@ -51,6 +51,12 @@ public:
     perParticle_ *= factor;
     setTarget(held_ * factor);
   }
+  // A dividing cell's furrow (division.h): while the waist between links `a` and `b` closes, the
+  // lobes either side of the chord a-b each hold their part of the target, `share` the loop from a
+  // to b. One target for both let the smaller lobe, whose tighter curve presses harder, empty into
+  // the larger: a cut of 30-70 % ended 22-78 %, its larger daughter's chain too short to hold it.
+  void pinch(const std::vector<b2Body*>& links, const b2Body* a, const b2Body* b, float share);
+  void unpinch(const std::vector<b2Body*>& links);
   float cytoplasm() const { return held_.cytoplasm; }
   float target() const { return held_.cytoplasm + held_.inclusions + held_.room; }
   float perParticle() const { return perParticle_; }
@@ -61,6 +67,9 @@ private:
 
   b2World& world_;
   b2ConstantVolumeJoint* joint_ = nullptr;
+  b2ConstantVolumeJoint* lobe_ = nullptr; // while pinched: joint_ holds the loop a..b, lobe_ b..a
+  const b2Body* waist_[2] = {nullptr, nullptr};
+  float share_ = 1;
   Held held_;
   float perParticle_ = 0;
 };

@@ -119,13 +119,41 @@ std::unique_ptr<Amoeba> Amoeba::divide(size_t i, size_t j, uint32_t id) {
   cytoplasm_ -= d->cytoplasm_;
   d->pendingParticles_ = int(std::lround(pendingParticles_ * share));
   pendingParticles_ -= d->pendingParticles_;
+  // The area target goes by the two loops' areas, which the furrow's lobes held (pinch), not by
+  // particle share: the cytoplasm need not fill both lobes alike (an object held in one), and a
+  // daughter whose target was its particles' share was crushed from its loop's area in a few
+  // steps (its particles pressed out) while its sister swelled.
   if (area_) {
     const CellArea::Held held = area_->held();
     const float per = area_->perParticle();
-    area_ = std::make_unique<CellArea>(world_, links_, held * float(1 - share), per);
-    d->area_ = std::make_unique<CellArea>(world_, d->links_, held * float(share), per);
+    const float kept = std::fmax(0.0f, polygonArea(outline_.data(), outline_.size()));
+    const float given = std::fmax(0.0f, polygonArea(d->outline_.data(), d->outline_.size()));
+    const float loop = kept + given > 0 ? given / (kept + given) : float(share);
+    area_ = std::make_unique<CellArea>(world_, links_, held * (1 - loop), per);
+    d->area_ = std::make_unique<CellArea>(world_, d->links_, held * loop, per);
   }
   return d;
+}
+
+void Amoeba::pinch(size_t i, size_t j) {
+  if (!area_) return;
+  const size_t n = outline_.size();
+  std::vector<b2Vec2> lobes[2];
+  for (size_t k = i;; k = (k + 1) % n) {
+    lobes[0].push_back(outline_[k]);
+    if (k == j) break;
+  }
+  for (size_t k = j;; k = (k + 1) % n) {
+    lobes[1].push_back(outline_[k]);
+    if (k == i) break;
+  }
+  const float a0 = std::fmax(0.0f, polygonArea(lobes[0].data(), lobes[0].size()));
+  const float a1 = std::fmax(0.0f, polygonArea(lobes[1].data(), lobes[1].size()));
+  area_->pinch(links_, links_[i], links_[j], a0 + a1 > 0 ? a0 / (a0 + a1) : 0.5f);
+}
+
+void Amoeba::unpinch() {
+  if (area_) area_->unpinch(links_);
 }
 
 void Amoeba::fuse(Amoeba& other, size_t a, size_t b) {

@@ -180,7 +180,7 @@ float Division::fuseCooldown(const Amoeba& cell, double time) const {
 bool Division::startFurrow(Amoeba& cell, b2World& world, b2Vec2 goal) {
   b2Vec2 heading = goal - cell.centroid();
   if (heading.Normalize() < 1e-3f) heading.Set(1, 0);
-  Furrow f{cell.id(), b2Vec2(-heading.y, heading.x), 0, 0, {}, {}, {}};
+  Furrow f{cell.id(), b2Vec2(-heading.y, heading.x), 0, 0, 0, {}, {0, 0}, {}, {}};
   // The ends are the links farthest out along the furrow on either side, or else the link
   // opposite the first; a chord that does not cut the cell fairly in two divides nothing.
   const std::vector<b2Vec2>& o = cell.outline();
@@ -202,16 +202,14 @@ void Division::drawFurrow(Furrow& f, Amoeba& cell, b2World& world, size_t i, siz
   const size_t n = cell.links().size();
   f.pulls.push_back(pull(world, cell.links()[(i + n - 1) % n], cell.links()[(j + 1) % n], rules_.pullHz));
   f.pulls.push_back(pull(world, cell.links()[i], cell.links()[j], rules_.pullHz));
-  f.inserts.clear();
   planMembrane(cell, f, i, j);
+  cell.pinch(i, j);
   cell.remodelling = true;
 }
 
 void Division::planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j) {
   // Each side grows toward what the growth law gives a cell of its share of the area (the chord
-  // i-j cuts the outline in two). A link is born sticking out of its gap at rest length: spread
-  // evenly, and never two in a row next to each other, the new links cannot fold over one
-  // another; never beside the cuts, whose links must stay face to face.
+  // i-j cuts the outline in two).
   const std::vector<b2Vec2>& o = cell.outline();
   const size_t n = o.size();
   std::vector<b2Vec2> kept, given;
@@ -225,25 +223,42 @@ void Division::planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j) {
   }
   const float ak = std::fmax(0.0f, polygonArea(kept.data(), kept.size()));
   const float ag = std::fmax(0.0f, polygonArea(given.data(), given.size()));
-  const double share[2] = {ak + ag > 0 ? ak / (ak + ag) : 0.5, ak + ag > 0 ? ag / (ak + ag) : 0.5};
-  // Side 0 keeps links i..j and may grow in the gaps i+1..j-2; side 1 gets j+1..i-1 and grows in j+1..i-2.
-  const int links[2] = {int(kept.size()), int(given.size()) - 2};
+  const double share = ak + ag > 0 ? ak / (ak + ag) : 0.5;
+  f.want[0] = cell.linkTargetForShare(share) + 1;
+  f.want[1] = cell.linkTargetForShare(1 - share) + 1;
+}
+
+void Division::growMembrane(Furrow& f, Amoeba& cell) {
+  // One new link a step, on the side furthest short of its links, in its widest gap that is clear
+  // (Amoeba::insertLinkAt), not beside the waist, whose links must stay face to face. A planned
+  // gap that was not clear (a platelet pressed on the cell) lost its link: a lobe left short of
+  // membrane was stretched past its caps as the furrow closed. Gaps beside a link this furrow
+  // inserted go last, so new links do not crowd (and fold over) one another.
+  const size_t n = cell.links().size();
+  const size_t i = indexOf(cell, f.pulls[1].a), j = indexOf(cell, f.pulls[1].b);
+  const int count[2] = {int((j + n - i) % n + 1), int((i + n - j) % n) - 1};
+  // Side 0 may grow in the gaps i+1..j-2, side 1 in j+1..i-2 (gap k lies between links k and k+1).
   const size_t from[2] = {(i + 1) % n, (j + 1) % n};
-  const int gaps[2] = {links[0] - 3, links[1] - 1};
-  std::vector<std::pair<b2Body*, b2Body*>> sides[2];
-  for (int s = 0; s < 2; ++s) {
-    const int add = std::min(cell.linkTargetForShare(share[s]) + 1 - links[s], gaps[s] / 2);
-    std::vector<std::pair<b2Body*, b2Body*>> even, odd;
-    for (int k = 0; k < add; ++k) {
-      const size_t g = (from[s] + size_t((2 * k + 1) * gaps[s] / (2 * add))) % n;
-      (k % 2 ? odd : even).push_back({cell.links()[g], cell.links()[(g + 1) % n]});
+  const int gaps[2] = {count[0] - 3, count[1] - 1};
+  const int first = f.want[0] - count[0] >= f.want[1] - count[1] ? 0 : 1;
+  for (int s : {first, 1 - first}) {
+    if (count[s] >= f.want[s]) continue;
+    std::vector<std::pair<float, size_t>> order;
+    for (int g = 0; g < gaps[s]; ++g) {
+      const size_t k = (from[s] + size_t(g)) % n;
+      const b2Body* a = cell.links()[k];
+      const b2Body* b = cell.links()[(k + 1) % n];
+      const bool crowded = std::find(f.born.begin(), f.born.end(), a) != f.born.end() ||
+                           std::find(f.born.begin(), f.born.end(), b) != f.born.end();
+      order.push_back({(crowded ? 0.0f : 1e6f) + (b->GetPosition() - a->GetPosition()).Length(), k});
     }
-    sides[s] = even;
-    sides[s].insert(sides[s].end(), odd.begin(), odd.end());
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+    for (const auto& gap : order)
+      if (cell.insertLinkAt(gap.second)) {
+        f.born.push_back(cell.links()[(gap.second + 1) % cell.links().size()]);
+        return;
+      }
   }
-  for (size_t k = 0; k < std::max(sides[0].size(), sides[1].size()); ++k)
-    for (auto& side : sides)
-      if (k < side.size()) f.inserts.push_back(side[k]);
 }
 
 void Division::steerHeld(Population& pop, const Amoeba& cell, const Furrow& f) {
@@ -292,15 +307,9 @@ void Division::beforeStep(Population& pop, b2World& world, bool splitPressed, b2
   for (auto& a : pop.amoebas) a->rideToward.reset();
   for (Furrow& f : furrows_) {
     Amoeba& cell = *pop.amoeba(f.cell);
-    // One new link a step; one whose neighbours have been parted since (a link in between) is skipped.
-    while (!f.inserts.empty()) {
-      const auto [a, b] = f.inserts.front();
-      f.inserts.erase(f.inserts.begin());
-      const size_t at = indexOf(cell, a);
-      if (cell.links()[(at + 1) % cell.links().size()] == b && cell.insertLinkAt(at)) break;
-    }
+    growMembrane(f, cell);
     const float end = std::fmax(rules_.furrowTime, f.t0 + 0.2f);
-    draw(f.pulls, cell.cortexLength(), (f.elapsed - f.t0) / (end - f.t0));
+    draw(f.pulls, cell.cortexLength(), (f.drawn - f.t0) / (end - f.t0));
     steerHeld(pop, cell, f);
   }
   for (Zipper& z : zippers_) draw(z.pulls, pop.amoeba(z.cell)->cortexLength(), z.elapsed / rules_.fuseTime);
@@ -313,15 +322,20 @@ void Division::afterStep(Population& pop, b2World& world, uint32_t& nextId, floa
   // A furrow or zipper that has not closed this long after its schedule gives up rather than
   // cut a chain across a gap its links cannot span.
   constexpr float kGrace = 0.6f;
-  // The pulls draw toward the cortex's length, well inside the rope's, so the joint that closes
-  // each loop does not snap its links together (and a particle out past them).
+  // The pulls draw toward the cortex's length, inside the rope's (the rest length): the joint
+  // that closes each loop must not be born longer than its rope, which would snap its links
+  // together (and a particle out past them).
   for (size_t k = 0; k < furrows_.size();) {
     Furrow& f = furrows_[k];
     f.elapsed += dt;
     Amoeba& cell = *pop.amoeba(f.cell);
-    const float reach = 0.97f * cell.restLength() * cell.spec().chain.maxStretch;
-    const bool done = f.elapsed >= rules_.furrowTime && closed(f.pulls, 2, reach);
-    if (!done && f.elapsed < rules_.furrowTime + kGrace) {
+    // The pulls are drawn in only while the membrane has play: a lobe whose new links have not
+    // found a clear gap yet waits for them rather than be stretched past its caps. Within the
+    // issue's 2 s the furrow closes, or it lets go.
+    if (cell.maxStretch() < 1 + 0.5f * (cell.spec().chain.maxStretch - 1)) f.drawn += dt;
+    const float end = std::fmax(rules_.furrowTime, f.t0 + 0.2f);
+    const bool done = f.drawn >= end && closed(f.pulls, 2, cell.restLength());
+    if (!done && f.elapsed < 2 * rules_.furrowTime + kGrace) {
       ++k;
       continue;
     }
@@ -330,7 +344,10 @@ void Division::afterStep(Population& pop, b2World& world, uint32_t& nextId, floa
     const b2Vec2 seam = 0.5f * (f.pulls[1].a->GetPosition() + f.pulls[1].b->GetPosition());
     free(world, f.pulls);
     furrows_.erase(furrows_.begin() + long(k));
-    if (!done) continue;
+    if (!done) {
+      cell.unpinch();
+      continue;
+    }
     holdRooms(pop, cell, -1);
     std::unique_ptr<Amoeba> d = cell.divide(i, j, nextId++);
     cell.dividedAt = d->dividedAt = time;
@@ -441,6 +458,7 @@ void Division::release(b2World& world, Population& pop) {
     f.ends[0] = f.pulls[1].a->GetPosition();
     f.ends[1] = f.pulls[1].b->GetPosition();
     free(world, f.pulls);
+    pop.amoeba(f.cell)->unpinch();
   }
   for (Zipper& z : zippers_) {
     free(world, z.pulls);
@@ -460,7 +478,7 @@ void Division::rebind(Population& pop, b2World& world) {
     for (int e = 0; e < 2; ++e)
       for (size_t k = 1; k < cell.outline().size(); ++k)
         if ((cell.outline()[k] - f.ends[e]).LengthSquared() < (cell.outline()[end[e]] - f.ends[e]).LengthSquared()) end[e] = k;
-    f.t0 = f.elapsed;
+    f.t0 = f.drawn;
     drawFurrow(f, cell, world, end[0], end[1]);
   }
 }

@@ -61,9 +61,12 @@ private:
   struct Furrow {
     uint32_t cell;
     b2Vec2 across; // the furrow's direction (perpendicular to the goal's)
-    float elapsed, t0; // t0: elapsed when the pulls began (later than 0 after a quality change)
+    // drawn: seconds the pulls have been drawn in (elapsed, less the steps they waited for the
+    // membrane); t0: drawn when the pulls began (later than 0 after a quality change).
+    float elapsed, drawn, t0;
     std::vector<Pull> pulls; // rungs k = -1, 0: links i + k and j - k (the daughters' closing joints)
-    std::vector<std::pair<b2Body*, b2Body*>> inserts; // neighbours to put a new link between, in order
+    int want[2];             // links each daughter-to-be grows to (side 0 keeps i..j, side 1 gets j+1..i-1)
+    std::vector<const b2Body*> born; // links inserted by this furrow
     b2Vec2 ends[2]; // where links i and j were when release() freed the joints
   };
   struct Zipper {
@@ -82,6 +85,7 @@ private:
   bool startFurrow(Amoeba& cell, b2World& world, b2Vec2 goal);
   void drawFurrow(Furrow& f, Amoeba& cell, b2World& world, size_t i, size_t j);
   static void planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j);
+  static void growMembrane(Furrow& f, Amoeba& cell);
   static void steerHeld(Population& pop, const Amoeba& cell, const Furrow& f);
   bool tryZipper(Population& pop, Amoeba& a, Amoeba& b, b2World& world, double time);
   static Pull pull(b2World& world, b2Body* a, b2Body* b, float hz);
