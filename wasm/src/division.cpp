@@ -323,18 +323,24 @@ void Division::afterStep(Population& pop, b2World& world, uint32_t& nextId, floa
   // cut a chain across a gap its links cannot span.
   constexpr float kGrace = 0.6f;
   // The pulls draw toward the cortex's length, inside the rope's (the rest length): the joint
-  // that closes each loop must not be born longer than its rope, which would snap its links
-  // together (and a particle out past them).
+  // that closes each loop must not be born much longer than its rope, which would snap its links
+  // together (and a particle out past them). But two rungs of links cannot come closer than
+  // their circles allow across the diagonal: with links spaced at the rest length s and of radius
+  // r, sqrt(4 r^2 - s^2), past the rest length at ultra's fine spacing.
+  auto closingReach = [](const Amoeba& cell) {
+    const float r = cell.linkRadius(), s = cell.restLength();
+    return std::fmax(s, 1.02f * std::sqrt(std::fmax(0.0f, 4 * r * r - s * s)));
+  };
   for (size_t k = 0; k < furrows_.size();) {
     Furrow& f = furrows_[k];
     f.elapsed += dt;
     Amoeba& cell = *pop.amoeba(f.cell);
     // The pulls are drawn in only while the membrane has play: a lobe whose new links have not
-    // found a clear gap yet waits for them rather than be stretched past its caps. Within the
-    // issue's 2 s the furrow closes, or it lets go.
+    // found a clear gap yet waits for them rather than be stretched past its caps. A furrow not
+    // closed two furrow times and the grace after it began lets go.
     if (cell.maxStretch() < 1 + 0.5f * (cell.spec().chain.maxStretch - 1)) f.drawn += dt;
     const float end = std::fmax(rules_.furrowTime, f.t0 + 0.2f);
-    const bool done = f.drawn >= end && closed(f.pulls, 2, cell.restLength());
+    const bool done = f.drawn >= end && closed(f.pulls, 2, closingReach(cell));
     if (!done && f.elapsed < 2 * rules_.furrowTime + kGrace) {
       ++k;
       continue;

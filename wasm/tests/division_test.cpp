@@ -2,11 +2,13 @@
 // two and two of its cells that touch after the cooldown join again. Every step of every test
 // keeps all invariants (invariants.h: no particle outside its cell, no self-crossing outline,
 // links within their caps) and no improper entry.
+#include <algorithm>
 #include <cmath>
 
 #include "invariants.h"
 #include "polygon.h"
 #include "test_support.h"
+#include "wanderer.h"
 
 using namespace phago;
 using namespace phago::test;
@@ -323,10 +325,10 @@ float membraneRatio(const Amoeba& a) {
   return perimeter / (a.spec().chain.reserve * 2 * std::sqrt(b2_pi * chainArea(a)));
 }
 
-// The area target a cell holds beyond its cytoplasm's: the room of the amoebas it has engulfed.
-float heldRoom(const Amoeba& a) {
-  return a.areaConstraint()->target() - a.areaConstraint()->perParticle() * float(a.particleCount());
-}
+// The area target a cell holds for the amoebas it has engulfed (CellArea::Held::room). Not the
+// target less its particles' share: a daughter's cytoplasm target is its loop's, which its
+// particles need not fill alike.
+float heldRoom(const Amoeba& a) { return a.areaConstraint()->held().room; }
 
 } // namespace
 
@@ -377,4 +379,84 @@ TEST(Division, AnEngulfedRivalGoesWithItsRoomToTheDaughterHoldingIt) {
   EXPECT_EQ(rival.owner, holder->id());
   EXPECT_EQ(rival.stage, Stage::Absorbed);
   for (const Amoeba* c : playerCells(*w)) EXPECT_NEAR(heldRoom(*c), c == holder ? held : 0.0f, 0.05f * held) << "cell " << c->id();
+}
+
+namespace {
+
+// The inner rung (i, j) of the furrow's closing pulls in `cell` (the stiff distance joints
+// Division draws, division.h; the outer rung is i - 1, j + 1), as link indices; false with none.
+bool furrowEnds(World& w, const Amoeba& cell, size_t& i, size_t& j) {
+  const auto& links = cell.links();
+  const size_t n = links.size();
+  std::vector<std::pair<size_t, size_t>> rungs;
+  for (b2Joint* joint = w.box2d().GetJointList(); joint; joint = joint->GetNext()) {
+    if (joint->GetType() != e_distanceJoint ||
+        static_cast<b2DistanceJoint*>(joint)->GetFrequency() != w.scene().division.pullHz)
+      continue;
+    const size_t a = size_t(std::find(links.begin(), links.end(), joint->GetBodyA()) - links.begin());
+    const size_t b = size_t(std::find(links.begin(), links.end(), joint->GetBodyB()) - links.begin());
+    if (a < n && b < n) rungs.push_back({a, b});
+  }
+  if (rungs.size() != 2) return false;
+  const bool first = rungs[1].first == (rungs[0].first + n - 1) % n;
+  i = rungs[first ? 0 : 1].first;
+  j = rungs[first ? 0 : 1].second;
+  return true;
+}
+
+// The chain area of the loop i..j of `cell`'s outline, closed by the chord j-i.
+float lobeArea(const Amoeba& cell, size_t i, size_t j) {
+  const auto& o = cell.outline();
+  std::vector<b2Vec2> lobe;
+  for (size_t k = i;; k = (k + 1) % o.size()) {
+    lobe.push_back(o[k]);
+    if (k == j) break;
+  }
+  return polygonArea(lobe.data(), lobe.size());
+}
+
+} // namespace
+
+TEST(Division, EachLobeKeepsItsShareOfTheAreaWhileTheFurrowCloses) {
+  // Two lobes joined at a waist press their cytoplasm into each other; the smaller, more tightly
+  // curved one presses harder and empties into the larger unless each holds its own area (the
+  // demo soak's split that began 62:38 was cut 78:22, its larger daughter's chain too short to
+  // hold it). A crawling cell is egg-shaped: a furrow across its heading cuts it unevenly.
+  auto w = makeWorld(readScene("demo"));
+  const b2Vec2 goal = w->player()->centroid() + b2Vec2(60, 25);
+  int step = 0;
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(stepChecked(*w, goal, PHAGO_BUTTON_MOVE, step));
+  ASSERT_TRUE(stepChecked(*w, goal, PHAGO_BUTTON_MOVE | PHAGO_BUTTON_SPLIT, step));
+  size_t i = 0, j = 0;
+  ASSERT_TRUE(furrowEnds(*w, *w->player(), i, j)) << "no furrow";
+  const float start = lobeArea(*w->player(), i, j) / chainArea(*w->player());
+  ASSERT_LT(start, 0.42f) << "the furrow should cut this cell unevenly";
+  ASSERT_GT(splitUntil(*w, goal, 2, 2.0), 0);
+  const auto cells = playerCells(*w);
+  const float cut = chainArea(*cells[0]) / (chainArea(*cells[0]) + chainArea(*cells[1]));
+  std::printf("lobe i..j: %.3f of the chain's area at the furrow's start, %.3f at the cut\n", start, cut);
+  EXPECT_NEAR(cut, start, 0.03f);
+  // Each daughter's area target is its loop's area: nothing jumps at the cut.
+  for (const Amoeba* c : cells) EXPECT_NEAR(c->areaConstraint()->target() / chainArea(*c), 1.0f, 0.02f) << "cell " << c->id();
+}
+
+TEST(Division, EachDaughterGrowsItsMembraneAmongPlatelets) {
+  // A new link is born outward of its gap, so not where a platelet presses on the cell: the
+  // furrow puts each one in the widest clear gap of its side until the side has its links. Gaps
+  // planned in advance were lost when taken (8-13 of about 22 in the demo soak), and the lobe left
+  // short of membrane was stretched past its caps as the furrow closed. The demo's cell crawls on
+  // the soak's seeded AI among the platelets, then splits.
+  auto w = makeWorld(readScene("demo"));
+  Wanderer ai(1, w->dish().min, w->dish().max);
+  int step = 0;
+  for (int k = 0; k < 899; ++k) ASSERT_TRUE(stepChecked(*w, ai.goal(w->player()->centroid(), w->timeStep()), PHAGO_BUTTON_MOVE, step));
+  const b2Vec2 goal = ai.goal(w->player()->centroid(), w->timeStep());
+  ASSERT_GT(splitUntil(*w, goal, 2, 2.0), 0) << "no division within 2 s";
+  // The membrane a cell of its area has at the growth law (reserve x a circle's perimeter).
+  for (const Amoeba* c : playerCells(*w)) {
+    const float membrane = float(c->links().size()) * c->restLength();
+    const float law = c->spec().chain.reserve * 2 * std::sqrt(b2_pi * chainArea(*c));
+    std::printf("cell %u: %zu links, membrane %.1f for %.1f at the growth law\n", c->id(), c->links().size(), membrane, law);
+    EXPECT_GE(membrane / law, 0.9f) << "cell " << c->id();
+  }
 }
