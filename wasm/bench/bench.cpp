@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -260,6 +261,12 @@ int soak(int argc, char** argv) {
   uint64_t divided = 0, fused = 0;
   size_t amoebas = 0;
   std::string first;
+  // Per invariant: steps that break it and the first of them (round seed, step in the round, what).
+  struct Kind {
+    uint64_t steps = 0;
+    std::string first;
+  };
+  std::map<std::string, Kind> kinds;
   uint32_t eaten = 0;
   double played = 0;
   int reported = 0;
@@ -317,6 +324,10 @@ int soak(int argc, char** argv) {
       stages.swap(now);
       if (auto v = checkInvariants(*w)) {
         if (!violations++ && first.empty()) first = describe(*v) + " at step " + std::to_string(steps);
+        Kind& k = kinds[v->invariant];
+        if (!k.steps++)
+          k.first = "seed " + std::to_string(seed) + " step " + std::to_string(round.inputs.size()) + " (t " +
+                    std::to_string(w->time()) + " s): " + describe(*v);
       }
       if (int((played + w->time()) / 60) > reported) {
         reported = int((played + w->time()) / 60);
@@ -346,6 +357,8 @@ int soak(int argc, char** argv) {
     replayMismatches += r->state()[layout::header::kHash] != round.hash;
   }
   const double totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  for (const auto& [name, k] : kinds)
+    std::fprintf(stderr, "  %s: %llu steps, first %s\n", name.c_str(), (unsigned long long)k.steps, k.first.c_str());
   std::printf("{\"level\":\"%s\",\"minutes\":%.1f,\"rounds\":%zu,\"stepsChecked\":%llu,\"violations\":%llu,\"first\":\"%s\","
               "\"consumed\":%u,\"engulfingsStarted\":%llu,\"engulfed\":%llu,\"engulfingsFailed\":%llu,"
               "\"engulfingsUnrecorded\":%llu,\"lastHash\":%u,\"replayMismatches\":%u,\"soakWallSeconds\":%.0f,"

@@ -59,6 +59,11 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
     const Amoeba* prey = pop_->amoeba(idOf(other));
     return prey && prey->stage == Stage::Absorbing && prey->owner == cell;
   }
+  case Kind::Platelet: {
+    // An amoeba being engulfed passes over red cells (engulfing.cpp, Absorption::ShouldCollide).
+    const Amoeba* prey = pop_->amoeba(cell);
+    return prey && prey->stage == Stage::Absorbing;
+  }
   default:
     return false;
   }

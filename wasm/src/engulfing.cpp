@@ -33,6 +33,10 @@ bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoe
   // The player's own cells (a divided cell's daughters) fuse with one another (division.h); they never engulf.
   if (cell.isPlayer() && prey.isPlayer()) return false;
   if (!bigEnough(cell, prey)) return false;
+  // One amoeba at a time: a second pulled toward the centroid where the first rides pressed into
+  // it, failed, started again, and its cytoplasm was squeezed out between the two (survival soak).
+  for (const auto& a : pop.amoebas)
+    if (a->owner == cell.id() && a->stage != Stage::Free) return false;
   // A prey with an agar in its gate would leave it half across its chain.
   for (const auto& a : pop.agar)
     if (a->owner == prey.id() && a->stage == Stage::Absorbing) return false;
@@ -51,7 +55,7 @@ void Absorption::startEngulf(Population& pop, Amoeba& cell, uint32_t preyId, Eve
   prey->stage = Stage::Absorbing;
   prey->owner = cell.id();
   prey->frozen = cell.frozen = true;
-  prey->setParticleFilter(true);
+  updateFilters(pop);
   const float target = std::sqrt(rules_.fit * cell.area() / prey->area());
   engulfs_.push_back({cell.id(), prey->id(), 0, prey->scale(), prey->scale() * std::fmin(1.0f, target)});
   const b2Vec2 p = prey->centroid();
@@ -91,15 +95,23 @@ bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, 
     const Amoeba* cell = pop_->amoeba(r->owner);
     return !(cell && &cell->particles() == particles);
   }
+  if (kindOf(b) == Kind::Platelet) {
+    // An amoeba being engulfed passes over red cells, as cells in a film pass above one another:
+    // pulled at several times its crawl against an anchored red cell, its chain and cytoplasm
+    // were caught between the two and a particle was squeezed out (survival soak, low).
+    for (const auto& a : pop_->amoebas)
+      if (&a->particles() == particles) return a->stage != Stage::Absorbing;
+    return true;
+  }
   if (kindOf(b) != Kind::Chain) return true;
   const Amoeba* chain = pop_->amoeba(idOf(b));
   for (const auto& a : pop_->amoebas) {
     if (&a->particles() != particles) continue;
     // An engulfed cell's cytoplasm passes its captor's links; a captor's cytoplasm flows through
-    // the cell it holds (it is being dissolved: pressed by the captor's larger particles its
-    // small links would be forced apart).
+    // the cell it holds or pulls in: pressed by the captor's particles, the prey's links were
+    // forced apart, held back unevenly as the pull drew them through (survival soak).
     if (a->stage != Stage::Free && a->owner == idOf(b)) return false;
-    return !(chain && chain->owner == a->id() && chain->stage >= Stage::Absorbed);
+    return !(chain && chain->owner == a->id() && chain->stage != Stage::Free);
   }
   return true;
 }
@@ -107,7 +119,7 @@ bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, 
 void Absorption::updateFilters(Population& pop) {
   for (auto& a : pop.amoebas) {
     bool holds = false;
-    for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage >= Stage::Absorbed);
+    for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage != Stage::Free);
     for (const auto& r : pop.rigidCells) holds = holds || (r->owner == a->id() && r->stage == Stage::Consuming);
     a->setParticleFilter(a->stage != Stage::Free || holds);
   }
@@ -145,7 +157,9 @@ void Absorption::settleEngulf(Population& pop, EventList& events) {
       ++i;
       continue;
     }
-    const bool in = allIn && inside(*cell, prey->centroid());
+    // Timed out with its centre inside, it is in: released there, a free cell inside its captor
+    // pressed the captor's chain past its caps from within (survival soak).
+    const bool in = inside(*cell, prey->centroid()) && (allIn || timedOut);
     const b2Vec2 p = prey->centroid();
     events.push_back({in ? EventType::Engulfed : EventType::EngulfingFailed, prey->id(), p.x, p.y, ObjectKind::Amoeba,
                       prey->area() / (prey->scale() * prey->scale()), cell->id()});
@@ -199,10 +213,14 @@ void Absorption::digest(Population& pop, Amoeba& cell, Amoeba& prey, EventList& 
 
 void Absorption::consumeAmoebas(Population& pop, bool playerConsumes, EventList& events) {
   const float rate = dt_ / rules_.consumeTime;
-  // Engulfed rivals shrink the same way; the player's cell is never digested (its round is over).
+  // Engulfed rivals shrink the same way. The player's first cell is never digested (its round is
+  // over); a daughter engulfed is the cell the player lost, digested as a rival is. Kept whole, it
+  // held its captor for good: a cell engulfs one amoeba at a time.
+  const auto first = std::find_if(pop.amoebas.begin(), pop.amoebas.end(), [](const auto& a) { return a->isPlayer(); });
+  const uint32_t playerFirst = first == pop.amoebas.end() ? 0 : (*first)->id();
   std::vector<uint32_t> doneAmoebas;
   for (auto& prey : pop.amoebas) {
-    if (prey->stage < Stage::Absorbed || prey->isPlayer()) continue;
+    if (prey->stage < Stage::Absorbed || prey->id() == playerFirst) continue;
     Amoeba* cell = pop.amoeba(prey->owner);
     if (!cell || !digests(*cell, playerConsumes)) {
       prey->stage = Stage::Absorbed;

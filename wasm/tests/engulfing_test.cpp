@@ -164,3 +164,66 @@ TEST(ParameciumAvoidance, AParameciumFleesACellAboutToAbsorbIt) {
   EXPECT_GT(fleeing, wandering);
   EXPECT_GT(fleeing, 0.0f) << "it was never taken";
 }
+
+TEST(RivalEngulfing, ACellEngulfsOneAmoebaAtATime) {
+  // Two small rivals side by side before a big one: a second, pulled toward the centroid where the
+  // first rode, was pressed into it, failed, started again and was squeezed until its cytoplasm
+  // leaked (survival soak). The big one takes them one after the other, each after the last is digested.
+  auto w = makeWorld(dish(cell(-26, 0, 16, R"("rival":true)") + "," + cell(1, 7, 5, R"("rival":true)", 0) + "," +
+                          cell(1, -7, 5, R"("rival":true)", 0) + "," + cell(45, 35, 5, R"("player":true)", 0)));
+  const uint32_t big = w->amoebas()[0]->id();
+  int steps = int(40 / w->timeStep()), taken = 0, consumed = 0;
+  for (int i = 0; i < steps && consumed < 2; ++i) {
+    w->setInput(w->player()->centroid(), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    int held = 0;
+    for (const auto& a : w->amoebas()) held += a->owner == big && a->stage != Stage::Free;
+    ASSERT_LE(held, 1) << "step " << i;
+    for (const Event& e : w->events()) {
+      taken += e.type == EventType::Engulfed && e.cell == big;
+      consumed += e.type == EventType::Consumed && e.kind == ObjectKind::Amoeba && e.cell == big;
+    }
+  }
+  EXPECT_EQ(taken, 2);
+  EXPECT_EQ(consumed, 2);
+}
+
+TEST(RivalEngulfing, ADaughterOfThePlayerEngulfedIsLostAndDigested) {
+  // With split cells an engulfing costs the cell that was lost: the rival digests it as it would a
+  // rival and hunts on (kept whole it held its captor for good). The player's first cell is never
+  // digested: its engulfing ends the round.
+  auto w = makeWorld(dish(cell(-34, 0, 17, R"("rival":true)", 3) + "," + cell(0, 0, 11, R"("player":true)", 0)));
+  const uint32_t first = w->player()->id();
+  w->setInput(b2Vec2(-30, 0), PHAGO_BUTTON_SPLIT);
+  w->step(1);
+  std::vector<uint32_t> engulfed, consumed;
+  for (int i = 0; i < int(40 / w->timeStep()) && consumed.empty(); ++i) {
+    w->setInput(b2Vec2(-30, 0), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    for (const Event& e : w->events()) {
+      if (e.kind != ObjectKind::Amoeba) continue;
+      if (e.type == EventType::Engulfed) engulfed.push_back(e.subject);
+      if (e.type == EventType::Consumed) consumed.push_back(e.subject);
+    }
+    ASSERT_NE(w->player()->stage, Stage::Absorbed) << "the first cell was taken: the scene no longer tests a daughter";
+  }
+  ASSERT_EQ(engulfed.size(), 1u);
+  EXPECT_NE(engulfed[0], first);
+  ASSERT_EQ(consumed.size(), 1u) << "the daughter was never digested";
+  EXPECT_EQ(consumed[0], engulfed[0]);
+  EXPECT_EQ(w->population().amoeba(engulfed[0]), nullptr);
+  EXPECT_EQ(w->player()->stage, Stage::Free);
+}
+
+TEST(RivalEngulfing, APreyPulledThroughItsCaptorsCytoplasmKeepsItsLinksWithinTheirCaps) {
+  // A big rival pulls a cell it need not shrink a long way through its cytoplasm: pressed by the
+  // captor's particles the prey's links were held back unevenly and forced past their caps (survival soak).
+  auto w = makeWorld(dish(cell(-30, 0, 19, R"("rival":true)", 3) + "," + cell(3, 0, 7.5, R"("player":true)", 0)));
+  const Amoeba& player = *w->player();
+  Seen seen;
+  ASSERT_TRUE(run(*w, 25, seen, [&] { return player.stage == Stage::Absorbed; }, player.centroid()));
+  EXPECT_EQ(seen.engulfed, 1);
+  EXPECT_EQ(seen.failed, 0);
+}
