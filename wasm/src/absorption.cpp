@@ -57,7 +57,7 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
   }
   case Kind::Chain: {
     const Amoeba* prey = pop_->amoeba(idOf(other));
-    return prey && prey->stage == Stage::Absorbing && prey->owner == cell;
+    return prey && prey->owner == cell && (prey->stage == Stage::Absorbing || prey->crossing);
   }
   case Kind::Platelet: {
     // An amoeba being engulfed passes over red cells (engulfing.cpp, Absorption::ShouldCollide).

@@ -116,6 +116,11 @@ public:
   // unless division.cpp set it this step: while the owner divides, the centre of the daughter-to-be
   // it is in, out of the furrow, which would close through it and press its cytoplasm out.
   std::optional<b2Vec2> rideToward;
+  // As an engulfed amoeba: taken in when its pull timed out with its centre inside but part of it
+  // still across its owner's chain (engulfing.cpp). The two chains pass each other, as while it
+  // was pulled in, until it is clear: held against the chain it crossed, it was shrunk with its
+  // links pinned there and they were forced past their caps (survival soak, low).
+  bool crossing = false;
 
   uint32_t id() const { return id_; }
   bool isPlayer() const { return spec_.player; }

@@ -126,6 +126,16 @@ void Absorption::updateFilters(Population& pop) {
 }
 
 void Absorption::settleEngulf(Population& pop, EventList& events) {
+  for (auto& prey : pop.amoebas) {
+    const Amoeba* cell = prey->crossing ? pop.amoeba(prey->owner) : nullptr;
+    if (!cell) {
+      prey->crossing = false;
+      continue;
+    }
+    bool clear = true;
+    for (const b2Vec2& v : prey->outline()) clear = clear && inside(*cell, v) && !touchesChain(*cell, v, prey->linkRadius());
+    prey->crossing = !clear;
+  }
   for (size_t i = 0; i < releases_.size();) {
     Release& r = releases_[i];
     Amoeba* cell = pop.amoeba(r.cell);
@@ -165,6 +175,7 @@ void Absorption::settleEngulf(Population& pop, EventList& events) {
                       prey->area() / (prey->scale() * prey->scale()), cell->id()});
     if (in) {
       prey->stage = Stage::Absorbed;
+      prey->crossing = !(allIn && clear);
     } else {
       // The room is given back over the pull's time: dropped at once, the area target falls by
       // the prey's size in a step and the chain snaps in past its caps (survival soak).

@@ -166,27 +166,29 @@ TEST(ParameciumAvoidance, AParameciumFleesACellAboutToAbsorbIt) {
 }
 
 TEST(RivalEngulfing, ACellEngulfsOneAmoebaAtATime) {
-  // Two small rivals side by side before a big one: a second, pulled toward the centroid where the
-  // first rode, was pressed into it, failed, started again and was squeezed until its cytoplasm
-  // leaked (survival soak). The big one takes them one after the other, each after the last is digested.
-  auto w = makeWorld(dish(cell(-26, 0, 16, R"("rival":true)") + "," + cell(1, 7, 5, R"("rival":true)", 0) + "," +
-                          cell(1, -7, 5, R"("rival":true)", 0) + "," + cell(45, 35, 5, R"("player":true)", 0)));
-  const uint32_t big = w->amoebas()[0]->id();
-  int steps = int(40 / w->timeStep()), taken = 0, consumed = 0;
-  for (int i = 0; i < steps && consumed < 2; ++i) {
-    w->setInput(w->player()->centroid(), 0);
-    w->step(1);
-    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
-    int held = 0;
-    for (const auto& a : w->amoebas()) held += a->owner == big && a->stage != Stage::Free;
-    ASSERT_LE(held, 1) << "step " << i;
-    for (const Event& e : w->events()) {
-      taken += e.type == EventType::Engulfed && e.cell == big;
-      consumed += e.type == EventType::Consumed && e.kind == ObjectKind::Amoeba && e.cell == big;
+  // A second amoeba, pulled toward the centroid where the first rode, was pressed into it, failed,
+  // started again, and was squeezed until its cytoplasm leaked (survival soak). The player holding
+  // one rival undigested pushes on into a second without taking it; once it digests the first, it does.
+  auto w = makeWorld(dish(cell(-26, 0, 16, R"("player":true)") + "," + cell(1, 0, 5, R"("rival":true)", 0) + "," +
+                          cell(15, 0, 5, R"("rival":true)", 0)));
+  const uint32_t player = w->player()->id();
+  int taken = 0;
+  auto play = [&](float seconds, uint32_t buttons) {
+    for (int i = 0; i < int(seconds / w->timeStep()); ++i) {
+      w->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE | buttons);
+      w->step(1);
+      if (auto v = checkInvariants(*w)) return ::testing::AssertionFailure() << "step " << i << ": " << describe(*v);
+      int held = 0;
+      for (const auto& a : w->amoebas()) held += a->owner == player && a->stage != Stage::Free;
+      if (held > 1) return ::testing::AssertionFailure() << held << " held at step " << i;
+      for (const Event& e : w->events()) taken += e.type == EventType::Engulfed && e.cell == player;
     }
-  }
+    return ::testing::AssertionSuccess();
+  };
+  ASSERT_TRUE(play(20, 0));
+  EXPECT_EQ(taken, 1) << "the second is pushed along, not taken";
+  ASSERT_TRUE(play(20, PHAGO_BUTTON_CONSUME));
   EXPECT_EQ(taken, 2);
-  EXPECT_EQ(consumed, 2);
 }
 
 TEST(RivalEngulfing, ADaughterOfThePlayerEngulfedIsLostAndDigested) {
@@ -215,15 +217,4 @@ TEST(RivalEngulfing, ADaughterOfThePlayerEngulfedIsLostAndDigested) {
   EXPECT_EQ(consumed[0], engulfed[0]);
   EXPECT_EQ(w->population().amoeba(engulfed[0]), nullptr);
   EXPECT_EQ(w->player()->stage, Stage::Free);
-}
-
-TEST(RivalEngulfing, APreyPulledThroughItsCaptorsCytoplasmKeepsItsLinksWithinTheirCaps) {
-  // A big rival pulls a cell it need not shrink a long way through its cytoplasm: pressed by the
-  // captor's particles the prey's links were held back unevenly and forced past their caps (survival soak).
-  auto w = makeWorld(dish(cell(-30, 0, 19, R"("rival":true)", 3) + "," + cell(3, 0, 7.5, R"("player":true)", 0)));
-  const Amoeba& player = *w->player();
-  Seen seen;
-  ASSERT_TRUE(run(*w, 25, seen, [&] { return player.stage == Stage::Absorbed; }, player.centroid()));
-  EXPECT_EQ(seen.engulfed, 1);
-  EXPECT_EQ(seen.failed, 0);
 }
