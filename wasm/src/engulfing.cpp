@@ -55,7 +55,7 @@ void Absorption::startEngulf(Population& pop, Amoeba& cell, uint32_t preyId, Eve
   prey->stage = Stage::Absorbing;
   prey->owner = cell.id();
   prey->frozen = cell.frozen = true;
-  updateFilters(pop);
+  prey->setParticleFilter(true);
   const float target = std::sqrt(rules_.fit * cell.area() / prey->area());
   engulfs_.push_back({cell.id(), prey->id(), 0, prey->scale(), prey->scale() * std::fmin(1.0f, target)});
   const b2Vec2 p = prey->centroid();
@@ -108,10 +108,10 @@ bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, 
   for (const auto& a : pop_->amoebas) {
     if (&a->particles() != particles) continue;
     // An engulfed cell's cytoplasm passes its captor's links; a captor's cytoplasm flows through
-    // the cell it holds or pulls in: pressed by the captor's particles, the prey's links were
-    // forced apart, held back unevenly as the pull drew them through (survival soak).
+    // the cell it holds (it is being dissolved: pressed by the captor's larger particles its
+    // small links would be forced apart).
     if (a->stage != Stage::Free && a->owner == idOf(b)) return false;
-    return !(chain && chain->owner == a->id() && chain->stage != Stage::Free);
+    return !(chain && chain->owner == a->id() && chain->stage >= Stage::Absorbed);
   }
   return true;
 }
@@ -119,7 +119,7 @@ bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, 
 void Absorption::updateFilters(Population& pop) {
   for (auto& a : pop.amoebas) {
     bool holds = false;
-    for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage != Stage::Free);
+    for (const auto& b : pop.amoebas) holds = holds || (b->owner == a->id() && b->stage >= Stage::Absorbed);
     for (const auto& r : pop.rigidCells) holds = holds || (r->owner == a->id() && r->stage == Stage::Consuming);
     a->setParticleFilter(a->stage != Stage::Free || holds);
   }
