@@ -331,9 +331,9 @@ int soak(int argc, char** argv) {
       }
       if (int((played + w->time()) / 60) > reported) {
         reported = int((played + w->time()) / 60);
-        std::fprintf(stderr, "  %s: %d of %.0f simulated minutes, round %zu, %llu steps checked, %llu violations\n",
+        std::fprintf(stderr, "  %s: %d of %.0f simulated minutes, round %zu, %llu steps checked, %llu violations%s%s\n",
                      q.name.c_str(), reported, minutes, rounds.size() + 1, (unsigned long long)steps,
-                     (unsigned long long)violations);
+                     (unsigned long long)violations, first.empty() ? "" : ", first: ", first.c_str());
       }
     }
     w->step(0);
