@@ -164,3 +164,57 @@ TEST(ParameciumAvoidance, AParameciumFleesACellAboutToAbsorbIt) {
   EXPECT_GT(fleeing, wandering);
   EXPECT_GT(fleeing, 0.0f) << "it was never taken";
 }
+
+TEST(RivalEngulfing, ACellEngulfsOneAmoebaAtATime) {
+  // A second amoeba, pulled toward the centroid where the first rode, was pressed into it, failed,
+  // started again, and was squeezed until its cytoplasm leaked (survival soak). The player holding
+  // one rival undigested pushes on into a second without taking it; once it digests the first, it does.
+  auto w = makeWorld(dish(cell(-26, 0, 16, R"("player":true)") + "," + cell(1, 0, 5, R"("rival":true)", 0) + "," +
+                          cell(15, 0, 5, R"("rival":true)", 0)));
+  const uint32_t player = w->player()->id();
+  int taken = 0;
+  auto play = [&](float seconds, uint32_t buttons) {
+    for (int i = 0; i < int(seconds / w->timeStep()); ++i) {
+      w->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE | buttons);
+      w->step(1);
+      if (auto v = checkInvariants(*w)) return ::testing::AssertionFailure() << "step " << i << ": " << describe(*v);
+      int held = 0;
+      for (const auto& a : w->amoebas()) held += a->owner == player && a->stage != Stage::Free;
+      if (held > 1) return ::testing::AssertionFailure() << held << " held at step " << i;
+      for (const Event& e : w->events()) taken += e.type == EventType::Engulfed && e.cell == player;
+    }
+    return ::testing::AssertionSuccess();
+  };
+  ASSERT_TRUE(play(20, 0));
+  EXPECT_EQ(taken, 1) << "the second is pushed along, not taken";
+  ASSERT_TRUE(play(20, PHAGO_BUTTON_CONSUME));
+  EXPECT_EQ(taken, 2);
+}
+
+TEST(RivalEngulfing, ADaughterOfThePlayerEngulfedIsLostAndDigested) {
+  // With split cells an engulfing costs the cell that was lost: the rival digests it as it would a
+  // rival and hunts on (kept whole it held its captor for good). The player's first cell is never
+  // digested: its engulfing ends the round.
+  auto w = makeWorld(dish(cell(-34, 0, 17, R"("rival":true)", 3) + "," + cell(0, 0, 11, R"("player":true)", 0)));
+  const uint32_t first = w->player()->id();
+  w->setInput(b2Vec2(-30, 0), PHAGO_BUTTON_SPLIT);
+  w->step(1);
+  std::vector<uint32_t> engulfed, consumed;
+  for (int i = 0; i < int(40 / w->timeStep()) && consumed.empty(); ++i) {
+    w->setInput(b2Vec2(-30, 0), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    for (const Event& e : w->events()) {
+      if (e.kind != ObjectKind::Amoeba) continue;
+      if (e.type == EventType::Engulfed) engulfed.push_back(e.subject);
+      if (e.type == EventType::Consumed) consumed.push_back(e.subject);
+    }
+    ASSERT_NE(w->player()->stage, Stage::Absorbed) << "the first cell was taken: the scene no longer tests a daughter";
+  }
+  ASSERT_EQ(engulfed.size(), 1u);
+  EXPECT_NE(engulfed[0], first);
+  ASSERT_EQ(consumed.size(), 1u) << "the daughter was never digested";
+  EXPECT_EQ(consumed[0], engulfed[0]);
+  EXPECT_EQ(w->population().amoeba(engulfed[0]), nullptr);
+  EXPECT_EQ(w->player()->stage, Stage::Free);
+}
