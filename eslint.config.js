@@ -23,6 +23,12 @@ export default defineConfig(
         'error',
         { paths: [{ name: 'pixi.js', message: 'import from render/pixi.ts (one module per class)', allowTypeImports: true }] },
       ],
+      // Attached by side-effect modules of Pixi's index that render/pixi.ts leaves out: undefined here.
+      'no-restricted-properties': [
+        'error',
+        { object: 'Texture', property: 'from', message: 'new Texture({ source: new CanvasSource(…) }) (Texture.from comes with the index)' },
+        { object: 'TextureSource', property: 'from', message: 'construct the source (TextureSource.from comes with the index)' },
+      ],
     },
   },
   {

@@ -3,7 +3,7 @@
 // section. Logarithmic up to the frame's peak (a point source's plume spans decades, so its tail
 // still shows) and drawn with normal blending over the focal plane. Nothing is drawn in scenes
 // without chemistry.
-import { Sprite, Texture } from './pixi';
+import { CanvasSource, Sprite, Texture } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { Section } from '../core/state_layout';
 
@@ -64,8 +64,8 @@ export class ChemistryOverlay {
     this.canvas.width = columns;
     this.canvas.height = rows;
     this.image = new ImageData(columns, rows);
-    this.texture = Texture.from(this.canvas);
-    this.texture.source.scaleMode = 'linear';
+    // Texture.from is attached by Pixi's index (textureFrom.ts), which render/pixi.ts leaves out.
+    this.texture = new Texture({ source: new CanvasSource({ resource: this.canvas, scaleMode: 'linear' }) });
     this.view.texture = this.texture;
   }
 }
