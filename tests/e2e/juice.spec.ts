@@ -3,7 +3,8 @@
 // motion (or the effects setting off) neither shows. Short rounds on the small test dish
 // (tests/scenes/test-feed.json), as in game.spec.ts.
 import { expect, test } from '@playwright/test';
-import { edgeAndMiddleLuminance, holdKey, openAt, pastTarget, snap, steer, until } from './game_helpers';
+import { holdKey, openAt, pastTarget, snap, steer, until } from './game_helpers';
+import { edgeAndMiddleLuminance } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
 
@@ -58,8 +59,8 @@ test('the last ten seconds are felt: the sides darken and beat, the middle stays
   });
   await until(page, (s) => (s.timeLeft ?? 99) < 2.2, null, 60_000, '2 s left');
   const late = await page.screenshot({ path: testInfo.outputPath('t-2.png') });
-  const before = await edgeAndMiddleLuminance(page, early),
-    after = await edgeAndMiddleLuminance(page, late);
+  const before = edgeAndMiddleLuminance(early),
+    after = edgeAndMiddleLuminance(late);
   testInfo.annotations.push({ type: 'luminance', description: JSON.stringify({ before, after }) });
   expect(before.edges - after.edges, 'the sides darken markedly').toBeGreaterThan(40);
   expect(Math.abs(before.middle - after.middle), 'the middle of the picture is untouched').toBeLessThan(8);

@@ -161,3 +161,25 @@ export function meanChroma(png: Buffer): number {
   for (let i = 0; i < data.length; i += 4) sum += Math.max(data[i]!, data[i + 1]!, data[i + 2]!) - Math.min(data[i]!, data[i + 1]!, data[i + 2]!);
   return sum / (data.length / 4);
 }
+
+/** Mean luminance (0–255) of a screenshot's side bands (the outer `edge` of its width, left and
+ * right, between the HUD at the top and the tip line) and of its middle (the central fifth each way). */
+export function edgeAndMiddleLuminance(png: Buffer, edge = 0.05): { edges: number; middle: number } {
+  const { width: w, height: h, data } = decodePng(png);
+  const mean = (x0: number, x1: number, y0: number, y1: number) => {
+    let sum = 0,
+      n = 0;
+    for (let y = Math.round(y0); y < Math.round(y1); y++)
+      for (let x = Math.round(x0); x < Math.round(x1); x++) {
+        sum += luma(data, (y * w + x) * 4);
+        n++;
+      }
+    return sum / n;
+  };
+  const top = 90,
+    bottom = h - 70;
+  return {
+    edges: (mean(0, w * edge, top, bottom) + mean(w * (1 - edge), w, top, bottom)) / 2,
+    middle: mean(w * 0.4, w * 0.6, h * 0.4, h * 0.6),
+  };
+}
