@@ -65,4 +65,20 @@ describe('records', () => {
     expect(formatSeconds(42.34)).toBe('42.3 s');
     expect(formatSeconds(125)).toBe('2:05.0');
   });
+
+  it('rounds before it splits minutes: 59.97 s is "1:00.0" and 119.97 s "2:00.0", never "1:60.0"', () => {
+    expect(formatSeconds(59.97)).toBe('1:00.0');
+    expect(formatSeconds(119.97)).toBe('2:00.0');
+    expect(formatSeconds(59.94)).toBe('59.9 s');
+  });
+
+  it("a stored time past the scene's cap (hand-edited localStorage) is no record", () => {
+    const store = memoryStore();
+    store.setItem('phago.record.chase', '1e308');
+    expect(loadRecord(store, 'chase')).toBeNull();
+    store.setItem('phago.record.survival', '3601');
+    expect(loadRecord(store, 'survival')).toBeNull();
+    store.setItem('phago.record.survival', '3600');
+    expect(loadRecord(store, 'survival')).toBe(3600);
+  });
 });

@@ -83,10 +83,12 @@ export function isUnlocked(store: KeyValueStore | null, c: Challenge): boolean {
   return c.after === null || read(store, doneKey(c.after)) === '1';
 }
 
-/** The best time of a clear (lowest) or survive (longest) scene, seconds, or null. */
+/** The best time of a clear (lowest) or survive (longest) scene, seconds, or null. A stored time
+ * no round of the scene can reach (past its cap: a hand-edited or foreign value) is no record. */
 export function loadRecord(store: KeyValueStore | null, scene: string): number | null {
   const v = Number(read(store, recordKey(scene)));
-  return Number.isFinite(v) && v > 0 ? v : null;
+  const cap = challengeFor(scene).cap;
+  return Number.isFinite(v) && v > 0 && (cap <= 0 || v <= cap) ? v : null;
 }
 
 /** Keeps `seconds` if it beats the record of `goal`; returns whether it did. */
@@ -99,7 +101,8 @@ export function recordTime(store: KeyValueStore | null, scene: string, goal: Goa
 
 /** Seconds as the results and the start screen write them: "42.3 s", "2:05.0". */
 export function formatSeconds(seconds: number): string {
-  const s = Math.max(0, Number.isFinite(seconds) ? seconds : 0);
+  // Rounded to tenths first, so 119.97 s reads "2:00.0", not "1:60.0".
+  const s = Math.round(Math.max(0, Number.isFinite(seconds) ? seconds : 0) * 10) / 10;
   if (s < 60) return `${s.toFixed(1)} s`;
   const m = Math.floor(s / 60);
   return `${m}:${(s - 60 * m).toFixed(1).padStart(4, '0')}`;
