@@ -39,7 +39,7 @@ export const EXPERIMENTS: readonly Experiment[] = [
   },
   {
     id: 'imaging-modes',
-    title: 'Compare three imaging modes on the same cell',
+    title: 'Compare four imaging modes on the same cell',
     scene: 'blood-film',
     steps: [
       'Pause, and open the same slide in bright field, phase contrast, dark field and differential interference contrast (links below).',
