@@ -36,7 +36,7 @@ export class HelpPanel implements Panel {
         'tr',
         {},
         h('th', { scope: 'row' }, 'Any paramecium'),
-        h('td', {}, `${SCORING.rigidPointsPerArea} points per unit² of area, at least ${SCORING.rigidMinPoints}`),
+        h('td', {}, `${SCORING.rigidBasePoints} points + ${SCORING.rigidPointsPerArea} per unit² of area, rounded, at least ${SCORING.rigidMinPoints}`),
       ),
     );
     this.el = h(

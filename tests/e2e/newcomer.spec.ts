@@ -1,0 +1,86 @@
+// A new player's and a teacher's pass over the page: what the screens say must be what the page
+// does, and nothing may cover what a player needs to read (the score, the scale bar, the lab's
+// toolbar), on a desktop and on a phone.
+import { expect, test, type Locator } from '@playwright/test';
+import { openAt } from './game_helpers';
+
+/** Whether two elements' boxes overlap on screen. */
+async function overlap(a: Locator, b: Locator): Promise<boolean> {
+  const p = (await a.boundingBox())!,
+    q = (await b.boundingBox())!;
+  return p.x < q.x + q.width && q.x < p.x + p.width && p.y < q.y + q.height && q.y < p.y + p.height;
+}
+
+test('the pause panel names the zoom keys that zoom (- +), not A D, which steer', async ({ page }) => {
+  await openAt(page, '/?mode=game&scene=test-feed');
+  await page.keyboard.press('Escape');
+  const brief = page.locator('#pause .keys-brief');
+  await expect(brief).toBeVisible();
+  const text = (await brief.innerText()).replace(/\s+/g, ' ');
+  const zoomKeys = /·\s*([^·]*?)\s*zoom/.exec(text)?.[1] ?? '';
+  expect(zoomKeys.split(/\s+/), text).toEqual(['-', '+']);
+  expect(text).toMatch(/WASD[^·]*crawl/);
+});
+
+test("the help's rule for any paramecium gives the points of the example rows above it", async ({ page }) => {
+  await openAt(page, '/?mode=game&scene=test-feed');
+  await page.keyboard.press('h');
+  const rows = page.locator('#help .scoring tr');
+  await expect(rows.first()).toBeVisible();
+  const cells = await rows.evaluateAll((trs) => trs.map((tr) => [tr.querySelector('th')?.textContent ?? '', tr.querySelector('td')?.textContent ?? '']));
+  const rule = cells.find(([th]) => th === 'Any paramecium')![1];
+  const m = /^(\d+) points \+ ([\d.]+) per unit² of area, rounded, at least (\d+)$/.exec(rule);
+  expect(m, `the rule reads "${rule}"`).not.toBeNull();
+  const [base, perArea, least] = [Number(m![1]), Number(m![2]), Number(m![3])];
+  const examples = cells.filter(([th]) => /^Paramecium \d+ units long \(area (\d+) units²\)$/.test(th));
+  expect(examples.length).toBe(3);
+  for (const [th, td] of examples) {
+    const area = Number(/area (\d+)/.exec(th)![1]);
+    // The row's area is rounded for display: the rule on it may differ from the row by a point.
+    expect(Math.abs(Math.max(least, Math.round(base + perArea * area)) - Number(/^(\d+) points$/.exec(td)![1])), `${th}: ${td}`).toBeLessThanOrEqual(1);
+  }
+});
+
+test.describe('the FPS overlay (F) covers nothing a player needs', () => {
+  test('in the game it sits under the score and the clock', async ({ page }) => {
+    await openAt(page, '/?mode=game&scene=test-feed');
+    await page.keyboard.press('f');
+    const fps = page.locator('#fps');
+    await expect(fps).toBeVisible();
+    await expect(fps).not.toBeEmpty();
+    expect(await overlap(fps, page.locator('#hud-game')), 'FPS overlay over the score and the clock').toBe(false);
+  });
+
+  test("in the lab it keeps off the toolbar, the tool's hint and the experiments", async ({ page }, info) => {
+    await openAt(page, '/?mode=lab');
+    await expect(page.locator('.lab-bar')).toBeVisible();
+    await page.keyboard.press('f');
+    const fps = page.locator('#fps');
+    await expect(fps).toBeVisible();
+    await expect(fps).not.toBeEmpty();
+    for (const sel of ['.lab-bar', '.lab-hint', '.lab-guide', '.scale-bar']) {
+      const el = page.locator(sel).first();
+      if (await el.isVisible()) expect(await overlap(fps, el), `FPS overlay over ${sel}`).toBe(false);
+    }
+    await page.screenshot({ path: info.outputPath('lab-fps.png') });
+  });
+});
+
+for (const [width, height] of [
+  [390, 844],
+  [844, 390],
+]) {
+  test.describe(`a phone, ${width}×${height}`, () => {
+    test.use({ viewport: { width, height }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+
+    test('the tip line stands above the scale bar, not over it', async ({ page }, info) => {
+      await openAt(page, '/?mode=game&scene=test-feed');
+      const tip = page.locator('#hud-tip');
+      await expect(tip).toHaveText(/Touch and hold/);
+      const bar = page.locator('.scale-bar');
+      await expect(bar).toBeVisible();
+      await page.screenshot({ path: info.outputPath('phone-tip.png') });
+      expect(await overlap(tip, bar)).toBe(false);
+    });
+  });
+}
