@@ -217,6 +217,7 @@ export class Session implements UiActions {
     const store = this.d.store;
     this.ui.start.setProgress(CHALLENGES.map((c) => ({ scene: c.scene, unlocked: isUnlocked(store, c), record: loadRecord(store, c.scene) })));
     this.ui.hud.visible = false;
+    delete this.ui.root.dataset.mode;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;
     this.d.sound?.setPlaying(false);
@@ -265,6 +266,7 @@ export class Session implements UiActions {
     }
     hud.setMode(mode);
     hud.visible = true;
+    this.ui.root.dataset.mode = mode;
     this.ui.touch.visible = this.touchUsed;
     this.ui.simulationHelp = mode === 'simulation' && !this.touchUsed;
     this.ui.scaleBar.visible = true;
