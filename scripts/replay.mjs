@@ -22,8 +22,17 @@ export async function replay(log, checkpoints = []) {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const log = JSON.parse(readFileSync(process.argv[2], 'utf8'));
-  const { step, hash, playerX, playerY } = await replay(log);
+  // A file that cannot be read, is not JSON or is not a valid log exits 2 with one line saying
+  // why; 1 is kept for a valid log that replays to another hash.
+  let log, result;
+  try {
+    log = JSON.parse(readFileSync(process.argv[2] ?? '', 'utf8'));
+    result = await replay(log);
+  } catch (e) {
+    console.error(`replay: ${process.argv[2] ?? '(no log file given)'}: ${e instanceof Error ? e.message : String(e)}`);
+    process.exit(2);
+  }
+  const { step, hash, playerX, playerY } = result;
   const match = log.final.hash === undefined || log.final.hash === hash;
   console.log(JSON.stringify({ step, hash, playerX, playerY, expected: log.final.hash ?? null, match }));
   process.exit(match ? 0 : 1);

@@ -14,10 +14,35 @@ export function playerCentroid(m, b) {
   return { x: m.HEAPF32[rec + AmoebaWord.centroidX], y: m.HEAPF32[rec + AmoebaWord.centroidY] };
 }
 
+/** How many numbers each kind of entry carries after its step (docs/replay.md). */
+const ENTRY_NUMBERS = { i: 3, v: 4 };
+
+const isU32 = (v) => Number.isInteger(v) && v >= 0 && v <= 0xffffffff;
+
+/** Throws, naming the first fault, unless `log` is a well-formed phago-input-log version 1: a
+ * corrupt or hand-edited log would otherwise replay to some other hash, or to none, in silence. */
 export function checkLog(log) {
   if (log?.format !== 'phago-input-log' || log.version !== 1) throw new Error('not a phago-input-log version 1');
-  if (!/^[a-z0-9-]+$/.test(log.scene)) throw new Error(`bad scene name ${JSON.stringify(log.scene)}`);
+  if (typeof log.scene !== 'string' || !/^[a-z0-9-]+$/.test(log.scene)) throw new Error(`bad scene name ${JSON.stringify(log.scene)}`);
+  if (!isU32(log.seed)) throw new Error(`log.seed must be an integer from 0 to 4294967295, not ${JSON.stringify(log.seed)}`);
   if (!Number.isInteger(log.final?.step) || log.final.step < 0) throw new Error('log.final.step must be a step count');
+  if (log.final.hash !== undefined && !isU32(log.final.hash))
+    throw new Error(`log.final.hash must be a 32-bit unsigned integer, not ${JSON.stringify(log.final.hash)}`);
+  if (!Array.isArray(log.entries)) throw new Error('log.entries must be a list of [kind, step, ...arguments]');
+  let last = 0;
+  log.entries.forEach((e, n) => {
+    const at = `log.entries[${n}]`;
+    if (!Array.isArray(e) || !['i', 'v', 'q'].includes(e[0])) throw new Error(`${at}: unknown entry ${JSON.stringify(e)}`);
+    if (!Number.isInteger(e[1]) || e[1] < last || e[1] > log.final.step)
+      throw new Error(`${at}: step ${JSON.stringify(e[1])} must be a whole step from ${last} (the entry before) to ${log.final.step} (log.final.step)`);
+    last = e[1];
+    const want = ENTRY_NUMBERS[e[0]];
+    if (want === undefined) {
+      if (e.length !== 3 || typeof e[2] !== 'object' || e[2] === null || Array.isArray(e[2]))
+        throw new Error(`${at}: a "q" entry carries one quality level object`);
+    } else if (e.length !== 2 + want || !e.slice(2).every((v) => typeof v === 'number' && Number.isFinite(v)))
+      throw new Error(`${at}: an "${e[0]}" entry carries ${want} finite numbers after its step`);
+  });
 }
 
 export function replayLog(m, sceneText, log, checkpoints = []) {

@@ -1,6 +1,9 @@
 // A session recorded as a page records it (inputs and views per frame, steps grouped into
 // frames of varying size, a quality change) replays in Node to the same final state hash.
-import { readFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect, it } from 'vitest';
 import { HeaderWord } from '../../../web/src/core/state_layout';
@@ -53,3 +56,47 @@ it('a recorded session replays to the same hash', async () => {
   // And it is not trivially equal: another seed ends elsewhere.
   expect((await replay({ ...log, seed: 6 })).hash).not.toBe(final.hash);
 }, 120_000);
+
+it('a corrupt, hand-edited or foreign log is refused before any step, naming what is wrong', async () => {
+  const golden = JSON.parse(readFileSync(fileURLToPath(new URL('../../../tests/golden/low-demo.json', import.meta.url)), 'utf8'));
+  const { final, entries } = golden as { final: { step: number; hash: number }; entries: unknown[][] };
+  const bad: [string, object, RegExp][] = [
+    ['another format', { ...golden, format: 'phago-scene' }, /not a phago-input-log version 1/],
+    ['a later version', { ...golden, version: 2 }, /not a phago-input-log version 1/],
+    ['no scene', { ...golden, scene: undefined }, /bad scene name/],
+    ['a seed that is not one', { ...golden, seed: 'abc' }, /log\.seed must be an integer/],
+    ['a negative seed', { ...golden, seed: -1 }, /log\.seed must be an integer/],
+    ['no entries', { ...golden, entries: undefined }, /log\.entries must be a list/],
+    ['entries out of order', { ...golden, entries: [...entries].reverse() }, /log\.entries\[1\]: step \d+ must be a whole step from/],
+    [
+      'an entry after the end',
+      { ...golden, entries: [...entries, ['i', final.step + 1, 0, 0, 1]] },
+      /must be a whole step from .* to \d+ \(log\.final\.step\)/,
+    ],
+    ['an input that is not numbers', { ...golden, entries: [['i', 0, 'x', null, 1], ...entries] }, /log\.entries\[0\]: an "i" entry carries 3 finite numbers/],
+    ['a view short of a number', { ...golden, entries: [['v', 0, 1, 2, 3], ...entries] }, /an "v" entry carries 4 finite numbers/],
+    ['an unknown entry', { ...golden, entries: [['z', 0], ...entries] }, /unknown entry \["z",0\]/],
+    ['a hash that is not one', { ...golden, final: { ...final, hash: 'deadbeef' } }, /log\.final\.hash must be a 32-bit unsigned integer/],
+  ];
+  for (const [what, log, message] of bad) await expect(replay(log), what).rejects.toThrow(message);
+  // The log itself passes, and replays to its hash.
+  expect((await replay(golden)).hash).toBe(final.hash);
+}, 60_000);
+
+it('scripts/replay.mjs answers a file that is not a log with one line and exit code 2, not a stack trace', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'phago-replay-'));
+  const script = fileURLToPath(new URL('../../../scripts/replay.mjs', import.meta.url));
+  const run = (file: string) => spawnSync(process.execPath, [script, file], { encoding: 'utf8' });
+  writeFileSync(join(dir, 'truncated.json'), '{"format": "phago-input-log", "version": 1, "entr');
+  writeFileSync(join(dir, 'scene.json'), JSON.stringify({ format: 'phago-scene', version: 1 }));
+  for (const [file, message] of [
+    ['truncated.json', /truncated\.json: .*JSON/],
+    ['scene.json', /scene\.json: not a phago-input-log version 1$/],
+    ['missing.json', /missing\.json: ENOENT/],
+  ] as const) {
+    const r = run(join(dir, file));
+    expect(r.status, `${file}: ${r.stderr}`).toBe(2);
+    expect(r.stderr.trim().split('\n'), file).toHaveLength(1);
+    expect(r.stderr.trim()).toMatch(message);
+  }
+});
