@@ -27,18 +27,32 @@ test("the help's rule for any paramecium gives the points of the example rows ab
   await page.keyboard.press('h');
   const rows = page.locator('#help .scoring tr');
   await expect(rows.first()).toBeVisible();
-  const cells = await rows.evaluateAll((trs) => trs.map((tr) => [tr.querySelector('th')?.textContent ?? '', tr.querySelector('td')?.textContent ?? '']));
-  const rule = cells.find(([th]) => th === 'Any paramecium')![1];
+  const cells = await rows.evaluateAll((trs) =>
+    trs.map((tr) => ({ th: tr.querySelector('th')?.textContent ?? '', td: tr.querySelector('td')?.textContent ?? '' })),
+  );
+  const rule = cells.find((c) => c.th === 'Any paramecium')!.td;
   const m = /^(\d+) points \+ ([\d.]+) per unit² of area, rounded, at least (\d+)$/.exec(rule);
   expect(m, `the rule reads "${rule}"`).not.toBeNull();
   const [base, perArea, least] = [Number(m![1]), Number(m![2]), Number(m![3])];
-  const examples = cells.filter(([th]) => /^Paramecium \d+ units long \(area (\d+) units²\)$/.test(th));
+  const examples = cells.filter(({ th }) => /^Paramecium \d+ units long \(area (\d+) units²\)$/.test(th));
   expect(examples.length).toBe(3);
-  for (const [th, td] of examples) {
+  for (const { th, td } of examples) {
     const area = Number(/area (\d+)/.exec(th)![1]);
     // The row's area is rounded for display: the rule on it may differ from the row by a point.
     expect(Math.abs(Math.max(least, Math.round(base + perArea * area)) - Number(/^(\d+) points$/.exec(td)![1])), `${th}: ${td}`).toBeLessThanOrEqual(1);
   }
+});
+
+test('Chase, which has no agar, tells a new player to catch the bacteria, not to swallow agar', async ({ page }) => {
+  await openAt(page, '/?mode=game&scene=chase');
+  const tip = page.locator('#hud-tip');
+  await expect(tip).toHaveText(/Hold the mouse button/);
+  await page.keyboard.down('ArrowRight');
+  await expect(tip).toHaveText('Push into the bacteria (the small rods) to catch them');
+  await page.keyboard.up('ArrowRight');
+  await page.keyboard.down('q');
+  await expect(tip).toHaveText(/^Nothing inside to digest: catch a bacterium/);
+  await page.keyboard.up('q');
 });
 
 test.describe('the FPS overlay (F) covers nothing a player needs', () => {
@@ -69,7 +83,7 @@ test.describe('the FPS overlay (F) covers nothing a player needs', () => {
 for (const [width, height] of [
   [390, 844],
   [844, 390],
-]) {
+] as const) {
   test.describe(`a phone, ${width}×${height}`, () => {
     test.use({ viewport: { width, height }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
 

@@ -174,6 +174,8 @@ export class Round {
         swallowing: (flags & AmoebaFlag.Frozen) !== 0 && !(flags & (AmoebaFlag.BeingEngulfed | AmoebaFlag.Engulfed)),
         agarInside: s.amoebaAgarInside(p),
         rigidInside: s.amoebaRigidInside(p),
+        bacteriaInside: bacteriaInside(s, s.amoebaId(p)),
+        food: s.agarCount === 0 && s.bacteriumCount > 0 ? 'bacteria' : 'agar',
         eatHeld: view.eatHeld,
         arrowsOnScreen: view.arrowsOnScreen,
         scored: this.rules.score > 0,
@@ -181,6 +183,14 @@ export class Round {
       dt,
     );
   }
+}
+
+/** Bacteria inside the cell `id` (absorbed or being digested): the state buffer counts agar and
+ * rigid cells per cell, bacteria only by their owner. */
+function bacteriaInside(s: StateBuffer, id: number): number {
+  let n = 0;
+  for (let i = 0; i < s.bacteriumCount; i++) n += s.bacteriumOwner(i) === id && s.bacteriumStage(i) >= Stage.Absorbed ? 1 : 0;
+  return n;
 }
 
 /** Prey not yet caught (free, or in a gate): the bacteria of a clear scene, or its agar if it has none. */

@@ -8,6 +8,8 @@ const base: TipContext = {
   swallowing: false,
   agarInside: 0,
   rigidInside: 0,
+  bacteriaInside: 0,
+  food: 'agar',
   eatHeld: false,
   arrowsOnScreen: 0,
   scored: false,
@@ -42,6 +44,16 @@ describe('TipAdvisor', () => {
     const t = new TipAdvisor();
     expect(t.tip({ ...base, agarInside: 2, rigidInside: 1 }, 0.1)).toBe('2 agar + 1 cell inside: hold Q to digest for points');
     expect(t.tip({ ...base, agarInside: 1, touch: true }, 0.1)).toBe('1 agar inside: hold EAT to digest for points');
+  });
+
+  it('in a dish of bacteria and no agar (Chase) it names the bacteria, and counts those inside, which score nothing', () => {
+    const t = new TipAdvisor();
+    const chase: TipContext = { ...base, food: 'bacteria' };
+    expect(t.tip(chase, 0.1)).toBe('Push into the bacteria (the small rods) to catch them');
+    expect(t.tip({ ...chase, eatHeld: true }, 0.1)).toBe('Nothing inside to digest: catch a bacterium (a small rod) first, then hold Q');
+    expect(t.tip({ ...chase, bacteriaInside: 1, eatHeld: true }, 0.1)).toBe('1 bacterium inside: hold Q to digest');
+    expect(t.tip({ ...chase, bacteriaInside: 2, agarInside: 1 }, 0.1)).toBe('1 agar + 2 bacteria inside: hold Q to digest for points');
+    expect(t.tip({ ...chase, bacteriaInside: 1, consuming: true }, 0.1)).toBe('Digesting… keep holding Q');
   });
 
   it('teaches crawling first, and falls silent once the player has scored', () => {

@@ -13,6 +13,10 @@ export interface TipContext {
   swallowing: boolean;
   agarInside: number;
   rigidInside: number;
+  /** Bacteria inside (they score nothing: Chase's prey). */
+  bacteriaInside: number;
+  /** What there is to swallow: agar, or bacteria in a dish without agar (Chase). */
+  food: 'agar' | 'bacteria';
   /** Q or the EAT button held. */
   eatHeld: boolean;
   /** Green arrows the renderer drew in the last frame. */
@@ -36,20 +40,29 @@ export class TipAdvisor {
   /** The tip for `c`; `dt`: seconds since the last call (counts the arrow tip's time). */
   tip(c: TipContext, dt: number): string {
     const key = c.touch ? 'EAT' : 'Q';
-    const inside = c.agarInside + c.rigidInside;
+    const scoring = c.agarInside + c.rigidInside;
+    const inside = scoring + c.bacteriaInside;
     if (c.consuming && inside > 0) return `Digesting… keep holding ${key}`;
     if (c.swallowing) return 'Swallowing the cell…';
     if (inside > 0) {
-      const what = [c.agarInside > 0 ? `${c.agarInside} agar` : '', c.rigidInside > 0 ? `${c.rigidInside} cell` : ''].filter(Boolean).join(' + ');
-      return `${what} inside: hold ${key} to digest for points`;
+      const what = [
+        c.agarInside > 0 ? `${c.agarInside} agar` : '',
+        c.rigidInside > 0 ? `${c.rigidInside} cell` : '',
+        c.bacteriaInside > 0 ? `${c.bacteriaInside} ${c.bacteriaInside === 1 ? 'bacterium' : 'bacteria'}` : '',
+      ]
+        .filter(Boolean)
+        .join(' + ');
+      return `${what} inside: hold ${key} to digest${scoring > 0 ? ' for points' : ''}`;
     }
-    if (c.eatHeld) return `Nothing inside to digest: swallow a dark dot (agar) first, then hold ${key}`;
+    const first = c.food === 'bacteria' ? 'catch a bacterium (a small rod)' : 'swallow a dark dot (agar)';
+    if (c.eatHeld) return `Nothing inside to digest: ${first} first, then hold ${key}`;
     if (!c.moved)
       return c.touch ? 'Touch and hold where your cell should crawl' : 'Hold the mouse button where your cell should crawl, or steer with the arrow keys';
     if (c.arrowsOnScreen > 0 && this.arrowSeconds < ARROW_TIP_SECONDS) {
       this.arrowSeconds += Math.max(0, dt);
       return 'Green arrow: small enough to swallow. Push into it';
     }
-    return c.scored ? '' : 'Push into the dark dots (agar) to swallow them';
+    if (c.scored) return '';
+    return c.food === 'bacteria' ? 'Push into the bacteria (the small rods) to catch them' : 'Push into the dark dots (agar) to swallow them';
   }
 }
