@@ -70,6 +70,18 @@ describe('URL parameters', () => {
       );
   });
 
+  it('refuses a parameter given twice, naming both values, instead of playing the first', () => {
+    expect(() => parseLaunchParams('?mode=game&mode=lab')).toThrow('?mode= is given 2 times ("game", "lab"): give it once');
+    expect(() => parseLaunchParams('?seed=1&seed=2&seed=1')).toThrow(/\?seed= is given 3 times/);
+    expect(() => parseLaunchParams('?quality=low&quality=high')).toThrow(/\?quality= is given 2 times/);
+  });
+
+  it('refuses an overlong scene name without echoing it', () => {
+    const long = 'a'.repeat(5000);
+    expect(() => parseLaunchParams(`?scene=${long}`)).toThrow('invalid ?scene= (5000 characters): a scene name is at most 64 characters');
+    expect(parseLaunchParams(`?scene=${'a'.repeat(64)}`).scene).toHaveLength(64);
+  });
+
   it('refuses path characters, non-integer seeds, unknown modes and bad time limits, naming the value', () => {
     expect(() => parseLaunchParams('?scene=..%2Findex')).toThrow(/scene/);
     expect(() => parseLaunchParams('?scene=Demo')).toThrow(/scene/);

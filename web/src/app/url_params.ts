@@ -55,10 +55,23 @@ export function sceneFor(params: Pick<LaunchParams, 'scene'> & Partial<Pick<Laun
   return mode === 'game' ? GAME_SCENE : DEFAULT_SCENE;
 }
 
+/** The parameters parseLaunchParams reads. */
+const NAMES = ['scene', 'seed', 'mode', 'experiment', 'timeLimit', 'quality', 'optics'] as const;
+/** Longer names are refused before they are fetched or echoed in full in the error card. */
+const MAX_SCENE_NAME = 64;
+
 export function parseLaunchParams(search: string): LaunchParams {
   const q = new URLSearchParams(search);
+  // One value each: "?mode=game&mode=lab" would otherwise play the first and drop the second unsaid.
+  for (const name of NAMES) {
+    const all = q.getAll(name);
+    if (all.length > 1) throw new ParamError(`?${name}= is given ${all.length} times (${all.map((v) => JSON.stringify(v)).join(', ')}): give it once`);
+  }
   const scene = q.get('scene');
   // A plain name only: it becomes part of a URL path, so no dots, slashes or escapes.
+  if (scene !== null && scene.length > MAX_SCENE_NAME) {
+    throw new ParamError(`invalid ?scene= (${scene.length} characters): a scene name is at most ${MAX_SCENE_NAME} characters of a-z, 0-9 and "-"`);
+  }
   if (scene !== null && !/^[a-z0-9-]+$/.test(scene)) {
     throw new ParamError(`invalid ?scene=${JSON.stringify(scene)}: a scene name uses only a-z, 0-9 and "-"`);
   }
