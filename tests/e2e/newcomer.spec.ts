@@ -55,6 +55,17 @@ test('Chase, which has no agar, tells a new player to catch the bacteria, not to
   await page.keyboard.up('q');
 });
 
+test("the pond drop's speed button offers its own slow motion back, not a time-lapse", async ({ page }) => {
+  await openAt(page, '/?mode=lab&scene=pond-drop');
+  const speed = page.locator('#lab-speed');
+  await expect(speed).toHaveText('Real time ×1');
+  await speed.click();
+  await expect(page.locator('.scale-bar')).toContainText('×1 real time');
+  await expect(speed).toHaveText('Slow motion ×0.25');
+  await speed.click();
+  await expect(page.locator('.scale-bar')).toContainText('×0.25 slow motion');
+});
+
 test.describe('the FPS overlay (F) covers nothing a player needs', () => {
   test('in the game it sits under the score and the clock', async ({ page }) => {
     await openAt(page, '/?mode=game&scene=test-feed');

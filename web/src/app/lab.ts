@@ -11,7 +11,7 @@ import type { LabPanel, LabTool } from '../ui/lab_panel';
 import { aboutObject } from './biology';
 import { describe, indexOf, pick, type ObjectRef } from './lab_objects';
 import { pathSpeed, Track, trackCsv } from './lab_track';
-import { formatTimeFactor, type Microscope } from './microscope';
+import { formatTimeFactor, timeFactorName, type Microscope } from './microscope';
 import { formatLength } from './scale_bar_length';
 import * as F from './state_fields';
 
@@ -99,7 +99,8 @@ export class Lab {
 
   setRealTime(on: boolean): void {
     this.realTime = on;
-    this.panel.setRealTime(on, formatTimeFactor(this.microscope.timeFactor));
+    const f = this.microscope.timeFactor;
+    this.panel.setRealTime(on, formatTimeFactor(f), timeFactorName(f));
   }
 
   select(ref: ObjectRef | null): void {

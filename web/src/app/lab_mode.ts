@@ -10,7 +10,7 @@ import type { Ui } from '../ui/ui';
 import { findExperiment, type Experiment } from './experiments';
 import type { FrameLoop } from './frame_loop';
 import type { Lab, LabSnapshot } from './lab';
-import { formatTimeFactor, type Microscope } from './microscope';
+import { formatTimeFactor, timeFactorName, type Microscope } from './microscope';
 
 /** What the lab needs of its session. */
 export interface LabModeHost {
@@ -105,7 +105,7 @@ export class LabMode {
   timeLine(m: Microscope): string {
     if (!this.tools) return '';
     if (this.tools.realTime) return '×1 real time';
-    return `${formatTimeFactor(m.timeFactor)} ${m.timeFactor < 1 ? 'slow motion' : 'time-lapse'}`;
+    return `${formatTimeFactor(m.timeFactor)} ${timeFactorName(m.timeFactor)}`;
   }
 
   snapshot(): LabSnapshot | null {

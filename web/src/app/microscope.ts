@@ -102,3 +102,8 @@ export function micrometres(m: Microscope, units: number): number {
 export function formatTimeFactor(f: number): string {
   return `×${Number(f.toPrecision(3))}`;
 }
+
+/** What a scene's time factor is called: "time-lapse" (faster than life) or "slow motion". */
+export function timeFactorName(f: number): 'time-lapse' | 'slow motion' {
+  return f < 1 ? 'slow motion' : 'time-lapse';
+}

@@ -140,11 +140,12 @@ export class LabPanel {
     this.pauseButton.setAttribute('aria-pressed', String(paused));
   }
 
-  /** The speed button says what pressing it switches to; a scene shown at ×1 has nothing to switch. */
-  setRealTime(on: boolean, sceneFactor: string): void {
+  /** The speed button says what pressing it switches to (the pond drop's ×0.25 is slow motion, not a
+   * time-lapse); a scene shown at ×1 has nothing to switch. */
+  setRealTime(on: boolean, sceneFactor: string, sceneName: 'time-lapse' | 'slow motion'): void {
     this.realTime = on;
     this.speedButton.setAttribute('aria-pressed', String(on));
-    setText(this.speedButton, on ? `Time-lapse ${sceneFactor}` : 'Real time ×1');
+    setText(this.speedButton, on ? `${sceneName.charAt(0).toUpperCase()}${sceneName.slice(1)} ${sceneFactor}` : 'Real time ×1');
     this.speedButton.hidden = sceneFactor === '×1';
   }
 
