@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
 import { bakedTextures } from './scripts/bake_textures.mjs';
-import { pixiLibAlias } from './scripts/pixi_lib_alias.mjs';
+import { pixiLibAlias, pixiSkippedImports } from './scripts/pixi_lib_alias.mjs';
 import { defineConfig } from 'vitest/config';
 
 /** With PHAGO_TEST_SCENES=1 (the e2e tests and the bench), the dev and preview servers also serve
@@ -56,13 +56,13 @@ function bundleStats(): Plugin {
   };
 }
 
-/** The first frame's dynamic chunks, in the order they are needed: the wasm glue, the session
- * (PixiJS and the renderer: the world is built by its code), then Pixi's WebGL renderer, asked for
- * inside Application.init, each followed by the chunks it imports (whatever names the bundler
- * gives them). Hinted after the page's own script, stylesheet and first chunk, so
- * the start screen's code is asked for first; without the hint the session chunk was requested
- * only once the page's script ran, behind the renderer's images, and arrived last. */
-const FIRST_FRAME_DYNAMIC = ['phago_core', 'session_module', 'WebGLRenderer'];
+/** The first frame's dynamic chunks, in the order they are needed: the wasm glue, then the session
+ * (PixiJS, its WebGL renderer and ours: the world is built by its code), each followed by the
+ * chunks it imports (whatever names the bundler gives them). Hinted after the page's own script,
+ * stylesheet and first chunk, so the start screen's code is asked for first; without the hint the
+ * session chunk was requested only once the page's script ran, behind the renderer's images, and
+ * arrived last. */
+const FIRST_FRAME_DYNAMIC = ['phago_core', 'session_module'];
 const chunkName = (file: string) => /^assets\/([A-Za-z_]+)-[^/]*\.js$/.exec(file)?.[1] ?? '';
 
 /** Preload hints in the page's <head> for the wasm core and the first frame's dynamic chunks:
@@ -108,7 +108,7 @@ export default defineConfig({
   base: './',
   publicDir: 'public',
   resolve: { alias: [pixiLibAlias] },
-  plugins: [bundleStats(), preloadWasm(), bakedTextures(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
+  plugins: [pixiSkippedImports(), bundleStats(), preloadWasm(), bakedTextures(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

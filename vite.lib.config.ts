@@ -1,6 +1,6 @@
 import { defineConfig } from 'vite';
 import { bakedTextures } from './scripts/bake_textures.mjs';
-import { pixiLibAlias } from './scripts/pixi_lib_alias.mjs';
+import { pixiLibAlias, pixiSkippedImports } from './scripts/pixi_lib_alias.mjs';
 
 // The embeddable library (docs/embedding.md): dist/lib/phago.js, one ES module, plus the wasm core
 // it locates relative to itself (new URL(..., import.meta.url)) and a copy of public/ (scenes/,
@@ -11,7 +11,7 @@ export default defineConfig({
   base: './',
   publicDir: 'public',
   resolve: { alias: [pixiLibAlias] },
-  plugins: [bakedTextures()],
+  plugins: [pixiSkippedImports(), bakedTextures()],
   build: {
     outDir: 'dist/lib',
     emptyOutDir: true,

@@ -8,7 +8,8 @@
 // In the other imaging modes (optics.ts, docs/optics.md) the focal plane is drawn the same way but
 // with the atlas's optical-path-length images, into a render texture, and one full-screen pass
 // (optics_pass.ts) makes the picture in place of the slide, the depth layer and the focal plane.
-import { Application, Container, isWebGLSupported, RenderTexture, type Renderer } from './pixi';
+import { Container, isWebGLSupported, RenderTexture } from './pixi';
+import { PixiApp } from './pixi_app';
 import type { StateBuffer } from '../core/state_buffer';
 import { AgarLayer } from './agar_layer';
 import { BacteriaLayer } from './bacteria_layer';
@@ -111,7 +112,7 @@ export class SceneRenderer {
   private readonly transmissionImage: TextureImage;
 
   private constructor(
-    readonly app: Application,
+    readonly app: PixiApp,
     options: RendererOptions,
     images: TextureImages,
   ) {
@@ -149,9 +150,9 @@ export class SceneRenderer {
     }
     // The images are drawn (in a worker, texture_images.ts) while the WebGL context starts.
     const images = takeTextureImages(options.seed);
-    const app = new Application();
+    // WebGL only (pixi_renderer.ts): the canvas fallback lacks the blend modes we use.
+    const app = new PixiApp();
     await app.init({
-      preference: ['webgl'] as unknown as 'webgl', // WebGL only: the canvas fallback lacks the blend modes we use
       background: SLIDE_COLOUR,
       // Antialiased wherever WebGL works, software rasterisers included (this was
       // isWebGLSupported(true), but Pixi caches the first answer whatever is asked: the check
@@ -162,12 +163,7 @@ export class SceneRenderer {
       resizeTo: options.host,
       autoDensity: true,
       resolution: view?.resolution ?? viewResolution(),
-      autoStart: false, // the frame loop renders after each step
       failIfMajorPerformanceCaveat: false,
-      // Input is read from DOM events (web/src/input); Pixi's hit testing would walk the scene
-      // on every pointer move for nothing.
-      eventMode: 'none',
-      eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
       // Not Pixi's browser extras (accessibility overlay, DOM pipe, event system, filters): none
       // is used, and their two chunks (about 16 kB gzip) would load before the first frame.
       manageImports: false,
@@ -303,7 +299,7 @@ export class SceneRenderer {
   }
 
   private gl(): WebGL2RenderingContext | null {
-    return (this.app.renderer as Renderer & { gl?: WebGL2RenderingContext }).gl ?? null;
+    return this.app.renderer.gl ?? null;
   }
 
   /** The juice effects (swallow cue, membrane ripple) are drawn: on, and no reduced motion. */
