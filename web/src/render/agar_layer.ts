@@ -6,7 +6,7 @@ import { AgarWord, Section, Stage } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import type { ParticleBatch } from './particle_batch';
 import { hash01 } from './rng';
-import { COCCUS_DOT_FRACTION } from './textures';
+import { COCCUS_DOT_FRACTION } from './atlas_layout';
 
 /** Share of agar drawn as a diplococcus (a pair of dots). */
 const PAIR_SHARE = 0.35;

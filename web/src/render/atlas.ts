@@ -4,12 +4,11 @@
 // The image is drawn by atlas_image.ts (off the main thread when it can, texture_images.ts);
 // this makes the texture, a frame per region and the UV lookups.
 import { Rectangle, Texture } from './pixi';
-import { ATLAS_SIZE, BLURRED_STEP, PARAMECIUM_VARIANTS, REGIONS, parameciumBody, type RegionName } from './atlas_image';
+import { ATLAS_SIZE, BLURRED_OBJECTS, BLURRED_STEP, PARAMECIUM_VARIANTS, REGIONS, parameciumBody, type RegionName } from './atlas_layout';
 import type { EllipseUV } from './paramecium';
-import { BLURRED_OBJECTS } from './textures';
 import { toTexture, type TextureImage } from './texture_source';
 
-export { ATLAS_SIZE, BLURRED_STEP, PARAMECIUM_VARIANTS, REGIONS, type RegionName } from './atlas_image';
+export { ATLAS_SIZE, BLURRED_STEP, PARAMECIUM_VARIANTS, REGIONS, type RegionName } from './atlas_layout';
 
 export interface Atlas {
   texture: Texture;

@@ -5,8 +5,8 @@
 import { createRng } from './rng';
 import { membraneProfile } from './membrane';
 import { drawBacillusOpl, drawMembraneOpl, drawParameciumOpl, drawRedCellOpl, drawSplatOpl } from './opl_images';
+import { ATLAS_SIZE, BACILLUS_MARGIN, BLURRED_STEP, REGIONS, VESICLE_RING, parameciumBody } from './atlas_layout';
 import {
-  BACILLUS_MARGIN,
   canvas2d,
   drawBacillus,
   drawBlurredObjects,
@@ -18,40 +18,7 @@ import {
   type Canvas2D,
   type Ctx2D,
 } from './textures';
-import { bodyLayout, drawCilium, drawFoodVacuole, drawNucleus, drawParameciumBody, drawRosette, drawVacuole, type BodyLayout } from './textures_paramecium';
-
-export const ATLAS_SIZE = 1024;
-
-/** Pixel rectangles of the atlas regions. */
-export const REGIONS = {
-  platelets: { x: 0, y: 0, w: 512, h: 512 },
-  paramecium0: { x: 512, y: 0, w: 512, h: 224 },
-  paramecium1: { x: 512, y: 232, w: 512, h: 224 },
-  nucleus: { x: 512, y: 472, w: 176, h: 112 },
-  vacuole: { x: 696, y: 472, w: 48, h: 48 },
-  rosette: { x: 752, y: 472, w: 112, h: 112 },
-  foodVacuole: { x: 872, y: 472, w: 48, h: 48 },
-  cilium: { x: 928, y: 472, w: 16, h: 64 },
-  white: { x: 952, y: 472, w: 16, h: 16 },
-  arrow: { x: 512, y: 600, w: 64, h: 72 },
-  chevron: { x: 584, y: 600, w: 64, h: 56 },
-  danger: { x: 800, y: 600, w: 64, h: 72 },
-  splat: { x: 0, y: 520, w: 64, h: 64 },
-  lobe: { x: 72, y: 520, w: 64, h: 64 },
-  granule: { x: 144, y: 520, w: 32, h: 32 },
-  coccus: { x: 184, y: 520, w: 64, h: 64 },
-  diplococcus: { x: 256, y: 520, w: 64, h: 64 },
-  ring: { x: 328, y: 520, w: 128, h: 128 },
-  puff: { x: 0, y: 656, w: 128, h: 128 },
-  vesicle: { x: 400, y: 664, w: 96, h: 96 },
-  membrane: { x: 136, y: 656, w: 256, h: 64 },
-  blurred: { x: 0, y: 792, w: 128, h: 128 },
-  bacillus: { x: 664, y: 600, w: 128, h: 48 },
-} as const;
-export type RegionName = keyof typeof REGIONS;
-/** Horizontal step between the out-of-focus object images, from REGIONS.blurred. */
-export const BLURRED_STEP = 136;
-export const PARAMECIUM_VARIANTS = 2;
+import { drawCilium, drawFoodVacuole, drawNucleus, drawParameciumBody, drawRosette, drawVacuole } from './textures_paramecium';
 
 const smooth = (e0: number, e1: number, x: number): number => {
   const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
@@ -88,9 +55,6 @@ function drawRing(ctx: Ctx2D, ox: number, oy: number, size: number): void {
     }
   ctx.putImageData(img, ox, oy);
 }
-
-/** Where the ring of the swallow cue's image lies, as a fraction of its half width. */
-export const VESICLE_RING = 0.84;
 
 /** The swallow cue (swallow_rules.ts): a refractile ring, a dark rim with a bright line just
  * inside it, as the edge of a vesicle shows in bright field. Drawn over the picture (not
@@ -228,9 +192,4 @@ export function drawAtlasImage(seed: number, kind: AtlasKind = 'transmission'): 
   drawBlurredObjects(ctx, R.blurred.x, R.blurred.y, BLURRED_STEP, seed, R.blurred.w);
 
   return c;
-}
-
-/** Layout of the paramecium body images in their regions. */
-export function parameciumBody(): BodyLayout {
-  return bodyLayout(REGIONS.paramecium0.w, REGIONS.paramecium0.h);
 }

@@ -5,7 +5,7 @@ import type { StateBuffer } from '../core/state_buffer';
 import { BacteriumWord, Section, Stage } from '../core/state_layout';
 import type { Atlas } from './atlas';
 import type { ParticleBatch } from './particle_batch';
-import { BACILLUS_MARGIN } from './textures';
+import { BACILLUS_MARGIN } from './atlas_layout';
 
 export class BacteriaLayer {
   constructor(private readonly atlas: Atlas) {}

@@ -9,15 +9,11 @@
 // overlapping objects add their OPLs exactly as light crossing both would; the pass reads
 // opl = -ln(T) / OPL_ENCODING. Pure drawing on 2D canvases, no PixiJS; profiles tested in
 // opl_images.test.ts.
+import { OPL_ENCODING, type BodyLayout } from './atlas_layout';
 import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import { silhouette } from './paramecium';
 import { createRng, range } from './rng';
 import type { Ctx2D } from './textures';
-import type { BodyLayout } from './textures_paramecium';
-
-/** Texel transmission per wave of OPL: 8-bit texels then resolve 0.0013 waves near zero and
- * reach 1.8 waves before they saturate. */
-export const OPL_ENCODING = 3;
 
 /** Peak OPLs, waves at 550 nm (tunable; docs/optics.md derives them). */
 export interface OplDef {

@@ -1,6 +1,7 @@
 // The imaging modes' names and cycle, and the optical-path-length images they draw from.
 import { describe, expect, it } from 'vitest';
-import { membraneOpl, oplTexel, OPL_ENCODING, redCellThickness, rodThickness, DEFAULT_OPL } from './opl_images';
+import { OPL_ENCODING } from './atlas_layout';
+import { membraneOpl, oplTexel, redCellThickness, rodThickness, DEFAULT_OPL } from './opl_images';
 import { isOptics, nextOptics, OPTICS_MODES, type Optics } from './optics';
 
 describe('imaging modes', () => {

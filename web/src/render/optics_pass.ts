@@ -15,7 +15,7 @@
 import { Geometry, GlProgram, Mesh, RenderTexture, Shader, UniformGroup, type Texture } from './pixi';
 import type { Camera } from './camera';
 import type { Bounds } from './depth_layer';
-import { OPL_ENCODING } from './opl_images';
+import { OPL_ENCODING } from './atlas_layout';
 import type { Optics } from './optics';
 import { createRng, type Rng } from './rng';
 import { DUST_TILE_WORLD, LAMP_GLSL, VIEW_VERTEX_GLSL } from './slide_background';

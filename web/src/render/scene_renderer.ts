@@ -16,14 +16,13 @@ import { BacteriaLayer } from './bacteria_layer';
 import { ChemistryOverlay } from './chemistry_overlay';
 import { AmoebaLayer, type RimReport } from './amoeba_layer';
 import { buildAtlas, type Atlas } from './atlas';
-import { drawAtlasImage } from './atlas_image';
 import type { Camera } from './camera';
 import { CueLayer } from './cues';
 import { DepthLayer, type Bounds } from './depth_layer';
 import { DEFAULT_HINTS, type Hints } from './marker_rules';
 import { MarkerLayer } from './markers';
 import { DEFAULT_OPTICS, type Optics } from './optics';
-import { OpticsPass } from './optics_pass';
+import type { OpticsPass } from './optics_pass';
 import { ParticleBatch } from './particle_batch';
 import { PlateletLayer } from './platelet_layer';
 import { RigidCellLayer, type ViewRect } from './rigid_cell_layer';
@@ -59,6 +58,17 @@ export interface Effects {
    * off): the swallow cue and the membrane ripple. Reduced motion turns them off too. */
   juice: boolean;
 }
+
+/** What only the imaging modes other than bright field run, in chunks of their own: the atlas's
+ * drawing code (atlas_image.ts, for its OPL image; the default seed's first frame does not draw
+ * the atlas, its images are baked, texture_images.ts) and the pass that makes their picture. */
+interface OpticsCode {
+  drawAtlasImage: (typeof import('./atlas_image'))['drawAtlasImage'];
+  OpticsPass: typeof OpticsPass;
+}
+
+const loadOpticsCode = (): Promise<OpticsCode> =>
+  Promise.all([import('./atlas_image'), import('./optics_pass')]).then(([a, p]) => ({ drawAtlasImage: a.drawAtlasImage, OpticsPass: p.OpticsPass }));
 
 const DEFAULT_EFFECTS: Effects = { blur: true, depthLayer: true, grain: true, reducedMotion: false, chemistry: false, juice: true };
 
@@ -108,6 +118,11 @@ export class SceneRenderer {
   /** Made on the first switch away from bright field: the pass and the atlas's OPL image. */
   private pass: OpticsPass | null = null;
   private oplImage: TextureImage | null = null;
+  /** Loaded before the first frame when it starts in another mode, else after it (warmUp). */
+  private opticsCode: OpticsCode | null;
+  private opticsCodeLoad: Promise<void> | null = null;
+  /** The mode last asked for: applied once the drawing code is there. */
+  private wantedOptics: Optics = DEFAULT_OPTICS;
   /** The atlas's bright-field image, put back on the switch to bright field. */
   private readonly transmissionImage: TextureImage;
 
@@ -115,8 +130,10 @@ export class SceneRenderer {
     readonly app: PixiApp,
     options: RendererOptions,
     images: TextureImages,
+    opticsCode: OpticsCode | null,
   ) {
     this.fx = { ...DEFAULT_EFFECTS, ...options.effects };
+    this.opticsCode = opticsCode;
     this.seed = options.seed;
     this.transmissionImage = images.atlas;
     this.atlas = buildAtlas(images.atlas);
@@ -150,6 +167,7 @@ export class SceneRenderer {
     }
     // The images are drawn (in a worker, texture_images.ts) while the WebGL context starts.
     const images = takeTextureImages(options.seed);
+    const opticsCode = options.optics && options.optics !== 'brightfield' ? loadOpticsCode() : null;
     // WebGL only (pixi_renderer.ts): the canvas fallback lacks the blend modes we use.
     const app = new PixiApp();
     await app.init({
@@ -172,7 +190,7 @@ export class SceneRenderer {
     app.canvas.setAttribute('role', 'img');
     app.canvas.setAttribute('aria-label', 'Microscope view: your amoeboid cell among red blood cells, agar and paramecia');
     options.host.appendChild(app.canvas);
-    return new SceneRenderer(app, options, await images);
+    return new SceneRenderer(app, options, await images, await opticsCode);
   }
 
   get canvas(): HTMLCanvasElement {
@@ -197,9 +215,15 @@ export class SceneRenderer {
     return { ...this.fx };
   }
 
-  /** Switches the imaging mode; takes effect on the next draw. The first switch away from bright
-   * field draws the atlas's OPL image (some tens of ms) and compiles the mode's program. */
+  /** Switches the imaging mode; takes effect on the next draw (`optics` says which is drawn). The
+   * first switch away from bright field draws the atlas's OPL image (some tens of ms), once its
+   * code is loaded, and compiles the mode's program. */
   setOptics(mode: Optics): void {
+    this.wantedOptics = mode;
+    if (mode !== 'brightfield' && !this.opticsCode) {
+      void this.loadOpticsCode().then(() => this.opticsCode && this.setOptics(this.wantedOptics));
+      return;
+    }
     if (mode === this.mode) return;
     const wasBright = this.mode === 'brightfield';
     this.mode = mode;
@@ -211,10 +235,11 @@ export class SceneRenderer {
       return;
     }
     const [dust, , grain] = this.slide.textures;
-    this.pass ??= new OpticsPass(this.seed, dust!, grain!);
+    const code = this.opticsCode!;
+    this.pass ??= new code.OpticsPass(this.seed, dust!, grain!);
     this.pass.setMode(mode);
     if (wasBright) {
-      this.oplImage ??= drawAtlasImage(this.seed, 'opl');
+      this.oplImage ??= code.drawAtlasImage(this.seed, 'opl');
       this.swapAtlas(this.oplImage);
       stage.removeChildren();
       stage.addChild(this.pass.view, this.markers.view);
@@ -223,6 +248,16 @@ export class SceneRenderer {
 
   get optics(): Optics {
     return this.mode;
+  }
+
+  private loadOpticsCode(): Promise<void> {
+    return (this.opticsCodeLoad ??= loadOpticsCode().then(
+      (code) => void (this.opticsCode = code),
+      (e: unknown) => {
+        this.opticsCodeLoad = null; // asked for again on the next switch
+        console.error('phago: the imaging modes could not load their code', e);
+      },
+    ));
   }
 
   /** Puts `image` in the atlas's texture (same layout, so every frame and UV stays). */
@@ -381,9 +416,11 @@ export class SceneRenderer {
 
   /** Compiles the programs the first frame may not have needed (the particle batches', the
    * transmission mesh's) by drawing one of each into a tiny target off the screen, so their first
-   * use later does not stall a frame. The session calls it once the first frame is shown: the
-   * first frame itself compiles and uploads only what it draws. */
+   * use later does not stall a frame, and loads the imaging modes' code, so the first O
+   * switches at once. The session calls it once the first frame is shown: the first frame itself
+   * compiles and uploads only what it draws. */
   warmUp(): void {
+    void this.loadOpticsCode();
     const probe = new Container();
     for (const stable of [false, true]) {
       const b = new ParticleBatch(this.atlas.texture, stable);

@@ -6,7 +6,7 @@
 import type { StateBuffer } from '../core/state_buffer';
 import { AmoebaFlag } from '../core/state_layout';
 import type { Atlas } from './atlas';
-import { VESICLE_RING } from './atlas_image';
+import { VESICLE_RING } from './atlas_layout';
 import { white } from './colour';
 import { ParticleBatch } from './particle_batch';
 import { swallowCueFor, SwallowCues, swallowShape } from './swallow_rules';

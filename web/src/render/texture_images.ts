@@ -3,14 +3,12 @@
 // from web/src/embed/app.ts, before the physics core and PixiJS have loaded) in a worker on
 // OffscreenCanvas (texture_worker.ts), and the renderer takes the result when it is created
 // (takeTextureImages). Where workers or OffscreenCanvas are missing, or the worker fails, the
-// same functions draw on the page. For the default seed a built site carries the images baked as
+// same functions (texture_drawing.ts, loaded only then) draw on the page. For the default seed a built site carries the images baked as
 // PNGs (scripts/bake_textures.mjs, texel-identical, keyed by the worker's content hash): they are
 // fetched and decoded instead, far quicker than drawing them; failing that, they are drawn. No PixiJS here.
 import { DEFAULT_SEED } from '../app/url_params';
-import { drawAtlasImage } from './atlas_image';
 // The worker script's URL; in a build its name carries its content hash (texture_worker-<hash>.js).
 import WORKER_URL from './texture_worker.ts?worker&url';
-import { grainTile, illuminationTile, slideTile, wallShade, type Canvas2D } from './textures';
 import type { TextureImage } from './texture_source';
 
 export interface TextureImages<T = TextureImage> {
@@ -19,11 +17,6 @@ export interface TextureImages<T = TextureImage> {
   broad: T;
   grain: T;
   wall: T;
-}
-
-/** Draws every image for `seed` (on the page, or in the worker). */
-export function drawTextureImages(seed: number): TextureImages<Canvas2D> {
-  return { atlas: drawAtlasImage(seed), dust: slideTile(seed), broad: illuminationTile(seed), grain: grainTile(seed), wall: wallShade() };
 }
 
 // Started but not yet taken, by seed (each is taken once, by the renderer created for that seed).
@@ -63,7 +56,7 @@ function baked(seed: number): Promise<TextureImages> | null {
 }
 
 function inWorker(seed: number): Promise<TextureImages> {
-  if (typeof Worker === 'undefined' || typeof OffscreenCanvas === 'undefined') return Promise.resolve(drawTextureImages(seed));
+  if (typeof Worker === 'undefined' || typeof OffscreenCanvas === 'undefined') return drawOnPage(seed);
   return new Promise<TextureImages>((resolve, reject) => {
     const worker = new Worker(new URL(WORKER_URL, import.meta.url), { type: 'module', name: 'phago-textures' });
     worker.onmessage = (e: MessageEvent<TextureImages<ImageBitmap>>) => {
@@ -75,5 +68,10 @@ function inWorker(seed: number): Promise<TextureImages> {
       reject(new Error(e.message || 'the texture worker failed'));
     };
     worker.postMessage(seed);
-  }).catch(() => drawTextureImages(seed)); // e.g. a CSP without worker-src: draw on the page
+  }).catch(() => drawOnPage(seed)); // e.g. a CSP without worker-src: draw on the page
+}
+
+async function drawOnPage(seed: number): Promise<TextureImages> {
+  const { drawTextureImages } = await import('./texture_drawing');
+  return drawTextureImages(seed);
 }

@@ -1,6 +1,6 @@
-// Worker entry: draws the renderer's images for a seed on OffscreenCanvas (texture_images.ts)
+// Worker entry: draws the renderer's images for a seed on OffscreenCanvas (texture_drawing.ts)
 // and hands them back as ImageBitmaps (transferred, not copied).
-import { drawTextureImages } from './texture_images';
+import { drawTextureImages } from './texture_drawing';
 
 self.onmessage = (e: MessageEvent<number>) => {
   const images = drawTextureImages(e.data);

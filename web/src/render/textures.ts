@@ -5,6 +5,7 @@
 // the slide's repeating tiles stay separate textures (they need repeat addressing). No PixiJS
 // here: the drawing runs in a worker on OffscreenCanvas when it can (texture_images.ts), and
 // texture_source.ts makes the textures.
+import { BACILLUS_MARGIN, BLURRED_OBJECTS, COCCUS_DOT_FRACTION } from './atlas_layout';
 import { createRng, gauss, range, type Rng } from './rng';
 
 type Rgb = readonly [number, number, number];
@@ -210,9 +211,6 @@ export function drawPlatelets(ctx: Ctx2D, ox0: number, oy0: number, seed: number
   ctx.putImageData(img, ox0, oy0);
 }
 
-/** Share of a coccus cell's half width covered by the single dot's radius. */
-export const COCCUS_DOT_FRACTION = 0.8;
-
 /** Agar as cocci: a single dark refractile dot at (ox, oy) and a pair (diplococcus) at (px, py),
  * `cell` px each, for multiply blending. */
 export function drawCocci(ctx: Ctx2D, ox: number, oy: number, px: number, py: number, cell = 64): void {
@@ -233,9 +231,6 @@ export function drawCocci(ctx: Ctx2D, ox: number, oy: number, px: number, py: nu
   dot(px + h - r * 0.47, py + h, r * 0.5);
   dot(px + h + r * 0.47, py + h, r * 0.5);
 }
-
-/** Pixels of the bacillus image's margin around the rod (transparent, for mipmaps and the outline). */
-export const BACILLUS_MARGIN = 6;
 
 /** A bacterium (bacillus) in bright field: a pale refractile rod with a dark outline and a faint
  * bright core along its axis, for multiply blending; the rod fills the `w` × `h` region but for
@@ -303,8 +298,6 @@ export function drawGranule(ctx: Ctx2D, ox: number, oy: number, size = 32): void
   ctx.fillStyle = g;
   ctx.fillRect(ox, oy, size, size);
 }
-
-export const BLURRED_OBJECTS = 6;
 
 /** Out-of-focus objects for the depth layer, `size` px each, `step` px apart from (ox, oy):
  * defocused red cells, debris and small clusters. Drawn with normal blending, low contrast,

@@ -5,6 +5,7 @@
 // running from the anterior end on one side back to the cytostome. The macronucleus, the two
 // contractile vacuoles with their canals and the circulating food vacuoles are separate images
 // (quads in the mesh), because they move or pulse.
+import type { BodyLayout } from './atlas_layout';
 import { GROOVE_ANGLE, silhouette } from './paramecium';
 import { createRng, gauss, range, type Rng } from './rng';
 import type { Ctx2D } from './textures';
@@ -67,20 +68,6 @@ function bezierDistance(px: number, py: number, samples: Float64Array, out: Floa
   }
   out[0] = Math.sqrt(best);
   out[1] = bestT;
-}
-
-/** Layout of a body image: the inscribed ellipse's centre and semi-axes, pixels in its region. */
-export interface BodyLayout {
-  width: number;
-  height: number;
-  cx: number;
-  cy: number;
-  a: number;
-  b: number;
-}
-
-export function bodyLayout(width: number, height: number, margin = 5): BodyLayout {
-  return { width, height, cx: width / 2, cy: height / 2, a: width / 2 - margin, b: height / 2 - margin };
 }
 
 /**
