@@ -21,7 +21,18 @@ export default defineConfig(
     rules: {
       '@typescript-eslint/no-restricted-imports': [
         'error',
-        { paths: [{ name: 'pixi.js', message: 'import from render/pixi.ts (one module per class)', allowTypeImports: true }] },
+        {
+          paths: [{ name: 'pixi.js', message: 'import from render/pixi.ts (one module per class)', allowTypeImports: true }],
+          // Pixi's Application and WebGLRenderer set up every system and pipe Pixi ships (and the WebGPU
+          // and Canvas renderers' chunks): render/pixi_renderer.ts and pixi_app.ts list what the view uses.
+          patterns: [
+            {
+              group: ['pixi.js/lib/app/*', 'pixi.js/lib/rendering/renderers/autoDetectRenderer', 'pixi.js/lib/rendering/renderers/gl/WebGLRenderer'],
+              message: 'use render/pixi_app.ts (PixiApp, PixiRenderer)',
+              allowTypeImports: true,
+            },
+          ],
+        },
       ],
       // Attached by side-effect modules of Pixi's index that render/pixi.ts leaves out: undefined here.
       'no-restricted-properties': [
