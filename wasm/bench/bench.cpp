@@ -3,8 +3,11 @@
 //   phago_bench accuracy <scene.json> <level.json> <seconds>  accuracy metrics of one level (the
 //                                                             script compares them with the reference's)
 //   phago_bench crawl <scene.json> [seconds] [seed]           leaks, stretch, roundness of a crawl
-//   phago_bench soak <scene.json> <level.json> <minutes>      seeded AI play, invariants every step,
-//                                                             engulfings against events, then a replay
+//   phago_bench soak <scene.json> <level.json> <minutes> [seed [steps]]
+//                                                             seeded AI play, invariants every step,
+//                                                             engulfings against events, then a replay;
+//                                                             from round `seed` (default 1) as if `steps`
+//                                                             had been played (the split timer's phase)
 //   phago_bench replay <log.json> <scenes dir>                 an input log (docs/replay.md) natively
 //   phago_bench budget <scene.json> [level.json] [steps]      the scene's estimate (budget.h) against
 //                                                             what it really builds: heap bytes, create,
@@ -239,7 +242,11 @@ int soak(int argc, char** argv) {
   if (argc < 5) return 2;
   const QualitySpec q = level(argv[3]);
   const double minutes = std::atof(argv[4]);
+  // To replay one round of a long soak alone: its seed, and the steps of the rounds before it,
+  // which the first line of its round's progress report names.
+  const uint32_t firstSeed = argc > 5 ? uint32_t(std::atoi(argv[5])) : 1;
   const auto started = std::chrono::steady_clock::now();
+  const uint64_t stepsBefore = argc > 6 ? std::strtoull(argv[6], nullptr, 10) : 0;
   uint64_t steps = 0, violations = 0;
   // Issue 17: every engulfing the events record (started, ended inside, ended outside). Each
   // amoeba's stage is followed step to step: a change with no event of its kind is unrecorded.
@@ -271,18 +278,19 @@ int soak(int argc, char** argv) {
   double played = 0;
   int reported = 0;
   while (played < minutes * 60) {
-    const uint32_t seed = uint32_t(rounds.size()) + 1;
+    const uint32_t seed = firstSeed + uint32_t(rounds.size());
     auto w = makeWorld(argv[2], q, seed);
     if (!w->player()) return 2;
     Wanderer ai(seed, w->dish().min, w->dish().max);
     const uint64_t splitEvery = uint64_t(std::lround(15 / w->timeStep()));
     Round round{seed, {}, 0};
+    const uint64_t stepsBeforeRound = stepsBefore + steps; // `soak ... <seed> <this>` replays the round alone
     std::vector<std::pair<uint32_t, Stage>> stages;
     while (played + w->time() < minutes * 60 && w->player()->stage < Stage::Absorbed) {
       // Crawls to random goals; every third ten seconds it holds consume as well, and every 15 s it
       // presses split for a step (the sisters fuse again once they touch after the cooldown).
       const uint32_t consume = (int(w->time() / 10) % 3 == 2) ? PHAGO_BUTTON_CONSUME : 0;
-      const uint32_t split = steps % splitEvery == splitEvery - 1 ? PHAGO_BUTTON_SPLIT : 0;
+      const uint32_t split = (stepsBefore + steps) % splitEvery == splitEvery - 1 ? PHAGO_BUTTON_SPLIT : 0;
       const Input in{ai.goal(w->player()->centroid(), w->timeStep()), w->player()->centroid(),
                      PHAGO_BUTTON_MOVE | consume | split};
       round.inputs.push_back(in);
@@ -326,13 +334,14 @@ int soak(int argc, char** argv) {
         if (!violations++ && first.empty()) first = describe(*v) + " at step " + std::to_string(steps);
         Kind& k = kinds[v->invariant];
         if (!k.steps++)
-          k.first = "seed " + std::to_string(seed) + " step " + std::to_string(round.inputs.size()) + " (t " +
+          k.first = "seed " + std::to_string(seed) + " (after " + std::to_string(stepsBeforeRound) + " steps) step " +
+                    std::to_string(round.inputs.size()) + " (t " +
                     std::to_string(w->time()) + " s): " + describe(*v);
       }
       if (int((played + w->time()) / 60) > reported) {
         reported = int((played + w->time()) / 60);
-        std::fprintf(stderr, "  %s: %d of %.0f simulated minutes, round %zu, %llu steps checked, %llu violations%s%s\n",
-                     q.name.c_str(), reported, minutes, rounds.size() + 1, (unsigned long long)steps,
+        std::fprintf(stderr, "  %s: %d of %.0f simulated minutes, round of seed %u, %llu steps checked, %llu violations%s%s\n",
+                     q.name.c_str(), reported, minutes, seed, (unsigned long long)steps,
                      (unsigned long long)violations, first.empty() ? "" : ", first: ", first.c_str());
       }
     }
