@@ -40,24 +40,34 @@ bool Absorption::consuming(const Amoeba& cell) const {
   return std::find(consumingCells_.begin(), consumingCells_.end(), cell.id()) != consumingCells_.end();
 }
 
+bool Absorption::carriedIn(uint32_t cell, const Absorbable& held) const {
+  if (held.stage < Stage::Absorbed) return false;
+  const Amoeba* holder = pop_->amoeba(held.owner);
+  if (!holder) return false;
+  return (holder->owner == cell && (holder->stage == Stage::Absorbing || holder->crossing)) || carriedIn(cell, *holder);
+}
+
 bool Absorption::gated(b2Body* link, b2Body* other) const {
+  // What an amoeba being taken in holds passes its captor's chain with it: held back there, a
+  // paramecium a daughter of the player had swallowed kept the daughter across its captor's chain
+  // while it was digested, pressed between the two (30-minute survival soak).
   const uint32_t cell = idOf(link);
   switch (kindOf(other)) {
   case Kind::Agar: {
     const Agar* a = pop_->agarById(idOf(other));
-    return a && a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link);
+    return a && ((a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link)) || carriedIn(cell, *a));
   }
   case Kind::Bacterium: {
     const Bacterium* a = pop_->bacterium(idOf(other));
-    return a && a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link);
+    return a && ((a->stage == Stage::Absorbing && a->owner == cell && passes(*a, link)) || carriedIn(cell, *a));
   }
   case Kind::RigidCell: {
     const RigidCell* r = pop_->rigidCell(idOf(other));
-    return r && r->stage == Stage::Absorbing && r->owner == cell;
+    return r && ((r->stage == Stage::Absorbing && r->owner == cell) || carriedIn(cell, *r));
   }
   case Kind::Chain: {
     const Amoeba* prey = pop_->amoeba(idOf(other));
-    return prey && prey->owner == cell && (prey->stage == Stage::Absorbing || prey->crossing);
+    return prey && ((prey->owner == cell && (prey->stage == Stage::Absorbing || prey->crossing)) || carriedIn(cell, *prey));
   }
   case Kind::Platelet: {
     // An amoeba being engulfed passes over red cells (engulfing.cpp, Absorption::ShouldCollide).

@@ -93,6 +93,8 @@ private:
   void consume(Population& pop, bool playerConsumes, EventList& events);
   void checkImproper(Population& pop, b2World& world, EventList& events);
   bool gated(b2Body* link, b2Body* other) const;
+  // `held` is inside an amoeba that `cell` is taking in (or inside one inside it) and still passing its chain.
+  bool carriedIn(uint32_t cell, const Absorbable& held) const;
 
   AbsorptionSpec rules_;
   float dt_;

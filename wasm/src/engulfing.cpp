@@ -25,6 +25,26 @@ void holdRoom(Population& pop, Amoeba& prey, float share) {
   prey.heldByOwner = room;
 }
 
+// The prey and what it holds shrink together, each held object about its own centre: kept at its
+// size, a paramecium a daughter of the player had swallowed filled the daughter as it was digested,
+// and the daughter's links were forced past their caps around it (30-minute survival soak).
+void scaleWithContents(Population& pop, Amoeba& prey, float scale) {
+  const float ratio = scale / prey.scale();
+  prey.setScale(scale);
+  auto shrink = [&](auto& o) {
+    if (o.owner == prey.id() && o.stage >= Stage::Absorbed) o.setScale(o.scale() * ratio);
+  };
+  for (auto& a : pop.agar) shrink(*a);
+  for (auto& r : pop.rigidCells) shrink(*r);
+  for (auto& b : pop.bacteria) shrink(*b);
+  for (auto& a : pop.amoebas) {
+    if (a->owner != prey.id() || a->stage < Stage::Absorbed) continue;
+    a->heldByOwner *= ratio * ratio; // the prey's setScale scaled the room it holds for it
+    scaleWithContents(pop, *a, a->scale() * ratio);
+    holdRoom(pop, *a, 1);
+  }
+}
+
 } // namespace
 
 bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoeba& prey) const {
@@ -151,7 +171,7 @@ void Absorption::settleEngulf(Population& pop, EventList& events) {
     Amoeba* cell = pop.amoeba(e.cell);
     e.elapsed += dt_;
     const float t = std::fmin(1.0f, e.elapsed / rules_.rigidTime);
-    prey->setScale(e.fromScale + (e.toScale - e.fromScale) * t);
+    scaleWithContents(pop, *prey, e.fromScale + (e.toScale - e.fromScale) * t);
     holdRoom(pop, *prey, t);
     if (e.elapsed < rules_.rigidTime) {
       ++i;
@@ -241,7 +261,7 @@ void Absorption::consumeAmoebas(Population& pop, bool playerConsumes, EventList&
     if (!consuming(*cell)) consumingCells_.push_back(cell->id());
     const float scale = prey->scale() - rate;
     if (scale > std::fmax(rules_.minScale, kLeastAmoebaScale)) {
-      prey->setScale(scale);
+      scaleWithContents(pop, *prey, scale);
       holdRoom(pop, *prey, 1);
     } else {
       doneAmoebas.push_back(prey->id());

@@ -218,3 +218,37 @@ TEST(RivalEngulfing, ADaughterOfThePlayerEngulfedIsLostAndDigested) {
   EXPECT_EQ(w->population().amoeba(engulfed[0]), nullptr);
   EXPECT_EQ(w->player()->stage, Stage::Free);
 }
+
+TEST(RivalEngulfing, WhatAnEngulfedAmoebaHoldsGoesInAndShrinksWithIt) {
+  // A small rival swallows a paramecium, then a big one engulfs and digests the small one (the
+  // 30-minute survival soak: a daughter of the player holding a paramecium). The paramecium was
+  // held back at the captor's chain, so the small rival stayed across it, and kept at its size it
+  // filled the small rival as it was digested: its links were forced past their caps. Digestion
+  // is slowed so the small rival still holds the paramecium when it is taken.
+  auto w = makeWorld(dish(cell(-32, 0, 16, R"("rival":true)", 3) + "," +
+                              cell(5, 0, 7, R"("rival":true,"chain":{"maxStretch":1.15})", 3) + "," +
+                              cell(50, 35, 5, R"("player":true)", 0),
+                          R"(,"rigidCells":[{"at":[[21,0]],"length":11,"speed":0}],"absorption":{"consumeTime":30})"));
+  const uint32_t big = w->amoebas()[0]->id(), small = w->amoebas()[1]->id();
+  const uint32_t paramecium = w->rigidCells()[0]->id();
+  const RigidCell* held = nullptr;
+  float relative = 0; // the paramecium's scale over the small rival's, once the small one is taken
+  for (int i = 0; i < int(60 / w->timeStep()) && byId(*w, small); ++i) {
+    w->setInput(w->player()->centroid(), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    const Amoeba* prey = byId(*w, small);
+    held = w->population().rigidCell(paramecium);
+    if (!prey || !held || prey->stage < Stage::Absorbed) continue;
+    ASSERT_EQ(held->owner, small) << "the small rival had not swallowed the paramecium when it was taken";
+    if (relative == 0) relative = held->scale() / prey->scale();
+    EXPECT_NEAR(held->scale() / prey->scale(), relative, 1e-3f);
+  }
+  ASSERT_EQ(byId(*w, small), nullptr) << "the small rival was never digested";
+  ASSERT_GT(relative, 0) << "the small rival was never engulfed holding the paramecium";
+  // What it held is its captor's now.
+  held = w->population().rigidCell(paramecium);
+  if (held) {
+    EXPECT_EQ(held->owner, big);
+  }
+}
