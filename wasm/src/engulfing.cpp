@@ -49,6 +49,9 @@ void scaleWithContents(Population& pop, Amoeba& prey, float scale) {
 
 bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoeba& prey) const {
   if (&cell == &prey || cell.stage != Stage::Free || prey.stage != Stage::Free || cell.frozen || prey.frozen) return false;
+  // Neither side while its chain is cut or joined (a furrow, a fusion): a daughter born of a cell
+  // being pulled in came free across its captor's chain, links past their caps (survival soak).
+  if (cell.remodelling || prey.remodelling) return false;
   if (!(cell.isPlayer() || cell.isRival()) || !(prey.isPlayer() || prey.isRival())) return false;
   // The player's own cells (a divided cell's daughters) fuse with one another (division.h); they never engulf.
   if (cell.isPlayer() && prey.isPlayer()) return false;

@@ -252,3 +252,26 @@ TEST(RivalEngulfing, WhatAnEngulfedAmoebaHoldsGoesInAndShrinksWithIt) {
     EXPECT_EQ(held->owner, big);
   }
 }
+
+TEST(RivalEngulfing, ACellDividingIsNotEngulfedUntilItsFurrowCloses) {
+  // The player splits as a rival big enough to engulf it touches it. Taken while its furrow was
+  // open, the cell divided while being pulled in: the daughter came free across the rival's chain,
+  // its links past their caps (survival soak, medium). The rival waits until the furrow closes.
+  auto w = makeWorld(dish(cell(-28, 0, 17, R"("rival":true)", 3) + "," + cell(0, 0, 9, R"("player":true)", 0)));
+  ASSERT_GE(w->amoebas()[0]->area(), w->scene().absorption.ratio * w->player()->area());
+  w->setInput(b2Vec2(-30, 0), PHAGO_BUTTON_SPLIT);
+  w->step(1);
+  ASSERT_TRUE(w->player()->remodelling) << "no furrow: the scene no longer tests a dividing cell";
+  int started = 0;
+  for (int i = 0; i < int(8 / w->timeStep()); ++i) {
+    w->setInput(b2Vec2(-30, 0), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    for (const Event& e : w->events()) {
+      if (e.type != EventType::EngulfingStarted) continue;
+      ++started;
+      EXPECT_FALSE(byId(*w, e.subject)->remodelling) << "taken with its furrow open at step " << i;
+    }
+  }
+  EXPECT_GT(started, 0) << "the rival never engulfed: the scene no longer tests the wait";
+}
