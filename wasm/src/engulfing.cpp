@@ -25,10 +25,33 @@ void holdRoom(Population& pop, Amoeba& prey, float share) {
   prey.heldByOwner = room;
 }
 
+// The prey and what it holds shrink together, each held object about its own centre: kept at its
+// size, a paramecium a daughter of the player had swallowed filled the daughter as it was digested,
+// and the daughter's links were forced past their caps around it (30-minute survival soak).
+void scaleWithContents(Population& pop, Amoeba& prey, float scale) {
+  const float ratio = scale / prey.scale();
+  prey.setScale(scale);
+  auto shrink = [&](auto& o) {
+    if (o.owner == prey.id() && o.stage >= Stage::Absorbed) o.setScale(o.scale() * ratio);
+  };
+  for (auto& a : pop.agar) shrink(*a);
+  for (auto& r : pop.rigidCells) shrink(*r);
+  for (auto& b : pop.bacteria) shrink(*b);
+  for (auto& a : pop.amoebas) {
+    if (a->owner != prey.id() || a->stage < Stage::Absorbed) continue;
+    a->heldByOwner *= ratio * ratio; // the prey's setScale scaled the room it holds for it
+    scaleWithContents(pop, *a, a->scale() * ratio);
+    holdRoom(pop, *a, 1);
+  }
+}
+
 } // namespace
 
 bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoeba& prey) const {
   if (&cell == &prey || cell.stage != Stage::Free || prey.stage != Stage::Free || cell.frozen || prey.frozen) return false;
+  // Neither side while its chain is cut or joined (a furrow, a fusion): a daughter born of a cell
+  // being pulled in came free across its captor's chain, links past their caps (survival soak).
+  if (cell.remodelling || prey.remodelling) return false;
   if (!(cell.isPlayer() || cell.isRival()) || !(prey.isPlayer() || prey.isRival())) return false;
   // The player's own cells (a divided cell's daughters) fuse with one another (division.h); they never engulf.
   if (cell.isPlayer() && prey.isPlayer()) return false;
@@ -151,7 +174,7 @@ void Absorption::settleEngulf(Population& pop, EventList& events) {
     Amoeba* cell = pop.amoeba(e.cell);
     e.elapsed += dt_;
     const float t = std::fmin(1.0f, e.elapsed / rules_.rigidTime);
-    prey->setScale(e.fromScale + (e.toScale - e.fromScale) * t);
+    scaleWithContents(pop, *prey, e.fromScale + (e.toScale - e.fromScale) * t);
     holdRoom(pop, *prey, t);
     if (e.elapsed < rules_.rigidTime) {
       ++i;
@@ -241,7 +264,7 @@ void Absorption::consumeAmoebas(Population& pop, bool playerConsumes, EventList&
     if (!consuming(*cell)) consumingCells_.push_back(cell->id());
     const float scale = prey->scale() - rate;
     if (scale > std::fmax(rules_.minScale, kLeastAmoebaScale)) {
-      prey->setScale(scale);
+      scaleWithContents(pop, *prey, scale);
       holdRoom(pop, *prey, 1);
     } else {
       doneAmoebas.push_back(prey->id());
