@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 # The browser module's optimisation level (compile and link); the native build stays at -O3.
-set(PHAGO_WASM_OPT "-O3" CACHE STRING "optimisation flag of the Emscripten build")
+# -Os (with -finline-functions, below): 14 % less gzip than -O3 for the same step time in Node
+# and the same state hashes (docs/performance.md, sizes).
+set(PHAGO_WASM_OPT "-Os" CACHE STRING "optimisation flag of the Emscripten build")
 set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
 # What only builds a world (scene and quality parsing, the budget, placing objects, the dish)
 # compiled for size: less gzip, the same step time and state hashes (docs/performance.md, start-up
@@ -20,7 +22,11 @@ set(PHAGO_WASM_SIZE_SOURCES scene.cpp quality.cpp json.cpp budget.cpp placement.
 if(EMSCRIPTEN)
   set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
   # No RTTI in the browser module: nothing uses dynamic_cast or typeid (with emmalloc, below).
-  string(APPEND CMAKE_CXX_FLAGS " -fno-rtti")
+  # -finline-functions undoes the -fno-inline-functions that emcc 3.1.6 adds at -Os and -Oz: with
+  # it clang marks every function not declared `inline` noinline, member functions defined in
+  # their class too, so each b2Vec2 operator and b2Min stayed a call and the step was 2.5-20x
+  # slower; that, not -Os itself, is what made size-optimised builds slow.
+  string(APPEND CMAKE_CXX_FLAGS " -fno-rtti -finline-functions")
 endif()
 
 set(LIQUIDFUN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../build/third_party/liquidfun-0.8.0/liquidfun-cpp"
