@@ -17,7 +17,7 @@ set(PHAGO_WASM_OPT "-Os" CACHE STRING "optimisation flag of the Emscripten build
 set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
 # What only builds a world (scene and quality parsing, the budget, placing objects, the dish)
 # compiled for size: less gzip, the same step time and state hashes (docs/performance.md, start-up
-# and sizes); the step stays at -O3 (-Oz for everything costs 6x the step time for 4 % less gzip).
+# and sizes); the rest stays at -Os (-Oz for everything: 7 % less gzip for a 1.24x slower step).
 set(PHAGO_WASM_SIZE_SOURCES scene.cpp quality.cpp json.cpp budget.cpp placement.cpp positions.cpp dish.cpp)
 if(EMSCRIPTEN)
   set(CMAKE_CXX_FLAGS_RELEASE "${PHAGO_WASM_OPT}")
