@@ -5,7 +5,8 @@
 # Then applies every wasm/third_party/*.patch in name order, after the checksum check so a patch
 # only ever meets the published sources: LiquidFun has no plugin API for joints, so what the
 # core needs inside the solver is added there, and its libm trigonometry and unstable sorts are
-# replaced so native and wasm builds agree bit for bit (each patch says why in its header). The marker
+# replaced so native and wasm builds agree bit for bit, and the joint and shape types the core never
+# makes are left out for the wasm's size (each patch says why in its header). The marker
 # file names the crate's sha256 and each patch's, so a changed patch set re-extracts and
 # re-applies them all: running this any number of times gives the same tree.
 set -euo pipefail
