@@ -550,17 +550,47 @@ function sizeReasons(r) {
   const pixi = r.sizes.firstFrameModules.filter((m) => m.name.startsWith('pixi.js')).reduce((a, m) => a + m.gzipShare, 0);
   return `
 Why the size targets are not met: of the wasm's code, LiquidFun is ${pct('LiquidFun (Box2D + particles)')}, our core ${pct('Phago core')}
-(the API functions inline most of it, the scene reader included; nlohmann/json, 12 % before, is gone) and libc (emmalloc,
-the number reader and printer) ${pct('libc (musl, emmalloc)')}. \`-Oz\` for the whole module (compile and link) gave 160.2 kB gzip
-against 166.2 kB at \`-O3\` (4 % less) for a demo step 6 times slower in Node (6.3 ms against 1.0 ms median at medium);
-linking the \`-O3\` objects at \`-Oz\` or \`-O2\` changed the gzip by under 1 kB; so the step stays at \`-O3\`, and a \`wasm-opt -Oz\`
-pass after the link (binaryen 108, Debian's emscripten runs it at \`-O3\` already) shrinks the gzip by under 1 kB. 100 kB needs
-the step's code itself smaller (LiquidFun and the core inlined into \`phago_world_step\`, 97.5 kB of code): \`-Os\` for the
-whole module gave 141.0 kB gzip against 168.1 kB (16 % less) for a demo step about 20 times slower in Node, and \`-Oz\` for
-the C API's file alone (\`api.cpp\`, which inlines the world's creation) 1.4 kB less, too little to tell its step time from
-the noise. Of libc what is left is mostly the number reader and printer (musl's \`strtod\` scans in 128-bit long double,
-software-emulated in wasm; \`snprintf\` for the error messages): about 12 kB of code, but replacing \`strtod\` risks the
-parsed numbers, so every replay hash. Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
+(the C API's functions inline most of it: \`phago_world_step\` the step, \`phago_world_create\` the world's creation with the
+scene reader) and libc (emmalloc, the number reader and printer) ${pct('libc (musl, emmalloc)')}.
+
+The browser module is compiled and linked at \`-Os\` with \`-finline-functions\` (\`wasm/CMakeLists.txt\`). Emscripten 3.1.6
+adds \`-fno-inline-functions\` at \`-Os\` and \`-Oz\`, and with it clang marks every function not declared \`inline\`
+\`noinline\`, member functions defined in their class too: every \`b2Vec2\` operator, \`b2Dot\` and \`b2Min\` stayed a call (a
+Node profile of a plain \`-Os\` build had 2.2 % of the step in \`b2Vec2\`'s constructor alone). That, not \`-Os\` itself, made
+the size-optimised builds of earlier sessions 2.5 to 20 times slower. Each build below against main's \`-O3\` build, the
+demo at medium in Node, \`node scripts/bench/wasm_cost.mjs public/scenes/demo.json <medium level file> 4 --core <build>\`,
+interleaved pairs, median of the ratios of one run; every golden hash unchanged (\`node scripts/golden.mjs --check\`):
+
+| build (compile and link) | wasm gzip | step time, against \`-O3\` | kept |
+|---|---|---|---|
+| \`-O3\` (main before) | 167.6 kB | 1 | |
+| \`-Os\` | | 2.5 (one pair) | no |
+| \`-Os -finline-functions\` | 143.5 kB | 0.99 (5 pairs) | yes |
+| \`-Oz -finline-functions\` | 133.2 kB | 1.24 (3 pairs) | no: slower |
+| \`-Os -finline-functions\`, LiquidFun without its unused types | 129.1 kB | 1.04, 1.07, 1.18 (three runs of 5–6 pairs, CPU time, at load 18–25) | yes |
+
+The rows above it were measured at a load of 4 to 13 (wall-clock medians, as \`wasm_cost.mjs\` prints them). The last row came
+at a load of 18–25 on the 2 shared cores, where a pair's wall-clock medians differed by up to 6x, so its ratios are of the CPU
+time per step (the same loop with \`process.cpuUsage()\`); the third run timed a build byte-identical to the kept one (a link
+at \`-O3\` gave the same wasm) against main again and read 1.18, single pairs 0.86 to 2.24: the spread of these ratios is
+the load's, and the patch only removes code the step never runs. A quiet machine should time it again.
+
+The world-building sources stay at \`-Oz\` on top (\`PHAGO_WASM_SIZE_SOURCES\`). LiquidFun's unused types:
+\`b2World::CreateJoint\`'s switch kept every joint type's solver alive (gear, revolute, prismatic, wheel, weld, pulley, friction,
+motor, mouse) and \`b2Contact\`'s registers the edge and chain contacts with their collision routines, though the core makes
+only distance, rope and constant-volume joints and circle and polygon fixtures. A patch applied after the checksum check
+(\`wasm/third_party/liquidfun-unused-types.patch\`) builds only those in; reaching a left-out type stops the program with a
+message naming it (\`LiquidFunTypes.*\` tests), 14.4 kB gzip less. Tried and dropped: fast_float 3.9 (Debian's
+\`libfast-float-dev\`) for \`strtod\`: a test module that parses one number is 15.7 kB gzip with it against 7.1 kB with musl's
+\`strtod\` (its table of 651 128-bit powers of five is 10.4 kB), so it would grow the wasm. Earlier: a \`wasm-opt -Oz\`
+pass after the link (Debian's emscripten runs binaryen already) under 1 kB.
+
+What is left toward 100 kB: the step (\`phago_world_step\`, about 66 kB of code with what it inlines) and the world's creation
+(\`phago_world_create\`, about 34 kB); LiquidFun's particle pairs and triads (springs, elastic and solid groups, the Voronoi
+diagram), which the core never asks for but \`CreateParticleGroup\` reaches; musl's number reader and printer (\`strtod\`
+and \`snprintf\`'s \`%g\`, both in software 128-bit long double): about 12 kB of code.
+
+Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
 its WebGL renderer with the systems and render pipes it always sets up (batcher, shaders, render targets, filters and masks),
 containers, meshes, particle containers and sprites; the graphics, text and asset code is no longer loaded. 120 kB needs a
 smaller WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed(0)} kB against our own code's
