@@ -567,10 +567,10 @@ interleaved pairs, median of the ratios of one run; every golden hash unchanged 
 | \`-Os\` | | 2.5 (one pair) | no |
 | \`-Os -finline-functions\` | 143.5 kB | 0.99 (5 pairs) | yes |
 | \`-Oz -finline-functions\` | 133.2 kB | 1.24 (3 pairs) | no: slower |
-| \`-Os -finline-functions\`, LiquidFun without its unused types | 129.1 kB | 1.04, 1.07, 1.18 (three runs of 5–6 pairs, CPU time, at load 18–25) | yes |
+| \`-Os -finline-functions\`, LiquidFun without its unused types | 129.1 kB | 0.94 (5 pairs, load 13); 1.04, 1.07, 1.18 at load 18–25 (CPU time, see below) | yes |
 
-The rows above it were measured at a load of 4 to 13 (wall-clock medians, as \`wasm_cost.mjs\` prints them). The last row came
-at a load of 18–25 on the 2 shared cores, where a pair's wall-clock medians differed by up to 6x, so its ratios are of the CPU
+The rows above it were measured at a load of 4 to 13 (wall-clock medians, as \`wasm_cost.mjs\` prints them). The last row's
+final run too, at load 13; its earlier runs came at a load of 18–25 on the 2 shared cores, where a pair's wall-clock medians differed by up to 6x, so its ratios are of the CPU
 time per step (the same loop with \`process.cpuUsage()\`); the third run timed a build byte-identical to the kept one (a link
 at \`-O3\` gave the same wasm) against main again and read 1.18, single pairs 0.86 to 2.24: the spread of these ratios is
 the load's, and the patch only removes code the step never runs. A quiet machine should time it again.
