@@ -4,6 +4,7 @@ import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
 import { bakedTextures } from './scripts/bake_textures.mjs';
 import { pixiLibAlias } from './scripts/pixi_lib_alias.mjs';
+import { startScreenHtml } from './scripts/start_screen_html.mjs';
 import { defineConfig } from 'vitest/config';
 
 /** With PHAGO_TEST_SCENES=1 (the e2e tests and the bench), the dev and preview servers also serve
@@ -108,7 +109,7 @@ export default defineConfig({
   base: './',
   publicDir: 'public',
   resolve: { alias: [pixiLibAlias] },
-  plugins: [bundleStats(), preloadWasm(), bakedTextures(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
+  plugins: [bundleStats(), preloadWasm(), bakedTextures(), startScreenHtml(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

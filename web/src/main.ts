@@ -10,6 +10,8 @@ import { PhagoApp, defaultAssetsUrl } from './embed/app';
 import { embedConfig, listenForCommands } from './embed/iframe_protocol';
 import { opticsOption, validateOptions, type PhagoOptions } from './embed/options';
 import './page.css';
+// The start screen index.html holds is painted with the UI's own stylesheet (ui/styles.ts adopts it in embeds).
+import './ui/ui.css';
 
 /** window.phago on the standalone page (docs/snapshot.md); the e2e tests use this type. */
 export interface PhagoPage {

@@ -83,6 +83,19 @@ export function isUnlocked(store: KeyValueStore | null, c: Challenge): boolean {
   return c.after === null || read(store, doneKey(c.after)) === '1';
 }
 
+/** What the start screen shows of one scene of the progression. */
+export interface SceneProgress {
+  scene: string;
+  unlocked: boolean;
+  /** Best time, seconds, or null. */
+  record: number | null;
+}
+
+/** Every scene of the progression: open or not, and its best time. */
+export function sceneProgress(store: KeyValueStore | null): SceneProgress[] {
+  return CHALLENGES.map((c) => ({ scene: c.scene, unlocked: isUnlocked(store, c), record: loadRecord(store, c.scene) }));
+}
+
 /** The best time of a clear (lowest) or survive (longest) scene, seconds, or null. */
 export function loadRecord(store: KeyValueStore | null, scene: string): number | null {
   const v = Number(read(store, recordKey(scene)));

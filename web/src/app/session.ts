@@ -17,6 +17,7 @@ import { SceneRenderer } from '../render/scene_renderer';
 import type { LabActions } from '../ui/lab_panel';
 import type { Ui, UiActions } from '../ui/ui';
 import { swallowVibration } from '../ui/juice';
+import { touchFirst } from '../ui/start_screen_view';
 import type { PauseReason } from '../ui/pause_menu';
 import { applySettings } from './apply_settings';
 import { listenForAutoPause } from './auto_pause';
@@ -26,7 +27,7 @@ import { readMicroscope, type Microscope } from './microscope';
 import type { InputLogDoc } from './input_log';
 import type { QualityDoc, QualityLevel } from './quality';
 import { QualityControl } from './quality_control';
-import { CHALLENGES, isUnlocked, loadRecord } from './challenge';
+import { sceneProgress } from './challenge';
 import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type MicroscopeReport, type Snapshot } from './snapshot';
@@ -113,7 +114,7 @@ export class Session implements UiActions {
     this.life = new WorldLife(deps.core, (name) => deps.fetchScene(name), deps.params.seed);
     this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
     if (this.quality.notice) this.ui.showNotice(this.quality.notice);
-    this.touchUsed = typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches;
+    this.touchUsed = touchFirst();
     this.labMode = new LabMode({
       ui: this.ui,
       camera: this.camera,
@@ -215,7 +216,7 @@ export class Session implements UiActions {
     this.ui.start.setTimeLimit(this.d.params.timeLimit);
     this.ui.start.setTouch(this.touchUsed);
     const store = this.d.store;
-    this.ui.start.setProgress(CHALLENGES.map((c) => ({ scene: c.scene, unlocked: isUnlocked(store, c), record: loadRecord(store, c.scene) })));
+    this.ui.start.setProgress(sceneProgress(store));
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.simulationHelp = false;

@@ -55,6 +55,13 @@ export function sceneFor(params: Pick<LaunchParams, 'scene'> & Partial<Pick<Laun
   return mode === 'game' ? GAME_SCENE : DEFAULT_SCENE;
 }
 
+/** Whether the page opens on the start screen: no mode named (?experiment= names the lab). Whether
+ * the parameters are valid is parseLaunchParams's to say. */
+export function startsOnMenu(search: string): boolean {
+  const q = new URLSearchParams(search);
+  return q.get('mode') === null && q.get('experiment') === null;
+}
+
 export function parseLaunchParams(search: string): LaunchParams {
   const q = new URLSearchParams(search);
   const scene = q.get('scene');

@@ -63,7 +63,7 @@ export class PhagoApp {
   /** The view's canvas and context made while loading, for the first session's renderer. */
   private earlyView: EarlyView | null = null;
   /** What the start screen was asked for before the session existed (it shows while loading). */
-  private early: { mode: Mode | null; settings: Partial<Settings>[] } = { mode: null, settings: [] };
+  private early: { choice: { mode: Mode; scene: string | null } | null; settings: Partial<Settings>[] } = { choice: null, settings: [] };
 
   constructor(
     readonly container: HTMLElement,
@@ -71,8 +71,8 @@ export class PhagoApp {
   ) {
     this.ui = new Ui(
       {
-        choose: (m) => (this.session ? this.session.choose(m) : void (this.early.mode = m)),
-        play: (scene) => this.session?.play(scene),
+        choose: (m) => (this.session ? this.session.choose(m) : void (this.early.choice = { mode: m, scene: null })),
+        play: (scene) => (this.session ? this.session.play(scene) : void (this.early.choice = { mode: 'game', scene })),
         resume: () => this.session?.resume(),
         restart: () => this.session?.restart(),
         newDish: () => this.session?.newDish(),
@@ -177,7 +177,9 @@ export class PhagoApp {
     if (this.destroyed) return;
     this.ui.loading.hide();
     for (const patch of this.early.settings) this.session.changeSettings(patch);
-    if (this.early.mode) this.session.choose(this.early.mode);
+    const choice = this.early.choice;
+    if (choice?.scene) this.session.play(choice.scene);
+    else if (choice) this.session.choose(choice.mode);
     this.emitReady();
   }
 

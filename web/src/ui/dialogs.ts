@@ -2,8 +2,6 @@
 // and settings / help opened over them). Only the top panel shows; closing it shows the one
 // below. Focus moves into each panel as it opens and returns when it closes, and Tab stays in the
 // open panel, so everything is reachable by keyboard.
-import { h } from './dom';
-
 export interface Panel {
   /** The dialog element (role="dialog"). */
   readonly el: HTMLElement;
@@ -14,14 +12,12 @@ export interface Panel {
 }
 
 export class Dialogs {
-  readonly overlay: HTMLElement;
   private readonly stack: Panel[] = [];
   private readonly focusBefore = new Map<Panel, Element | null>();
 
-  constructor(root: HTMLElement) {
-    this.overlay = h('div', { class: 'overlay', hidden: true });
+  /** `overlay`: the dimmed layer (class "overlay", in the UI's root), which holds the panels. */
+  constructor(readonly overlay: HTMLElement) {
     this.overlay.addEventListener('keydown', (e) => this.trapTab(e));
-    root.appendChild(this.overlay);
   }
 
   get top(): Panel | null {

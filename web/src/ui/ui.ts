@@ -1,12 +1,16 @@
 // All of the page's UI over the canvas: HUD, start screen, pause, game over, settings, help, the
 // FPS overlay, the touch consume button, loading, notices and fatal errors. It only displays and
 // forwards clicks; the session (app/session.ts) decides what they do. Settings, help and the lab's
-// tools are chunks of their own, built when first opened (lazy_panel.ts).
+// tools are chunks of their own, built when first opened (lazy_panel.ts). The box, the view and
+// the start screen come from start_screen_view.ts's markup: on the page index.html holds them
+// (scripts/start_screen_html.ts) and they are taken over as they are, so the start screen painted
+// before any script stays put; in an embed they are built from the same markup.
 import type { QualityDoc } from '../app/quality';
 import type { Settings } from '../app/settings';
 import type { Mode } from '../app/url_params';
 import { Dialogs } from './dialogs';
 import { h, setText } from './dom';
+import { toDom } from './markup';
 import { FpsOverlay } from './fps_overlay';
 import { GameOverPanel } from './game_over';
 import type { HelpPanel } from './help_panel';
@@ -18,6 +22,7 @@ import { PauseMenu } from './pause_menu';
 import { ScaleBarView } from './scale_bar';
 import type { SettingsPanel } from './settings_panel';
 import { StartScreen } from './start_screen';
+import { boxMarkup, touchFirst } from './start_screen_view';
 import { TouchControls } from './touch_controls';
 import { adoptStyles } from './styles';
 
@@ -67,12 +72,17 @@ export class Ui {
   /** Where the renderer puts its canvas. */
   readonly view: HTMLElement;
 
-  /** Builds the instance's DOM inside `container` (nothing outside it is touched). The ids are
-   * kept for the standalone page and its tests; the styles select classes only. */
+  /** Builds the instance's DOM inside `container` (nothing outside it is touched), or takes over
+   * the box index.html put there. The ids are kept for the standalone page and its tests; the
+   * styles select classes only. */
   constructor(actions: UiActions, container: HTMLElement) {
-    adoptStyles();
-    this.view = h('div', { class: 'phago-view' });
-    this.root = h('div', { class: 'phago-ui', id: 'ui' });
+    const written = container.querySelector<HTMLElement>(':scope > .phago-box');
+    // The page that wrote the box links the same stylesheet (main.ts).
+    if (!written) adoptStyles();
+    this.box = written ?? container.appendChild(toDom(boxMarkup({ links: false, timeLimit: 90, touch: touchFirst() }, false)));
+    this.view = this.box.querySelector<HTMLElement>(':scope > .phago-view')!;
+    this.root = this.box.querySelector<HTMLElement>(':scope > .phago-ui')!;
+    const overlay = this.root.querySelector<HTMLElement>(':scope > .overlay')!;
     this.errorBox = h('div', { class: 'phago-error', id: 'error', role: 'alert', hidden: true });
     this.fatal = h(
       'div',
@@ -109,8 +119,7 @@ export class Ui {
         h('div', { class: 'loading-row' }, h('span', { class: 'loading-label' }, 'Loading the microscope…'), h('span', { class: 'loading-percent' }, '0%')),
       ),
     );
-    this.box = h('div', { class: 'phago-box', tabindex: 0 }, this.view, this.root, this.simHelp, loadingEl, this.fatal);
-    container.appendChild(this.box);
+    this.root.after(this.simHelp, loadingEl, this.fatal);
     this.loading = new LoadingView(loadingEl);
 
     this.hud = new Hud(
@@ -130,7 +139,7 @@ export class Ui {
       h('button', { class: 'notice-close', 'aria-label': 'Dismiss', onclick: () => this.hideNotice() }, '×'),
     );
     this.scaleBar = new ScaleBarView();
-    this.root.append(this.scaleBar.el, this.hud.el, this.fps.el, this.touch.el, this.notice);
+    overlay.before(this.scaleBar.el, this.hud.el, this.fps.el, this.touch.el, this.notice);
     this.lab = new LazyPanel(async () => {
       const { LabPanel } = await import('./lab_panel');
       const panel = new LabPanel(actions.lab);
@@ -141,7 +150,7 @@ export class Ui {
       return panel;
     });
 
-    this.dialogs = new Dialogs(this.root);
+    this.dialogs = new Dialogs(overlay);
     const closeSub = () => {
       if (this.dialogs.top?.sub) this.dialogs.pop();
     };
@@ -151,7 +160,7 @@ export class Ui {
       if (this.settingsShown) panel.update(...this.settingsShown);
       return panel;
     });
-    this.start = new StartScreen({
+    this.start = new StartScreen(overlay.querySelector<HTMLElement>(':scope > #start')!, {
       choose: (mode) => actions.choose(mode),
       play: (scene) => actions.play(scene),
       settings: () => this.openSettings(),
