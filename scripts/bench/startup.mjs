@@ -5,7 +5,7 @@
 // the wasm's Resource Timing entry), the JavaScript the page fetched before its first frame, and
 // the machine's load average (the machine is shared: wall times follow its load).
 //   node scripts/bench/startup.mjs [--loads 5] [--port 4216] [--baseline <checkout>]   prints JSON
-/* global window, document, MutationObserver -- inside page.evaluate() */
+/* global window, document, MutationObserver, requestAnimationFrame -- inside page.evaluate() */
 // --baseline: also the same pages of another checkout's built site, alternating load by load.
 // scripts/bench.mjs runs it as part of `npm run bench`.
 import { spawn } from 'node:child_process';
@@ -37,20 +37,37 @@ const median = (xs) => {
   return v.length ? v[(v.length - 1) >> 1] + (v.length % 2 ? 0 : (v[v.length >> 1] - v[(v.length - 1) >> 1]) / 2) : null;
 };
 
-// Runs in the page before any of its scripts: notes when the start screen's Game button becomes
-// visible (a MutationObserver fires in the same task as the DOM change).
+// Runs in the page before any of its scripts: notes when the start screen is seen. Once its Game
+// entry is in the document and visible (a MutationObserver fires in the same task as the DOM
+// change, the parser's or a script's), the entry's name is marked for Element Timing, whose
+// renderTime is when the frame that first painted it was presented. Where the start screen fades
+// in (opacity from 0, which paint timing does not count as painted), the time is the end of the
+// fade instead (measured on the main thread, so a little before that frame is presented).
+// __startScreenFrameMs: the first animation frame after the entry was there.
 function watchStartScreen() {
+  let painted = null;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) if (e.identifier === 'phago-start') painted ??= e.renderTime || e.startTime;
+  }).observe({ type: 'element', buffered: true });
+  const whenPainted = () => (painted !== null ? (window.__startScreenMs = painted) : setTimeout(whenPainted, 10));
   const seen = () => {
     const b = document.getElementById('start-game');
-    if (b && b.checkVisibility()) {
-      window.__startScreenMs = performance.now();
-      return true;
-    }
-    return false;
+    if (!b || !b.checkVisibility()) return false;
+    b.querySelector('.mode-name')?.setAttribute('elementtiming', 'phago-start');
+    requestAnimationFrame(() => {
+      if (!b.checkVisibility()) return watch(); // hidden again before the frame (a page with ?mode=)
+      window.__startScreenFrameMs = performance.now();
+      const fading = b.closest('#start')?.getAnimations() ?? [];
+      if (fading.length) Promise.all(fading.map((a) => a.finished)).then(() => (window.__startScreenMs = performance.now()));
+      else whenPainted();
+    });
+    return true;
   };
-  new MutationObserver((_, o) => {
-    if (seen()) o.disconnect();
-  }).observe(document, { subtree: true, childList: true, attributes: true });
+  const watch = () =>
+    new MutationObserver((_, o) => {
+      if (seen()) o.disconnect();
+    }).observe(document, { subtree: true, childList: true, attributes: true });
+  watch();
 }
 
 async function loadOnce(browser, base, page) {
@@ -59,7 +76,8 @@ async function loadOnce(browser, base, page) {
   await tab.addInitScript(watchStartScreen);
   await tab.goto(`${base}${page.query}`);
   if (page.until === 'frame') await tab.waitForFunction(() => window.phago?.stats()?.firstFrameMs != null, null, { timeout: 60000 });
-  else await tab.waitForFunction(() => window.__startScreenMs != null, null, { timeout: 60000 });
+  // (window.phago: the app's first chunk ran, so its phago:start-screen mark, if it has one, is set.)
+  else await tab.waitForFunction(() => window.__startScreenMs != null && window.phago !== undefined, null, { timeout: 60000 });
   const r = await tab.evaluate(() => {
     const marks = Object.fromEntries(
       performance
@@ -75,7 +93,14 @@ async function loadOnce(browser, base, page) {
       .map((e) => new URL(e.name).pathname.replace(/^.*\//, ''));
     const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
     if (wasm) marks['wasm responseEnd'] = wasm.responseEnd;
-    return { firstFrameMs: frame, startScreenMs: window.__startScreenMs ?? null, marks, js, wasmResponseEnd: wasm?.responseEnd ?? null };
+    return {
+      firstFrameMs: frame,
+      startScreenMs: window.__startScreenMs ?? null,
+      startScreenFrameMs: window.__startScreenFrameMs ?? null,
+      marks,
+      js,
+      wasmResponseEnd: wasm?.responseEnd ?? null,
+    };
   });
   await context.close();
   return r;
@@ -121,6 +146,10 @@ function summarise(page, runs, loads, siteRoot) {
     medianMs: median(readyMs),
     runsMs: readyMs,
     startScreenMs: median(runs.map((r) => r.startScreenMs)),
+    // The first rendering update with the start screen (before its fade-in, where it has one).
+    startScreenFrameMs: median(runs.map((r) => r.startScreenFrameMs)),
+    // When the app's own start screen runs (its Settings and help respond): the phago:start-screen mark.
+    startScreenAppMs: median(runs.map((r) => r.marks['phago:start-screen'])),
     phases,
     marks: runs.map((r) => r.marks),
     wasmArrivedMs: median(runs.map((r) => r.wasmResponseEnd)),

@@ -189,6 +189,7 @@ export class PhagoApp {
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.dialogs.replace(this.ui.start);
+    markStartup('start-screen');
   }
 
   private qualityDoc: QualityDoc | null = null;
@@ -347,17 +348,30 @@ function checkQuality(params: LaunchParams, doc: QualityDoc, lenient: boolean): 
   throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q)}: the levels are ${[AUTO, ...doc.levels.map((l) => l.name)].join(', ')}`);
 }
 
-/** Resolves after the next frame is painted (or after 100 ms where frames do not come, e.g. in a
- * hidden tab). */
+/** Resolves once the page has shown its first content (the first contentful paint, reported when
+ * it is presented: index.html's start screen) and then one more frame: at once in a hidden tab,
+ * where frames do not come, and after a second at most. A wait of one animation frame was not
+ * enough on a busy machine: the WebGL context made next starved the presentation of the start
+ * screen (software GL shares the display compositor's thread). */
 function afterPaint(): Promise<void> {
+  if (typeof document !== 'undefined' && document.visibilityState === 'hidden') return Promise.resolve();
   return new Promise((resolve) => {
-    const timer = setTimeout(resolve, 100);
-    requestAnimationFrame(() =>
-      setTimeout(() => {
-        clearTimeout(timer);
-        resolve();
-      }, 0),
-    );
+    let observer: PerformanceObserver | null = null;
+    const done = () => {
+      clearTimeout(timer);
+      observer?.disconnect();
+      resolve();
+    };
+    const timer = setTimeout(done, 1000);
+    const nextFrame = () => requestAnimationFrame(() => setTimeout(done, 0));
+    try {
+      observer = new PerformanceObserver((list) => {
+        if (list.getEntriesByName('first-contentful-paint').length > 0) nextFrame();
+      });
+      observer.observe({ type: 'paint', buffered: true });
+    } catch {
+      nextFrame();
+    }
   });
 }
 

@@ -75,7 +75,13 @@ export class Dialogs {
 
   private render(focus = true): void {
     const top = this.top;
-    for (const el of Array.from(this.overlay.children) as HTMLElement[]) el.hidden = !top || el !== top.el;
+    for (const el of Array.from(this.overlay.children) as HTMLElement[]) {
+      const shown = !!top && el === top.el;
+      // A panel the page painted as it loaded (index.html's start screen) did not fade in then; it
+      // does each time it appears after that.
+      if (shown && el.hidden) el.classList.remove('panel-at-load');
+      el.hidden = !shown;
+    }
     this.overlay.hidden = !top;
     this.overlay.parentElement?.classList.toggle('modal-open', !!top);
     if (top) {

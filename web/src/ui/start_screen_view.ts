@@ -99,7 +99,14 @@ export function startScreenMarkup(look: StartScreenLook, hidden: boolean): Marku
   );
   return m(
     'section',
-    { id: 'start', class: 'panel panel-start', role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'start-title', hidden },
+    {
+      id: 'start',
+      class: hidden ? 'panel panel-start' : 'panel panel-start panel-at-load',
+      role: 'dialog',
+      'aria-modal': 'true',
+      'aria-labelledby': 'start-title',
+      hidden,
+    },
     m('h1', { id: 'start-title', class: 'title' }, 'Phago'),
     m('p', { class: 'subtitle' }, 'A single cell under a light microscope, on real physics.'),
     m(
