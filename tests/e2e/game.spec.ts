@@ -177,7 +177,7 @@ test('pause stops the clock: Esc and P toggle it, a hidden tab and a blurred win
 
 test('Simulation from the start screen: no score, no clock, no hints', async ({ page }) => {
   await openAt(page, '/?scene=test-feed', 'menu');
-  await page.getByRole('button', { name: /Simulation/ }).click();
+  await page.getByRole('link', { name: /Simulation/ }).click();
   const s = await until(page, (x) => x.state === 'playing' && x.frame > 3, null, 30_000, 'simulation running');
   expect(s.mode).toBe('simulation');
   expect(s.timeLeft).toBeNull();

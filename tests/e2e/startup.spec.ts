@@ -50,6 +50,57 @@ test('without WebGL the page says so instead of staying blank', async ({ page })
   expect((await snap(page)).error).toMatch(/WebGL/);
 });
 
+/** Holds back the app's scripts (the first chunk and what it imports): what shows is index.html
+ * and its first script alone. */
+async function withoutTheApp(page: import('@playwright/test').Page): Promise<void> {
+  await page.route(/\/assets\/(main|app)-[^/]*\.js$/, (route) => route.abort());
+}
+
+test('index.html paints the start screen itself: progress from localStorage, links that work without the app', async ({ page }) => {
+  await page.addInitScript(() => {
+    localStorage.setItem('phago.done.game', '1');
+    localStorage.setItem('phago.record.chase', '83.4');
+  });
+  await withoutTheApp(page);
+  await page.goto('/?seed=3&timeLimit=30');
+  const start = page.locator('#start');
+  await expect(start).toBeVisible();
+  expect(await page.evaluate(() => 'phago' in window), 'the app did not run').toBe(false);
+  // The first script filled in what the app would: Chase open with its best time, Survival locked.
+  await expect(page.locator('#start-chase')).toContainText('Best: 1:23.4');
+  await expect(page.locator('#start-chase')).toHaveAttribute('href', '?seed=3&timeLimit=30&mode=game&scene=chase');
+  await expect(page.locator('#start-survival')).toBeDisabled();
+  await expect(page.locator('#start-survival')).toContainText('Locked: succeed once in Chase first');
+  await expect(page.locator('#start-survival')).not.toHaveAttribute('href', /./);
+  await expect(page.locator('#start-game')).toContainText('A 30-second round');
+  // Keyboard: the browser focused Game; Tab reaches Simulation; Enter follows the link.
+  await expect(page.locator('#start-game')).toBeFocused();
+  await page.keyboard.press('Tab');
+  await expect(page.locator('#start-simulation')).toBeFocused();
+  await page.keyboard.press('Enter');
+  await page.waitForURL(/\?seed=3&timeLimit=30&mode=simulation$/);
+  // A page with a mode never shows it.
+  await expect(start).toBeHidden();
+});
+
+test('the app takes the start screen over as painted: same pixels, and its entries start the mode in place', async ({ page }) => {
+  await page.setViewportSize({ width: 960, height: 800 });
+  await page.route('**/*.wasm', () => {}); // no dish behind either picture
+  await page.addInitScript(() => localStorage.setItem('phago.done.game', '1'));
+  await withoutTheApp(page);
+  await page.goto('/?seed=1');
+  await expect(page.locator('#start')).toBeVisible();
+  const painted = await page.screenshot();
+  await page.unroute(/\/assets\/(main|app)-[^/]*\.js$/);
+  await page.goto('/?seed=1');
+  await page.waitForFunction(() => performance.getEntriesByName('phago:start-screen').length > 0);
+  expect(await page.screenshot(), 'the start screen once the app runs').toEqual(painted);
+  // The app handles the link itself: no navigation, the choice waits for the core.
+  await page.locator('#start-chase').click();
+  expect(page.url()).toMatch(/\/\?seed=1$/);
+  await expect(page.locator('#start')).toBeVisible();
+});
+
 test('the start screen shows before the physics core has arrived, and a mode chosen then starts once it has', async ({ page }) => {
   // Hold the wasm back until the choice is made: the start screen must not wait for it.
   let release: () => void = () => {};

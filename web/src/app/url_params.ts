@@ -55,6 +55,18 @@ export function sceneFor(params: Pick<LaunchParams, 'scene'> & Partial<Pick<Laun
   return mode === 'game' ? GAME_SCENE : DEFAULT_SCENE;
 }
 
+/** ?timeLimit=, seconds (the default when absent). */
+export function parseTimeLimit(limitText: string | null): number {
+  if (limitText === null) return DEFAULT_TIME_LIMIT;
+  const v = Number(limitText);
+  if (!/^\d+(\.\d+)?$/.test(limitText) || !(v >= MIN_TIME_LIMIT && v <= MAX_TIME_LIMIT)) {
+    throw new ParamError(
+      `invalid ?timeLimit=${JSON.stringify(limitText)}: the round length is a number of seconds from ${MIN_TIME_LIMIT} to ${MAX_TIME_LIMIT}, e.g. ?timeLimit=30`,
+    );
+  }
+  return v;
+}
+
 /** Whether the page opens on the start screen: no mode named (?experiment= names the lab). Whether
  * the parameters are valid is parseLaunchParams's to say. */
 export function startsOnMenu(search: string): boolean {
@@ -93,17 +105,7 @@ export function parseLaunchParams(search: string): LaunchParams {
     if (mode !== null && mode !== 'lab') throw new ParamError(`?experiment= belongs to the lab: use ?mode=lab or leave ?mode= out`);
     mode = 'lab';
   }
-  const limitText = q.get('timeLimit');
-  let timeLimit = DEFAULT_TIME_LIMIT;
-  if (limitText !== null) {
-    const v = Number(limitText);
-    if (!/^\d+(\.\d+)?$/.test(limitText) || !(v >= MIN_TIME_LIMIT && v <= MAX_TIME_LIMIT)) {
-      throw new ParamError(
-        `invalid ?timeLimit=${JSON.stringify(limitText)}: the round length is a number of seconds from ${MIN_TIME_LIMIT} to ${MAX_TIME_LIMIT}, e.g. ?timeLimit=30`,
-      );
-    }
-    timeLimit = v;
-  }
+  const timeLimit = parseTimeLimit(q.get('timeLimit'));
   const quality = q.get('quality');
   const opticsText = q.get('optics');
   if (opticsText !== null && !isOptics(opticsText)) {
