@@ -567,6 +567,16 @@ smaller WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed
 ${(r.sizes.firstFrameModules.filter((m) => m.name.startsWith('web/')).reduce((a, m) => a + m.gzipShare, 0) / 1000).toFixed(0)} kB).`;
 }
 
+/** The start screen's first animation frame and the app's takeover (the phago:start-screen mark), medians. */
+function startScreenDetail(st, base, f) {
+  const p = st['start screen'],
+    b = base?.['start screen'];
+  if (p?.startScreenFrameMs == null) return '';
+  const app = p.startScreenAppMs == null ? '' : `, the app took it over at ${f(p.startScreenAppMs, 0)} ms`;
+  const before = b?.startScreenFrameMs == null ? '' : `; before, its first animation frame ${f(b.startScreenFrameMs, 0)} ms (the app built it)`;
+  return `Medians of the start screen's loads: its first animation frame ${f(p.startScreenFrameMs, 0)} ms${app}${before}.`;
+}
+
 function startupMarkdown(r, f, rows) {
   const st = r.startup.pages,
     sz = r.sizes,
@@ -600,21 +610,24 @@ ${
   r.startup.baseline
     ? `\nThe "before" rows are the built site of an earlier commit in \`${r.startup.baselineRoot}\`, loaded
 alternately with the current one in the same run (\`node scripts/bench.mjs --startup --baseline <dir>\`), so both saw the
-same load: a directory with that commit's built \`dist/\`, its \`vite.config.ts\` (with the \`scripts/bake_textures.mjs\` it
+same load: a directory with that commit's built \`dist/\`, its \`vite.config.ts\` (with the \`scripts/*.mjs\` it
 imports) and \`package.json\`, a file \`COMMIT\` naming the commit, and this checkout's \`node_modules\` linked in.
 For this run it is commit ${r.startup.baselineCommit ?? '(not named)'}. Where it has no \`phago:*\` marks,
 its "network" is the wasm's arrival from Resource Timing.\n`
     : ''
 }
 
-"ready" is the first frame for the simulation and the game, and the start screen's buttons for \`?seed=1\`
-(the start screen shows before the physics and the renderer have loaded; they load behind it).
+"ready" is the first frame for the simulation and the game. For \`?seed=1\` it is the start screen: the moment the frame
+that first painted its Game entry was presented (Element Timing on the entry's name), the entries being links that work
+from then on; where the start screen fades in (builds before index.html held it), paint timing does not count it as
+painted until it is opaque, so the time is the end of its fade, taken on the main thread (a little before that frame is
+presented, which favours those builds). ${startScreenDetail(st, base, f)}
 
 What was done (issue 14), each measured before it was kept: the renderer's images (the 1024² atlas and
 the slide's tiles: about 0.35 s of CPU with cold functions, measured in Node, and most of the renderer's creation before) are drawn in a
 worker on \`OffscreenCanvas\` from the page's first script on, pixel-identical to drawing them on the page
 (checked by hashing every image for seeds 1 and 7); PixiJS and the renderer moved to a chunk of their own, so
-the start screen shows from the first, small chunk while the rest loads; the wasm is preloaded from the page's
+the start screen shows from the first, small chunk while the rest loads (and now before any chunk: see below); the wasm is preloaded from the page's
 head and compiled as it streams in; the first scene is fetched with it; Pixi's unused browser extras
 (accessibility, DOM pipe, events, filters: two chunks, 16 kB gzip) are no longer loaded; the scene and quality
 parsing is compiled with \`-Oz\` (6 kB gzip less; the demo step time in Node and the replay hashes of
@@ -653,6 +666,17 @@ text-style and text-metrics code and earcut (32.9 kB gzip less; a screenshot of 
 same bold white text with its dark outline). The session chunk went from 133 to 87 kB gzip. The chunks the hinted chunks
 import are hinted too, whatever names the bundler gives them. The wasm uses emmalloc in place of dlmalloc and is built
 without RTTI (4.4 kB gzip less; the demo step time in Node the same within its noise, every golden hash unchanged).
+
+Then the start screen moved into \`index.html\` (\`scripts/start_screen_html.mjs\`, a vite plugin, writes it from the
+markup the app builds it from, \`web/src/ui/start_screen_view.ts\`): the page paints it as soon as the HTML, its stylesheet
+and a first script of 1.6 kB gzip (\`web/src/ui/start_prefill.ts\`: classic, deferred and render-blocking, so it runs before
+the first paint) have arrived. That script fills in what the app would (the scenes opened and best times kept in
+localStorage, touch words, the round's length, links that keep the page's parameters) and hides it on a page with \`?mode=\`;
+its entries are links (\`?mode=game\`, …) that work before the app runs. The app's first chunk takes the same elements over
+(pixel for pixel: \`tests/e2e/startup.spec.ts\`) and only then starts its heavy work, once the start screen has been
+presented (a WebGL context made sooner starved that presentation: software GL shares the display compositor's thread).
+Before, the start screen was built by the first chunk and shown after it ran, fading in, and its best times and locks
+appeared only once the session was up, moving the layout.
 
 Sizes at commit 2f94f13, before the JSON reader and the baked images (\`node scripts/bench/sizes.mjs\` on its build): wasm
 150.96 kB gzip, first-frame JavaScript 200.8 kB gzip (the texture worker's 6.3 kB included, which the default seed's first
