@@ -1,0 +1,2 @@
+// Types of scripts/png_recompress.mjs.
+export function recompressPng(png: Buffer): Buffer;
