@@ -89,7 +89,7 @@ grep -E '^(wasm:|ninja: no work)' "$wasm_log" | sed 's/^/[setup]   /' || true
 # generated core, the lock file) or dist/ is missing.
 site_inputs() {
   {
-    find index.html vite.config.* vite.lib.config.* tsconfig*.json package-lock.json scripts/bake_textures.mjs scripts/pixi_lib_alias.mjs scripts/start_screen_html.mjs -maxdepth 0 -type f 2>/dev/null
+    find index.html vite.config.* vite.lib.config.* tsconfig*.json package-lock.json scripts/bake_textures.mjs scripts/png_recompress.mjs scripts/pixi_lib_alias.mjs scripts/start_screen_html.mjs -maxdepth 0 -type f 2>/dev/null
     find web public examples -type f \
       ! -name '*.test.ts' ! -path 'web/**/__tests__/*' 2>/dev/null
   } | LC_ALL=C sort | xargs -r sha256sum | sha256sum | cut -d' ' -f1
