@@ -10,7 +10,8 @@ import { PhagoApp, defaultAssetsUrl } from './embed/app';
 import { embedConfig, listenForCommands } from './embed/iframe_protocol';
 import { opticsOption, validateOptions, type PhagoOptions } from './embed/options';
 import './page.css';
-// The start screen index.html holds is painted with the UI's own stylesheet (ui/styles.ts adopts it in embeds).
+// The UI's stylesheet, linked, so the start screen index.html holds is painted with it (embeds adopt
+// it instead: embed/mount.ts).
 import './ui/ui.css';
 
 /** window.phago on the standalone page (docs/snapshot.md); the e2e tests use this type. */

@@ -1,6 +1,7 @@
 // mount(element, options) → Promise<PhagoHandle>: the embedding API (docs/embedding.md).
 import type { SessionStats } from '../app/session';
 import type { Snapshot } from '../app/snapshot';
+import { adoptStyles } from '../ui/styles';
 import { PhagoApp, defaultAssetsUrl } from './app';
 import type { PhagoEventName, PhagoListener } from './events';
 import { mutedOption, opticsOption, validateOptions, type PhagoOptions } from './options';
@@ -52,6 +53,9 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
   } catch (e) {
     initialError = e;
   }
+  // The UI's stylesheet, adopted: the standalone page links it instead (main.ts), so its first
+  // chunk does not carry it too.
+  adoptStyles();
   const app = new PhagoApp(element, {
     params: params ?? { scene: null, seed: 1, mode: null, timeLimit: 90, quality: null, optics: null, experiment: null },
     assetsUrl: new URL(current.assetsUrl ?? defaultAssetsUrl(), document.baseURI).href,

@@ -24,7 +24,6 @@ import type { SettingsPanel } from './settings_panel';
 import { StartScreen } from './start_screen';
 import { boxMarkup, touchFirst } from './start_screen_view';
 import { TouchControls } from './touch_controls';
-import { adoptStyles } from './styles';
 
 export interface UiActions {
   choose(mode: Mode): void;
@@ -76,9 +75,8 @@ export class Ui {
    * the box index.html put there. The ids are kept for the standalone page and its tests; the
    * styles select classes only. */
   constructor(actions: UiActions, container: HTMLElement) {
+    // (Its stylesheet: the page links it, main.ts; an embed adopts it, embed/mount.ts.)
     const written = container.querySelector<HTMLElement>(':scope > .phago-box');
-    // The page that wrote the box links the same stylesheet (main.ts).
-    if (!written) adoptStyles();
     this.box = written ?? container.appendChild(toDom(boxMarkup({ links: false, timeLimit: 90, touch: touchFirst() }, false)));
     this.view = this.box.querySelector<HTMLElement>(':scope > .phago-view')!;
     this.root = this.box.querySelector<HTMLElement>(':scope > .phago-ui')!;
