@@ -638,8 +638,9 @@ otherwise) are baked into the build as PNGs (\`scripts/bake_textures.mjs\`, a vi
 headless Chromium, each PNG is decoded again and its uploaded texels compared with the drawn image's, any difference fails
 the build). The page fetches and decodes them (\`createImageBitmap\`, off the main thread) instead of waiting for the
 worker, which under this machine's load delivered them 1.8 to 3.3 s after navigation, long after the world was built: the
-images were the first frame's critical path. They add about 1.1 MB of PNG to the download (not JavaScript or wasm; the atlas
-alone 0.75 MB), fetched in parallel with the wasm; other seeds are drawn in the worker as before.
+images were the first frame's critical path. They add about 0.8 MB of PNG to the download (not JavaScript or wasm; the atlas
+alone 0.54 MB; Chromium's encoder gave 1.1 MB, its image data is deflated again at zlib's level 9 with the same
+scanlines, \`scripts/png_recompress.mjs\`), fetched in parallel with the wasm; other seeds are drawn in the worker as before.
 
 Then a trace of one load (Chrome's tracing of the main thread and its JavaScript samples, split at the marks) showed
 where the rest went. The session chunk (PixiJS and the renderer, 132 kB gzip, the world is built by its code) was asked
