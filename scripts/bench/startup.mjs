@@ -49,11 +49,17 @@ function watchStartScreen() {
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) if (e.identifier === 'phago-start') painted ??= e.renderTime || e.startTime;
   }).observe({ type: 'element', buffered: true });
-  const whenPainted = () => (painted !== null ? (window.__startScreenMs = painted) : setTimeout(whenPainted, 10));
+  // (Should Element Timing stay silent for 3 s, the first contentful paint, which on that page is the start screen.)
+  const whenPainted = (tries = 0) => {
+    const fcp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? null;
+    if (painted !== null || (tries > 300 && fcp !== null)) window.__startScreenMs = painted ?? fcp;
+    else setTimeout(() => whenPainted(tries + 1), 10);
+  };
   const seen = () => {
     const b = document.getElementById('start-game');
+    const name = b?.querySelector('.mode-name');
+    if (name && !name.hasAttribute('elementtiming')) name.setAttribute('elementtiming', 'phago-start'); // (itself a mutation)
     if (!b || !b.checkVisibility()) return false;
-    b.querySelector('.mode-name')?.setAttribute('elementtiming', 'phago-start');
     requestAnimationFrame(() => {
       if (!b.checkVisibility()) return watch(); // hidden again before the frame (a page with ?mode=)
       window.__startScreenFrameMs = performance.now();
