@@ -60,6 +60,25 @@ const NAMES = ['scene', 'seed', 'mode', 'experiment', 'timeLimit', 'quality', 'o
 /** Longer names are refused before they are fetched or echoed in full in the error card. */
 const MAX_SCENE_NAME = 64;
 
+/** ?timeLimit=, seconds (the default when absent). */
+export function parseTimeLimit(limitText: string | null): number {
+  if (limitText === null) return DEFAULT_TIME_LIMIT;
+  const v = Number(limitText);
+  if (!/^\d+(\.\d+)?$/.test(limitText) || !(v >= MIN_TIME_LIMIT && v <= MAX_TIME_LIMIT)) {
+    throw new ParamError(
+      `invalid ?timeLimit=${JSON.stringify(limitText)}: the round length is a number of seconds from ${MIN_TIME_LIMIT} to ${MAX_TIME_LIMIT}, e.g. ?timeLimit=30`,
+    );
+  }
+  return v;
+}
+
+/** Whether the page opens on the start screen: no mode named (?experiment= names the lab). Whether
+ * the parameters are valid is parseLaunchParams's to say. */
+export function startsOnMenu(search: string): boolean {
+  const q = new URLSearchParams(search);
+  return q.get('mode') === null && q.get('experiment') === null;
+}
+
 export function parseLaunchParams(search: string): LaunchParams {
   const q = new URLSearchParams(search);
   // One value each: "?mode=game&mode=lab" would otherwise play the first and drop the second unsaid.
@@ -99,17 +118,7 @@ export function parseLaunchParams(search: string): LaunchParams {
     if (mode !== null && mode !== 'lab') throw new ParamError(`?experiment= belongs to the lab: use ?mode=lab or leave ?mode= out`);
     mode = 'lab';
   }
-  const limitText = q.get('timeLimit');
-  let timeLimit = DEFAULT_TIME_LIMIT;
-  if (limitText !== null) {
-    const v = Number(limitText);
-    if (!/^\d+(\.\d+)?$/.test(limitText) || !(v >= MIN_TIME_LIMIT && v <= MAX_TIME_LIMIT)) {
-      throw new ParamError(
-        `invalid ?timeLimit=${JSON.stringify(limitText)}: the round length is a number of seconds from ${MIN_TIME_LIMIT} to ${MAX_TIME_LIMIT}, e.g. ?timeLimit=30`,
-      );
-    }
-    timeLimit = v;
-  }
+  const timeLimit = parseTimeLimit(q.get('timeLimit'));
   const quality = q.get('quality');
   const opticsText = q.get('optics');
   if (opticsText !== null && !isOptics(opticsText)) {

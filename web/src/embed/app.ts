@@ -63,7 +63,7 @@ export class PhagoApp {
   /** The view's canvas and context made while loading, for the first session's renderer. */
   private earlyView: EarlyView | null = null;
   /** What the start screen was asked for before the session existed (it shows while loading). */
-  private early: { mode: Mode | null; settings: Partial<Settings>[] } = { mode: null, settings: [] };
+  private early: { choice: { mode: Mode; scene: string | null } | null; settings: Partial<Settings>[] } = { choice: null, settings: [] };
 
   constructor(
     readonly container: HTMLElement,
@@ -71,8 +71,8 @@ export class PhagoApp {
   ) {
     this.ui = new Ui(
       {
-        choose: (m) => (this.session ? this.session.choose(m) : void (this.early.mode = m)),
-        play: (scene) => this.session?.play(scene),
+        choose: (m) => (this.session ? this.session.choose(m) : void (this.early.choice = { mode: m, scene: null })),
+        play: (scene) => (this.session ? this.session.play(scene) : void (this.early.choice = { mode: 'game', scene })),
         resume: () => this.session?.resume(),
         restart: () => this.session?.restart(),
         newDish: () => this.session?.newDish(),
@@ -177,7 +177,9 @@ export class PhagoApp {
     if (this.destroyed) return;
     this.ui.loading.hide();
     for (const patch of this.early.settings) this.session.changeSettings(patch);
-    if (this.early.mode) this.session.choose(this.early.mode);
+    const choice = this.early.choice;
+    if (choice?.scene) this.session.play(choice.scene);
+    else if (choice) this.session.choose(choice.mode);
     this.emitReady();
   }
 
@@ -187,6 +189,7 @@ export class PhagoApp {
     this.ui.hud.visible = false;
     this.ui.touch.visible = false;
     this.ui.dialogs.replace(this.ui.start);
+    markStartup('start-screen');
   }
 
   private qualityDoc: QualityDoc | null = null;
@@ -345,17 +348,30 @@ function checkQuality(params: LaunchParams, doc: QualityDoc, lenient: boolean): 
   throw new EmbedOptionError(`invalid Phago option quality=${JSON.stringify(q)}: the levels are ${[AUTO, ...doc.levels.map((l) => l.name)].join(', ')}`);
 }
 
-/** Resolves after the next frame is painted (or after 100 ms where frames do not come, e.g. in a
- * hidden tab). */
+/** Resolves once the page has shown its first content (the first contentful paint, reported when
+ * it is presented: index.html's start screen) and then one more frame: at once in a hidden tab,
+ * where frames do not come, and after a second at most. A wait of one animation frame was not
+ * enough on a busy machine: the WebGL context made next starved the presentation of the start
+ * screen (software GL shares the display compositor's thread). */
 function afterPaint(): Promise<void> {
+  if (typeof document !== 'undefined' && document.visibilityState === 'hidden') return Promise.resolve();
   return new Promise((resolve) => {
-    const timer = setTimeout(resolve, 100);
-    requestAnimationFrame(() =>
-      setTimeout(() => {
-        clearTimeout(timer);
-        resolve();
-      }, 0),
-    );
+    let observer: PerformanceObserver | null = null;
+    const done = () => {
+      clearTimeout(timer);
+      observer?.disconnect();
+      resolve();
+    };
+    const timer = setTimeout(done, 1000);
+    const nextFrame = () => requestAnimationFrame(() => setTimeout(done, 0));
+    try {
+      observer = new PerformanceObserver((list) => {
+        if (list.getEntriesByName('first-contentful-paint').length > 0) nextFrame();
+      });
+      observer.observe({ type: 'paint', buffered: true });
+    } catch {
+      nextFrame();
+    }
   });
 }
 
