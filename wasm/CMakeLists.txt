@@ -12,8 +12,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 # The browser module's optimisation level (compile and link); the native build stays at -O3.
 # -Os (with -finline-functions, below): 14 % less gzip than -O3 for the same step time in Node
-# and the same state hashes (docs/performance.md, sizes).
-set(PHAGO_WASM_OPT "-Os" CACHE STRING "optimisation flag of the Emscripten build")
+# and the same state hashes (docs/performance.md, sizes). Not a cache entry: a build directory
+# configured when the level was -O3 would keep it and fail the size budget.
+set(PHAGO_WASM_OPT "-Os")
 set(PHAGO_WASM_LINK_EXTRA "" CACHE STRING "extra link flags of the Emscripten build (analysis builds)")
 # What only builds a world (scene and quality parsing, the budget, placing objects, the dish)
 # compiled for size: less gzip, the same step time and state hashes (docs/performance.md, start-up
