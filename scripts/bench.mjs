@@ -354,6 +354,8 @@ All figures of one run; the machine is shared and noisy, so compare ratios withi
 Levels are defined in \`public/quality.json\`. The reference is \`${reference.name}\`: the \`${top.name}\` level with
 ${reference.substeps} substeps. Every run uses seed 1 and the same recorded session (\`wasm/bench/scenario.h\`:
 the player crawls a figure of eight through the demo dish, the camera follows it).
+What the bench does not measure (the cortex model's step cost in instructions, the survival soak, the living
+dish under load) is measured apart, with its commands, in [performance-notes.md](performance-notes.md).
 
 ![cost against error per level](performance-pareto.svg)
 
@@ -547,7 +549,9 @@ function sizeReasons(r) {
   const o = Object.fromEntries((r.sizes.wasmCodeByOrigin ?? []).map((x) => [x.name, x.bytes]));
   const code = Object.values(o).reduce((a, b) => a + b, 0) || 1;
   const pct = (name) => `${Math.round(((o[name] ?? 0) / code) * 100)} %`;
-  const pixi = r.sizes.firstFrameModules.filter((m) => m.name.startsWith('pixi.js')).reduce((a, m) => a + m.gzipShare, 0);
+  const share = (test) => r.sizes.firstFrameModules.filter((m) => test(m.name)).reduce((a, m) => a + m.gzipShare, 0);
+  const pixi = share((n) => n.startsWith('pixi.js'));
+  const pixiDeps = share((n) => n === 'colord' || n === 'eventemitter3');
   return `
 Why the size targets are not met: of the wasm's code, LiquidFun is ${pct('LiquidFun (Box2D + particles)')}, our core ${pct('Phago core')}
 (the C API's functions inline most of it: \`phago_world_step\` the step, \`phago_world_create\` the world's creation with the
@@ -590,11 +594,20 @@ What is left toward 100 kB: the step (\`phago_world_step\`, about 66 kB of code 
 diagram), which the core never asks for but \`CreateParticleGroup\` reaches; musl's number reader and printer (\`strtod\`
 and \`snprintf\`'s \`%g\`, both in software 128-bit long double): about 12 kB of code.
 
-Of the first frame's JavaScript about ${(pixi / 1000).toFixed(0)} kB gzip is PixiJS:
-its WebGL renderer with the systems and render pipes it always sets up (batcher, shaders, render targets, filters and masks),
-containers, meshes, particle containers and sprites; the graphics, text and asset code is no longer loaded. 120 kB needs a
-smaller WebGL layer of our own in place of PixiJS (about ${(pixi / 1000).toFixed(0)} kB against our own code's
-${(r.sizes.firstFrameModules.filter((m) => m.name.startsWith('web/')).reduce((a, m) => a + m.gzipShare, 0) / 1000).toFixed(0)} kB).`;
+Of the first frame's JavaScript about ${(pixi / 1000).toFixed(1)} kB gzip is PixiJS (with the two small
+packages it needs, colord and eventemitter3, about ${(pixiDeps / 1000).toFixed(1)} kB more): its WebGL systems (the render targets, textures, geometry, shaders and their
+uniform code, the batcher), containers, meshes, particle containers and sprites; our own code is about ${(r.sizes.firstFrameModules.filter((m) => m.name.startsWith('web/')).reduce((a, m) => a + m.gzipShare, 0) / 1000).toFixed(1)} kB. 120 kB
+needs a smaller WebGL layer of our own in place of PixiJS, or our own code split further.
+
+**Smaller baked PNGs and the page's stylesheet out of its first chunk** (measured apart from the run above, on
+2026-12-15, at a load average of 9.0 and 13.3): the baked images' data deflated again at zlib's level 9, the same
+scanlines (1125 → 808 kB: atlas 765 → 544, grain 195 → 166, dust 141 → 84, broad 22 → 12, wall 2.2 → 2.0 kB), and the
+UI's stylesheet linked by the page instead of carried in its first chunk (first-frame JavaScript 169.0 → 164.2 kB gzip,
+\`node scripts/bench/sizes.mjs\`). One alternating run against this branch's build just before them
+(\`node scripts/bench/startup.mjs --loads 5 --port 4214 --baseline <that build>\`), medians of five loads, before → after:
+simulation 1272 → 1013 ms (network 384 → 257 ms), game 1453 → 1288 ms (network 376 → 288 ms), start screen 360 → 364 ms
+(its first animation frame 271 → 300 ms: neither change is on its path). The images travel beside the wasm and the
+session chunk over the six connections the browser opens to one server, so fewer bytes of them let those arrive sooner.`;
 }
 
 /** The start screen's first animation frame and the app's takeover (the phago:start-screen mark), medians. */
@@ -697,6 +710,26 @@ text-style and text-metrics code and earcut (32.9 kB gzip less; a screenshot of 
 same bold white text with its dark outline). The session chunk went from 133 to 87 kB gzip. The chunks the hinted chunks
 import are hinted too, whatever names the bundler gives them. The wasm uses emmalloc in place of dlmalloc and is built
 without RTTI (4.4 kB gzip less; the demo step time in Node the same within its noise, every golden hash unchanged).
+
+Then the renderer itself: Pixi's \`WebGLRenderer\` registers every system and render pipe Pixi ships, and
+\`Application\` picks it through \`autoDetectRenderer\`, which also brought the WebGPU and Canvas renderers' shared chunks and
+the ticker. \`web/src/render/pixi_renderer.ts\` builds Pixi's renderer (an \`AbstractRenderer\`) from the systems and pipes the
+stage uses, in the order Pixi's registry gives the full one (checked by listing both renderers' systems, pipes and every
+runner's order in the page): without the mask pipes and the stencil system, extraction and texture generation, the
+graphics adaptor, the custom render pipe, the banner and the two deprecated GC wrappers; \`web/src/render/pixi_app.ts\` is
+the stage and \`Application\`'s resizing to the host, without its ticker (the frame loop renders). \`ParticleContainer\`
+registers its WebGPU and Canvas pipes too, the latter with Pixi's canvas utilities: \`pixiSkippedImports\`
+(\`scripts/pixi_lib_alias.mjs\`) skips that import at build time and the renderer lists the WebGL pipe itself. 168.1 to
+156.9 kB gzip. Then the atlas's drawing code (\`atlas_image.ts\`, \`textures*.ts\`, \`opl_images.ts\`), which the default seed's
+first frame never runs (its images are baked), and the imaging modes' pass (\`optics_pass.ts\`) became chunks of their own,
+loaded after the first frame (\`SceneRenderer.warmUp\`), before it when the page starts in another imaging mode, and on the
+page when the worker cannot draw; their layout constants moved to \`atlas_layout.ts\`. 156.9 to 149.1 kB gzip. Screenshots
+of twelve views at a paused clock (Playwright's \`page.clock\`: the start screen, the simulation at seeds 1 and 7, the game,
+its end, the lab, the chemistry overlay, phase, dark field and DIC, help and pause; \`node scripts/view_shots.mjs shoot
+<dist> <dir>\`, then \`compare <dir A> <dir B>\`), before and after, are identical
+pixel for pixel but for the game's end, whose clock blinks on the real clock in every pair of runs, and every state hash
+on them is the same. The minifier is left as it is: Vite 8's Oxc already mangles every chunk's top-level names, and
+terser or esbuild would be new dependencies.
 
 Then the start screen moved into \`index.html\` (\`scripts/start_screen_html.mjs\`, a vite plugin, writes it from the
 markup the app builds it from, \`web/src/ui/start_screen_view.ts\`): the page paints it as soon as the HTML, its stylesheet
