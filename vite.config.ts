@@ -109,7 +109,14 @@ export default defineConfig({
   base: './',
   publicDir: 'public',
   resolve: { alias: [pixiLibAlias] },
-  plugins: [pixiSkippedImports(), bundleStats(), preloadWasm(), bakedTextures(), startScreenHtml(), ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : [])],
+  plugins: [
+    pixiSkippedImports(),
+    bundleStats(),
+    preloadWasm(),
+    bakedTextures(),
+    startScreenHtml(),
+    ...(process.env.PHAGO_TEST_SCENES === '1' ? [testScenes()] : []),
+  ],
   build: {
     outDir: 'dist',
     emptyOutDir: true,
