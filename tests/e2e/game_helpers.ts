@@ -132,32 +132,3 @@ export async function openAt(page: Page, url: string, state: Snapshot['state'] =
   await page.waitForFunction(() => window.phago?.stats?.() != null || !!window.phago?.snapshot().error, null, { timeout: 45_000, polling: 100 });
   return until(page, (s, st) => s.state === st && s.hashAtStart !== null, state, 45_000, `page in state ${state}`);
 }
-
-/** Pixels of a screenshot of the view that are clearly `hue` (the bright-field picture has no
- * saturated amber or red: amber is the consumption marker, red the danger arrow and warning),
- * between the HUD at the top (the score is amber too) and the tip line. Counted in the page (no
- * image library in Node). */
-export async function saturatedPixels(page: Page, png: Buffer, hue: 'amber' | 'red' | 'white'): Promise<number> {
-  return page.evaluate(
-    async ({ b64, hue }) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
-      const g = c.getContext('2d')!;
-      g.drawImage(img, 0, 0);
-      const d = g.getImageData(0, 0, c.width, c.height).data;
-      const amber = (i: number) => d[i]! > 190 && d[i]! - d[i + 2]! > 110 && d[i + 1]! > 90 && d[i]! - d[i + 1]! > 30;
-      const red = (i: number) => d[i]! > 170 && d[i]! - d[i + 1]! > 90 && d[i]! - d[i + 2]! > 90;
-      // The markers' text fill (marker_text.ts): no slide or object is this white.
-      const white = (i: number) => d[i]! > 245 && d[i + 1]! > 245 && d[i + 2]! > 245;
-      const is = hue === 'amber' ? amber : hue === 'red' ? red : white;
-      let n = 0;
-      for (let i = c.width * 4 * 90; i < c.width * 4 * (c.height - 70); i += 4) if (is(i)) n++;
-      return n;
-    },
-    { b64: png.toString('base64'), hue },
-  );
-}

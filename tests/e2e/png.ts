@@ -183,3 +183,44 @@ export function edgeAndMiddleLuminance(png: Buffer, edge = 0.05): { edges: numbe
     middle: mean(w * 0.4, w * 0.6, h * 0.4, h * 0.6),
   };
 }
+
+/** Pixels of a screenshot of the view that are clearly `hue` (the bright-field picture has no
+ * saturated amber or red: amber is the consumption marker, red the danger arrow and warning),
+ * between the HUD at the top (the score is amber too) and the tip line. */
+export function saturatedPixels(png: Buffer, hue: 'amber' | 'red' | 'white'): number {
+  const { width, height, data: d } = decodePng(png);
+  const amber = (i: number) => d[i]! > 190 && d[i]! - d[i + 2]! > 110 && d[i + 1]! > 90 && d[i]! - d[i + 1]! > 30;
+  const red = (i: number) => d[i]! > 170 && d[i]! - d[i + 1]! > 90 && d[i]! - d[i + 2]! > 90;
+  // The markers' text fill (marker_text.ts): no slide or object is this white.
+  const white = (i: number) => d[i]! > 245 && d[i + 1]! > 245 && d[i + 2]! > 245;
+  const is = hue === 'amber' ? amber : hue === 'red' ? red : white;
+  let n = 0;
+  for (let i = width * 4 * 90; i < width * 4 * (height - 70); i += 4) if (is(i)) n++;
+  return n;
+}
+
+export interface Rect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** Pixels inside `rect`, and outside it, whose colour differs between two same-sized screenshots
+ * by more than PNG and compositing noise. */
+export function changedPixels(a: Buffer, b: Buffer, rect: Rect): { inside: number; outside: number } {
+  const p = decodePng(a),
+    q = decodePng(b);
+  if (p.width !== q.width || p.height !== q.height) throw new Error(`screenshots differ in size: ${p.width}x${p.height} against ${q.width}x${q.height}`);
+  let inside = 0,
+    outside = 0;
+  for (let i = 0; i < p.data.length; i += 4) {
+    const d = Math.max(Math.abs(p.data[i]! - q.data[i]!), Math.abs(p.data[i + 1]! - q.data[i + 1]!), Math.abs(p.data[i + 2]! - q.data[i + 2]!));
+    if (d <= 8) continue;
+    const x = (i / 4) % p.width,
+      y = Math.floor(i / 4 / p.width);
+    if (x >= rect.x && x < rect.x + rect.w && y >= rect.y && y < rect.y + rect.h) inside++;
+    else outside++;
+  }
+  return { inside, outside };
+}

@@ -1,9 +1,10 @@
 // Issue 17: rival cells that hunt and engulf, the danger cue, and the Chase and Survival scenes
 // from the start screen. A big rival beside the player (tests/scenes/test-engulf.json) hunts it:
 // it is marked red while it could eat the player, says "Engulfing you!" once it starts, and the
-// round ends "Engulfed!". Red pixels are counted in the page (no image library in Node).
+// round ends "Engulfed!". Red pixels are counted in Node from the screenshot (tests/e2e/png.ts).
 import { expect, test } from '@playwright/test';
-import { openAt, saturatedPixels, snap, until } from './game_helpers';
+import { openAt, snap, until } from './game_helpers';
+import { saturatedPixels } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
 
@@ -63,7 +64,7 @@ test('a big rival is marked red, hunts the player, shows "Engulfing you!" and th
   expect(s0.rivals[0]!.canEatPlayer).toBe(true);
   expect(s0.rivals[1]!.playerCanEat).toBe(true);
   await until(page, (x) => x.dangerMarkers === 1 && x.frame > 2, null, 20_000, 'the danger arrow drawn');
-  expect(await saturatedPixels(page, await picture('danger-marker.png'), 'red'), 'a red arrow over the big rival').toBeGreaterThan(150);
+  expect(saturatedPixels(await picture('danger-marker.png'), 'red'), 'a red arrow over the big rival').toBeGreaterThan(150);
 
   // The player stays put; the rival comes for it.
   const pulling = await until(page, (x) => x.playerEngulfed.being, null, 120_000, 'the rival starts to engulf the player');

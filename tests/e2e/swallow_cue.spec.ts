@@ -7,6 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { Snapshot } from '../../web/src/app/snapshot';
 import { openAt, snap, until } from './game_helpers';
+import { changedPixels } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
 
@@ -41,46 +42,6 @@ async function step(page: Page, n: number): Promise<Snapshot> {
   const s = await until(page, (x, want) => x.frame >= want, f + n, 20_000, `${n} steps`);
   await page.waitForTimeout(250); // the frame that draws it
   return s;
-}
-
-interface Rect {
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-}
-
-/** Pixels inside `rect`, and outside it, whose colour differs between two screenshots (by more
- * than PNG and compositing noise). The paused view holds still, grain included. */
-async function changedPixels(page: Page, a: Buffer, b: Buffer, rect: Rect): Promise<{ inside: number; outside: number }> {
-  return page.evaluate(
-    async ({ a, b, rect }) => {
-      const read = async (b64: string) => {
-        const img = new Image();
-        img.src = `data:image/png;base64,${b64}`;
-        await img.decode();
-        const c = document.createElement('canvas');
-        c.width = img.width;
-        c.height = img.height;
-        const g = c.getContext('2d')!;
-        g.drawImage(img, 0, 0);
-        return { w: c.width, d: g.getImageData(0, 0, c.width, c.height).data };
-      };
-      const [p, q] = [await read(a), await read(b)];
-      let inside = 0,
-        outside = 0;
-      for (let i = 0; i < p.d.length; i += 4) {
-        const d = Math.max(Math.abs(p.d[i]! - q.d[i]!), Math.abs(p.d[i + 1]! - q.d[i + 1]!), Math.abs(p.d[i + 2]! - q.d[i + 2]!));
-        if (d <= 8) continue;
-        const x = (i / 4) % p.w,
-          y = Math.floor(i / 4 / p.w);
-        if (x >= rect.x && x < rect.x + rect.w && y >= rect.y && y < rect.y + rect.h) inside++;
-        else outside++;
-      }
-      return { inside, outside };
-    },
-    { a: a.toString('base64'), b: b.toString('base64'), rect },
-  );
 }
 
 /** Turns reduced motion on or off in the settings (which switches the juice off or on), opened
@@ -124,7 +85,7 @@ for (const optics of ['brightfield', 'phase', 'darkfield', 'dic'] as const) {
     await setReducedMotion(page, true);
     expect((await snap(page)).swallowCues, 'reduced motion: no cue').toEqual([]);
     const without = await page.screenshot({ path: testInfo.outputPath(`${optics}-during-without.png`) });
-    const cueOnly = await changedPixels(page, withCue, without, region);
+    const cueOnly = changedPixels(withCue, without, region); // the paused view holds still, grain included
     await setReducedMotion(page, false);
     let s = await snap(page);
     expect(s.state).toBe('paused');
@@ -139,7 +100,7 @@ for (const optics of ['brightfield', 'phase', 'darkfield', 'dic'] as const) {
     expect(s.swallowCues, 'over after 0.8 s of the slide').toEqual([]);
     const after = await page.screenshot({ path: testInfo.outputPath(`${optics}-after.png`) });
     await setReducedMotion(page, true);
-    const afterOff = await changedPixels(page, after, await page.screenshot(), region);
+    const afterOff = changedPixels(after, await page.screenshot(), region);
     console.log(
       `${optics}: pixels the cue changes round the swallow ${cueOnly.inside} of ${area}, elsewhere ${cueOnly.outside}; after it ${afterOff.inside}, ${afterOff.outside}`,
     );
