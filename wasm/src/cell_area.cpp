@@ -40,15 +40,7 @@ void CellArea::attach(const std::vector<b2Body*>& links) {
     return;
   }
   // Both lobes hold the waist's two links: each loop is closed by the chord between them.
-  std::vector<b2Body*> lobes[2];
-  for (size_t k = a;; k = (k + 1) % n) {
-    lobes[0].push_back(links[k]);
-    if (k == b) break;
-  }
-  for (size_t k = b;; k = (k + 1) % n) {
-    lobes[1].push_back(links[k]);
-    if (k == a) break;
-  }
+  const auto lobes = chordLoops(links, a, b);
   joint_ = hold(lobes[0], share_ * target());
   lobe_ = hold(lobes[1], (1 - share_) * target());
 }

@@ -137,19 +137,7 @@ std::unique_ptr<Amoeba> Amoeba::divide(size_t i, size_t j, uint32_t id) {
 
 void Amoeba::pinch(size_t i, size_t j) {
   if (!area_) return;
-  const size_t n = outline_.size();
-  std::vector<b2Vec2> lobes[2];
-  for (size_t k = i;; k = (k + 1) % n) {
-    lobes[0].push_back(outline_[k]);
-    if (k == j) break;
-  }
-  for (size_t k = j;; k = (k + 1) % n) {
-    lobes[1].push_back(outline_[k]);
-    if (k == i) break;
-  }
-  const float a0 = std::fmax(0.0f, polygonArea(lobes[0].data(), lobes[0].size()));
-  const float a1 = std::fmax(0.0f, polygonArea(lobes[1].data(), lobes[1].size()));
-  area_->pinch(links_, links_[i], links_[j], a0 + a1 > 0 ? a0 / (a0 + a1) : 0.5f);
+  area_->pinch(links_, links_[i], links_[j], chordShare(outline_, i, j));
 }
 
 void Amoeba::unpinch() {

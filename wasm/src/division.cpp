@@ -69,16 +69,7 @@ void halves(const Amoeba& cell, size_t i, size_t j, std::vector<b2Vec2> out[2]) 
 
 // A chord i-j that cuts the outline into two simple loops with 30-70 % of the area each.
 bool fairCut(const std::vector<b2Vec2>& o, size_t i, size_t j) {
-  const size_t n = o.size();
-  std::vector<b2Vec2> halves[2];
-  for (size_t k = i;; k = (k + 1) % n) {
-    halves[0].push_back(o[k]);
-    if (k == j) break;
-  }
-  for (size_t k = j;; k = (k + 1) % n) {
-    halves[1].push_back(o[k]);
-    if (k == i) break;
-  }
+  const auto halves = chordLoops(o, i, j);
   float area[2];
   for (int h = 0; h < 2; ++h) {
     if (halves[h].size() < 8 || !isSimplePolygon(halves[h].data(), halves[h].size())) return false;
@@ -210,20 +201,7 @@ void Division::drawFurrow(Furrow& f, Amoeba& cell, b2World& world, size_t i, siz
 void Division::planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j) {
   // Each side grows toward what the growth law gives a cell of its share of the area (the chord
   // i-j cuts the outline in two).
-  const std::vector<b2Vec2>& o = cell.outline();
-  const size_t n = o.size();
-  std::vector<b2Vec2> kept, given;
-  for (size_t k = i;; k = (k + 1) % n) {
-    kept.push_back(o[k]);
-    if (k == j) break;
-  }
-  for (size_t k = j;; k = (k + 1) % n) {
-    given.push_back(o[k]);
-    if (k == i) break;
-  }
-  const float ak = std::fmax(0.0f, polygonArea(kept.data(), kept.size()));
-  const float ag = std::fmax(0.0f, polygonArea(given.data(), given.size()));
-  const double share = ak + ag > 0 ? ak / (ak + ag) : 0.5;
+  const double share = chordShare(cell.outline(), i, j);
   f.want[0] = cell.linkTargetForShare(share) + 1;
   f.want[1] = cell.linkTargetForShare(1 - share) + 1;
 }

@@ -149,4 +149,11 @@ bool isSimplePolygon(const b2Vec2* v, size_t n, size_t crossing[2]) {
   return true;
 }
 
+float chordShare(const std::vector<b2Vec2>& outline, size_t i, size_t j) {
+  const auto loops = chordLoops(outline, i, j);
+  const float a0 = std::fmax(0.0f, polygonArea(loops[0].data(), loops[0].size()));
+  const float a1 = std::fmax(0.0f, polygonArea(loops[1].data(), loops[1].size()));
+  return a0 + a1 > 0 ? a0 / (a0 + a1) : 0.5f;
+}
+
 } // namespace phago

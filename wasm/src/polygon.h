@@ -1,6 +1,7 @@
 // Geometry of closed outlines given as vertex runs (chain body centres).
 #pragma once
 #include <Box2D/Box2D.h>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -39,5 +40,25 @@ b2Vec2 polygonCentroid(const b2Vec2* vertices, size_t count);
 // sorted by their left end, each tested only against those overlapping it in x, so an outline of
 // short edges (a chain) costs about n log n. On failure `crossing` gets the two edges' first vertices.
 bool isSimplePolygon(const b2Vec2* vertices, size_t count, size_t crossing[2] = nullptr);
+
+// The two loops the chord i-j cuts a closed outline (or the chain of links along it) into, both
+// closed by the chord: i..j and j..i, each holding i and j.
+template <class T> std::array<std::vector<T>, 2> chordLoops(const std::vector<T>& loop, size_t i, size_t j) {
+  const size_t n = loop.size();
+  std::array<std::vector<T>, 2> out;
+  for (size_t k = i;; k = (k + 1) % n) {
+    out[0].push_back(loop[k]);
+    if (k == j) break;
+  }
+  for (size_t k = j;; k = (k + 1) % n) {
+    out[1].push_back(loop[k]);
+    if (k == i) break;
+  }
+  return out;
+}
+
+// The share of the outline's area on the i..j side of the chord i-j (chordLoops), 0.5 if neither
+// loop has any.
+float chordShare(const std::vector<b2Vec2>& outline, size_t i, size_t j);
 
 } // namespace phago
