@@ -3,7 +3,7 @@
 // paramecium pushed into is swallowed whole (the thesis's Figure 4.4 situation, screenshotted).
 // No particle leaks and nothing enters improperly along the way.
 import { expect, test } from '@playwright/test';
-import { holdKey, openAt, pastTarget, snap, steer, until } from './game_helpers';
+import { holdKey, openAt, pastNearestAgar, pastNearestParamecium, snap, steer, until } from './game_helpers';
 
 test.use({ viewport: { width: 640, height: 400 } });
 
@@ -14,13 +14,7 @@ test('steering into the nearest agar raises absorbed; holding Q raises consumed 
   expect(s0.nearestAgar).not.toBeNull();
   const area0 = s0.player!.area;
 
-  const inside = await steer(
-    page,
-    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
-    (s) => s.absorbed.agar >= 1,
-    60_000,
-    'absorbing agar',
-  );
+  const inside = await steer(page, pastNearestAgar, (s) => s.absorbed.agar >= 1, 60_000, 'absorbing agar');
   expect(inside.absorbed.agar).toBeGreaterThanOrEqual(1);
   expect(inside.consumed.agar).toBe(0);
   expect(inside.player!.area, 'absorbing alone does not grow the cell').toBeCloseTo(area0, 3);
@@ -41,13 +35,7 @@ test('a small paramecium pushed into is swallowed whole, then consumed (Figure 4
   expect(s0.nearestRigidCell?.absorbable, 'the player is large enough for it').toBe(true);
   const area0 = s0.player!.area;
 
-  const inside = await steer(
-    page,
-    (s) => (s.nearestRigidCell ? pastTarget(s, s.nearestRigidCell.x, s.nearestRigidCell.y, 3) : s.player),
-    (s) => s.absorbed.rigidCells >= 1,
-    90_000,
-    'swallowing the paramecium',
-  );
+  const inside = await steer(page, pastNearestParamecium, (s) => s.absorbed.rigidCells >= 1, 90_000, 'swallowing the paramecium');
   expect(inside.absorbed.rigidCells).toBe(1);
   expect(inside.improper).toBe(0);
   await page.waitForTimeout(400);

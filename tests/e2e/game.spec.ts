@@ -5,7 +5,7 @@
 // Headless Chromium renders in software, so rounds are short (?timeLimit=) and the scene is small
 // (tests/scenes/test-feed.json: agar right in front of the player).
 import { expect, test } from '@playwright/test';
-import { holdKey, openAt, pastTarget, simSeconds, snap, steer, until } from './game_helpers';
+import { holdKey, openAt, pastNearestAgar, simSeconds, snap, steer, until } from './game_helpers';
 import { greenPixels } from './png';
 
 // Small enough that SwiftShader keeps ~20-30 physics steps a second.
@@ -59,13 +59,7 @@ test('consuming agar raises the score by the documented amount; at zero the roun
   expect(s0.best).toBe(0);
 
   // Steer into the nearest agar until it is inside: absorbing alone scores nothing.
-  const absorbed = await steer(
-    page,
-    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
-    (s) => s.absorbed.agar >= 1,
-    60_000,
-    'absorbing agar',
-  );
+  const absorbed = await steer(page, pastNearestAgar, (s) => s.absorbed.agar >= 1, 60_000, 'absorbing agar');
   expect(absorbed.score, 'absorbing does not score').toBe(0);
 
   // Hold Q: consumption scores 10 points per agar.

@@ -74,6 +74,12 @@ export function pastTarget(s: Snapshot, tx: number, ty: number, beyond = 4): { x
   return { x: tx + (dx / d) * beyond, y: ty + (dy / d) * beyond };
 }
 
+/** steer's target into the nearest agar pellet, while there is one. */
+export const pastNearestAgar = (s: Snapshot) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null);
+
+/** steer's target 3 units past the nearest paramecium's centre (the player stays put without one). */
+export const pastNearestParamecium = (s: Snapshot) => (s.nearestRigidCell ? pastTarget(s, s.nearestRigidCell.x, s.nearestRigidCell.y, 3) : s.player);
+
 /** Holds the left mouse button and keeps moving the cursor to `target(snapshot)` (world units)
  * until `done(snapshot)` holds; releases the button at the end. */
 export async function steer(

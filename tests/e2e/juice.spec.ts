@@ -3,7 +3,7 @@
 // motion (or the effects setting off) neither shows. Short rounds on the small test dish
 // (tests/scenes/test-feed.json), as in game.spec.ts.
 import { expect, test } from '@playwright/test';
-import { holdKey, openAt, pastTarget, snap, steer, until } from './game_helpers';
+import { holdKey, openAt, pastNearestAgar, snap, steer, until } from './game_helpers';
 import { edgeAndMiddleLuminance } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
@@ -12,13 +12,7 @@ test('the score pulses on a gain, the vignette tightens in the last seconds and 
   await openAt(page, '/?mode=game&scene=test-feed&timeLimit=14&seed=3');
   const vignette = page.locator('#hud-vignette');
   await expect(vignette, 'no vignette while more than ten seconds are left').toBeHidden();
-  await steer(
-    page,
-    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
-    (s) => s.absorbed.agar >= 1 || s.state === 'over',
-    60_000,
-    'absorbing agar',
-  );
+  await steer(page, pastNearestAgar, (s) => s.absorbed.agar >= 1 || s.state === 'over', 60_000, 'absorbing agar');
   await page.screenshot({ path: testInfo.outputPath('swallow-glow.png') });
   await holdKey(page, 'q', (s) => s.score > 0 || s.state === 'over', 45_000, 'consuming agar');
   expect((await snap(page)).score).toBeGreaterThan(0);

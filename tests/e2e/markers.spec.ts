@@ -3,7 +3,7 @@
 // shows none before or once it is eaten, with the key label above it. Amber and white pixels are
 // counted in Node from the screenshots (tests/e2e/png.ts).
 import { expect, test } from '@playwright/test';
-import { holdKey, openAt, pastTarget, steer, until } from './game_helpers';
+import { holdKey, openAt, pastNearestParamecium, steer, until } from './game_helpers';
 import { saturatedPixels } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
@@ -17,13 +17,7 @@ test('the consumption marker goes over the paramecium the player swallowed, foun
   const before = await picture('before.png');
   expect(saturatedPixels(before, 'amber'), 'no marker before anything is inside').toBeLessThan(5);
   expect(saturatedPixels(before, 'white'), 'no key label before anything is inside').toBeLessThan(5);
-  const inside = await steer(
-    page,
-    (s) => (s.nearestRigidCell ? pastTarget(s, s.nearestRigidCell.x, s.nearestRigidCell.y, 3) : s.player),
-    (s) => s.absorbed.rigidCells >= 1,
-    90_000,
-    'swallowing the paramecium',
-  );
+  const inside = await steer(page, pastNearestParamecium, (s) => s.absorbed.rigidCells >= 1, 90_000, 'swallowing the paramecium');
   expect(inside.absorbed.rigidCells).toBe(1);
   await page.waitForTimeout(400);
   const marker = await picture('marker.png');

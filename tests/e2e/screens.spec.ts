@@ -3,7 +3,7 @@
 // its Back button (and focus ring) in view and nothing showing through; a touch screen sees touch
 // words, not key caps, and a dimmed EAT button while there is nothing to eat; the canvas has a name.
 import { expect, test } from '@playwright/test';
-import { openAt, pastTarget, snap, steer, until } from './game_helpers';
+import { openAt, pastNearestAgar, snap, steer, until } from './game_helpers';
 
 test.describe('a short round', () => {
   // Small enough that SwiftShader keeps ~20-30 physics steps a second.
@@ -20,13 +20,7 @@ test.describe('a short round', () => {
     await page.keyboard.up('q');
     await expect(page.locator('#hud-tip')).not.toHaveText(/^Nothing inside/);
 
-    await steer(
-      page,
-      (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
-      (s) => s.absorbed.agar >= 1,
-      60_000,
-      'absorbing agar',
-    );
+    await steer(page, pastNearestAgar, (s) => s.absorbed.agar >= 1, 60_000, 'absorbing agar');
     expect((await snap(page)).hints).toBe(true);
     const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');
     expect(over.absorbed.agar, 'agar still inside at the end').toBeGreaterThanOrEqual(1);

@@ -2,7 +2,7 @@
 // M and the HUD's speaker button mute, reduced motion does not silence it, and a browser without
 // Web Audio still plays; a real round schedules the sounds of what happens in it.
 import { expect, test, type Page } from '@playwright/test';
-import { canvasBox, holdKey, openAt, pastTarget, steer, until } from './game_helpers';
+import { canvasBox, holdKey, openAt, pastNearestAgar, steer, until } from './game_helpers';
 import { collectErrors, mainCanvas, snapshot, waitForRunning, waitSimSeconds } from './helpers';
 
 /** Counts AudioContext constructions on the page (window.__audioContexts). */
@@ -92,13 +92,7 @@ test('a real round sounds: contact and the agar swallow, the digest tone while Q
   const box = await canvasBox(page);
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2); // the gesture
   await expect.poll(async () => (await audio(page)).audio, { timeout: 5000 }).toBe('running');
-  await steer(
-    page,
-    (s) => (s.nearestAgar ? pastTarget(s, s.nearestAgar.x, s.nearestAgar.y) : null),
-    (s) => s.absorbed.agar >= 1 || s.state === 'over',
-    60_000,
-    'absorbing agar',
-  );
+  await steer(page, pastNearestAgar, (s) => s.absorbed.agar >= 1 || s.state === 'over', 60_000, 'absorbing agar');
   await holdKey(page, 'q', (s) => s.consumed.agar >= 1 || s.state === 'over', 45_000, 'consuming agar');
   const over = await until(page, (s) => s.state === 'over', null, 60_000, 'round over');
   expect(over.consumed.agar, 'the round ate agar (else the cues below are not reached)').toBeGreaterThanOrEqual(1);
