@@ -132,12 +132,7 @@ TEST(Area, GrowthRaisesTheTargetSmoothlyAndTheChainFollows) {
 
 TEST(Area, ConsumingWhatIsInsideNeverShrinksTheCell) {
   // A line of agar ahead; the player crawls along it consuming as it goes (as Stress does).
-  std::string at = "[";
-  for (int i = 0; i < 10; ++i) at += (i ? "," : "") + std::string("[") + std::to_string(-30 + 3.5 * i) + ",0]";
-  at += "]";
-  auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":80},
-    "amoebas":[{"x":-50,"y":0,"radius":9,"player":true,"speed":4}],
-    "agar":[{"at":)" + at + R"(,"radius":0.7}]})");
+  auto world = makeWorld(agarLineScene(10));
   const Amoeba& a = *world->player();
   const float target0 = a.areaConstraint()->cytoplasm();
   float last = target0;

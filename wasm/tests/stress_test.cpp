@@ -52,12 +52,7 @@ TEST(Stress, SecondRigidCellPushedWhileOneIsInsideStaysOutside) {
 
 TEST(Stress, EatingAgarAfterAgarGrowsTheCellWithoutALeak) {
   // A line of agar ahead; the player crawls along it consuming as it goes.
-  std::string at = "[";
-  for (int i = 0; i < 24; ++i) at += (i ? "," : "") + std::string("[") + std::to_string(-30 + 3.5 * i) + ",0]";
-  at += "]";
-  auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":80},
-    "amoebas":[{"x":-50,"y":0,"radius":9,"player":true,"speed":4}],
-    "agar":[{"at":)" + at + R"(,"radius":0.7}],"absorption":{"growth":3}})");
+  auto world = makeWorld(agarLineScene(24, R"(,"absorption":{"growth":3})"));
   const Amoeba& cell = *world->player();
   const float area0 = cell.area();
   const size_t links0 = cell.links().size();

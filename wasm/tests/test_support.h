@@ -72,6 +72,18 @@ inline std::string lonePlayerScene(const std::string& extra = "") {
          extra + "}";
 }
 
+// The player amoeba at (-50, 0) of a 160 x 80 dish with a line of `pellets` agar pellets ahead of
+// it, 3.5 apart from (-30, 0), to crawl along eating; `extra` goes after the agar.
+inline std::string agarLineScene(int pellets, const std::string& extra = "") {
+  std::string at = "[";
+  for (int i = 0; i < pellets; ++i) at += (i ? "," : "") + std::string("[") + std::to_string(-30 + 3.5 * i) + ",0]";
+  at += "]";
+  return R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":80},
+    "amoebas":[{"x":-50,"y":0,"radius":9,"player":true,"speed":4}],
+    "agar":[{"at":)" +
+         at + R"(,"radius":0.7}])" + extra + "}";
+}
+
 // The quality levels of public/quality.json, in file order.
 inline std::vector<QualitySpec> levels() {
   std::ifstream in(paths::quality);
