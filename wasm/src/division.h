@@ -5,7 +5,8 @@
 // and when the pairs meet the chain is cut into two loops (Amoeba::divide). Two of the player's
 // cells that touch, both past the cooldown, draw the two touching pairs of links together and join
 // into one loop (Amoeba::fuse); over slimTime the joined chain's two membranes are then drawn in to
-// one cell's and the surplus links shed (Amoeba::settleMembrane). The chain surgery happens between steps (cell_surgery.cpp).
+// one cell's and the surplus links shed (Amoeba::settleMembrane). The chain surgery happens between steps (cell_surgery.cpp);
+// the furrow is in furrow.cpp, the zipper and the drawing in in fusion.cpp.
 // AI amoeboid cells (rivals and the others) divide the same way, on their own, once they grow past
 // their spec's divideAt; they never fuse. No division takes the dish past division.maxAmoebas cells.
 #pragma once
@@ -79,6 +80,14 @@ private:
     float from; // the rest length when the drawing in began
   };
 
+  // A furrow or zipper that has not closed this long after its schedule gives up rather than
+  // cut a chain across a gap its links cannot span.
+  static constexpr float kGrace = 0.6f;
+
+  static size_t indexOf(const Amoeba& cell, const b2Body* link);
+  static bool passingGate(const Population& pop, const Amoeba& cell);
+  static bool holdingStill(const Population& pop, const Amoeba& cell);
+  static bool swallowing(const Population& pop, const Amoeba& cell);
   bool slimming(uint32_t cell) const;
   bool bigEnough(const Amoeba& cell) const; // each daughter at least minArea, enough links for two loops
   bool roomInDish(const Population& pop) const; // cells plus furrows under way below maxAmoebas
@@ -87,6 +96,9 @@ private:
   static void planMembrane(const Amoeba& cell, Furrow& f, size_t i, size_t j);
   static void growMembrane(Furrow& f, Amoeba& cell);
   static void steerHeld(Population& pop, const Amoeba& cell, const Furrow& f);
+  void closeFurrows(Population& pop, b2World& world, uint32_t& nextId, float dt, double time, EventList& events);
+  void closeZippers(Population& pop, b2World& world, float dt, EventList& events);
+  void slimFused(Population& pop, float dt);
   bool tryZipper(Population& pop, Amoeba& a, Amoeba& b, b2World& world, double time);
   static Pull pull(b2World& world, b2Body* a, b2Body* b, float hz);
   static void draw(std::vector<Pull>& pulls, float rest, float t);
