@@ -1,105 +1,15 @@
-// Cell division and fusion (issue 16) on the real core: a split press cuts the player's cell in
-// two and two of its cells that touch after the cooldown join again. Every step of every test
-// keeps all invariants (invariants.h: no particle outside its cell, no self-crossing outline,
-// links within their caps) and no improper entry.
+// Cell division (issue 16) on the real core: a split press cuts the player's cell in two, its
+// furrow keeping each lobe's share of the area and growing each daughter's membrane; fusion is in
+// fusion_test.cpp. Every step of every test keeps all invariants (invariants.h: no particle
+// outside its cell, no self-crossing outline, links within their caps) and no improper entry.
 #include <algorithm>
 #include <cmath>
 
-#include "invariants.h"
-#include "polygon.h"
-#include "test_support.h"
+#include "division_support.h"
 #include "wanderer.h"
 
 using namespace phago;
 using namespace phago::test;
-
-namespace {
-
-// The player's cells now.
-std::vector<const Amoeba*> playerCells(const World& w) {
-  std::vector<const Amoeba*> out;
-  for (const auto& a : w.amoebas())
-    if (a->isPlayer()) out.push_back(a.get());
-  return out;
-}
-
-float chainArea(const Amoeba& a) { return polygonArea(a.outline().data(), a.outline().size()); }
-
-// Steps once with `goal` and `buttons`, checking the invariants; false (with a failure) on a violation.
-bool stepChecked(World& w, b2Vec2 goal, uint32_t buttons, int& step) {
-  w.setInput(goal, buttons);
-  w.step(1);
-  ++step;
-  if (auto v = checkInvariants(w)) {
-    ADD_FAILURE() << describe(*v) << " at step " << step;
-    return false;
-  }
-  if (w.absorption().improperEntries() != 0) {
-    ADD_FAILURE() << "improper entry at step " << step;
-    return false;
-  }
-  return true;
-}
-
-// Presses split once (one step), then holds still; steps until the player has `cells` cells or
-// `seconds` pass. Returns the simulated time it took, or a negative number.
-double splitUntil(World& w, b2Vec2 goal, size_t cells, double seconds) {
-  int step = 0;
-  const double start = w.time();
-  if (!stepChecked(w, goal, PHAGO_BUTTON_SPLIT, step)) return -1;
-  while (w.time() - start < seconds) {
-    if (playerCells(w).size() == cells) return w.time() - start;
-    if (!stepChecked(w, goal, 0, step)) return -1;
-  }
-  return playerCells(w).size() == cells ? w.time() - start : -1;
-}
-
-// The demo's starting cell, its fuse cooldown shortened so a test can wait it out.
-std::string demoWith(const std::string& division) {
-  std::string s = readScene("demo");
-  const size_t brace = s.rfind('}');
-  return s.substr(0, brace) + R"(,"division":)" + division + "}";
-}
-
-struct Before {
-  int32_t particles;
-  float chainArea, cellArea;
-};
-
-Before measureBefore(const World& w) {
-  const Amoeba& p = *w.player();
-  return {w.particleCount(), chainArea(p), p.area()};
-}
-
-// Areas conserved within 2 %, each daughter 40-60 % of its parent, the particle count exact.
-void expectFairSplit(const World& w, const Before& before) {
-  const auto cells = playerCells(w);
-  ASSERT_EQ(cells.size(), 2u);
-  EXPECT_EQ(w.particleCount(), before.particles);
-  const float chain = chainArea(*cells[0]) + chainArea(*cells[1]);
-  EXPECT_NEAR(chain / before.chainArea, 1.0f, 0.02f) << "chain areas " << chainArea(*cells[0]) << " + " << chainArea(*cells[1]);
-  EXPECT_NEAR((cells[0]->area() + cells[1]->area()) / before.cellArea, 1.0f, 0.02f);
-  for (const Amoeba* c : cells) {
-    EXPECT_GE(c->area() / before.cellArea, 0.4f);
-    EXPECT_LE(c->area() / before.cellArea, 0.6f);
-    EXPECT_GE(chainArea(*c) / chain, 0.4f);
-    EXPECT_LE(chainArea(*c) / chain, 0.6f);
-    EXPECT_NEAR(c->areaConstraint()->target() / chainArea(*c), 1.0f, 0.05f) << "cell " << c->id();
-  }
-}
-
-// Steps until the player's cells are one again or `seconds` pass, steering all at `goal`.
-double fuseUntil(World& w, b2Vec2 goal, double seconds) {
-  int step = 0;
-  const double start = w.time();
-  while (w.time() - start < seconds) {
-    if (playerCells(w).size() == 1) return w.time() - start;
-    if (!stepChecked(w, goal, PHAGO_BUTTON_MOVE, step)) return -1;
-  }
-  return playerCells(w).size() == 1 ? w.time() - start : -1;
-}
-
-} // namespace
 
 TEST(Division, SimulationCellSplitsWithin2sConservingAreaAndParticles) {
   auto w = makeWorld(readScene("demo"));
@@ -141,35 +51,6 @@ TEST(Division, GameCellMustGrowBeforeItCanDivide) {
   while (cell.growing()) ASSERT_TRUE(stepChecked(*w, cell.centroid(), 0, step));
   EXPECT_TRUE(w->division().canDivide(w->population(), cell)) << "area " << cell.area();
   EXPECT_GT(splitUntil(*w, cell.centroid() + b2Vec2(20, 0), 2, 2.0), 0);
-}
-
-TEST(Division, SisterCellsThatTouchAfterTheCooldownFuseBack) {
-  auto w = makeWorld(demoWith(R"({"fuseAfter":3})"));
-  const b2Vec2 aside = w->player()->centroid() + b2Vec2(30, 0);
-  const Before before = measureBefore(*w);
-  ASSERT_GT(splitUntil(*w, aside, 2, 2.0), 0);
-  const double divided = w->time();
-  // Steered at one point, the daughters crowd together and touch; none fuses before the cooldown.
-  const b2Vec2 goal = w->player()->centroid() + b2Vec2(0, 25);
-  const double took = fuseUntil(*w, goal, 12);
-  ASSERT_GT(took, 0) << "no fusion";
-  EXPECT_GE(w->time() - divided, 3.0);
-  EXPECT_EQ(w->particleCount(), before.particles);
-  int step = 0;
-  for (int i = 0; i < 90; ++i) ASSERT_TRUE(stepChecked(*w, goal, 0, step));
-  EXPECT_NEAR(chainArea(*w->player()) / before.chainArea, 1.0f, 0.02f);
-  EXPECT_NEAR(w->player()->area() / before.cellArea, 1.0f, 0.02f);
-}
-
-TEST(Division, FusionJoinsWithin2sOfTouching) {
-  auto w = makeWorld(demoWith(R"({"fuseAfter":0})"));
-  ASSERT_GT(splitUntil(*w, w->player()->centroid() + b2Vec2(30, 0), 2, 2.0), 0);
-  // With no cooldown the sisters, still touching at the seam, start fusing at once.
-  int step = 0;
-  const double start = w->time();
-  while (playerCells(*w).size() == 2 && w->time() - start < 2.0)
-    ASSERT_TRUE(stepChecked(*w, w->player()->centroid(), 0, step));
-  EXPECT_EQ(playerCells(*w).size(), 1u) << "still two cells after 2 s";
 }
 
 TEST(Division, SplitAndFuseAtEveryQualityLevel) {
@@ -315,45 +196,12 @@ TEST(Division, ReplayWithDivisionsReachesTheSameHash) {
 
 namespace {
 
-// The chain's length over `reserve` times the circumference of a circle of its area: the same for a cell
-// whose membrane is what the growth law gives its cytoplasm (the starting cell's), about sqrt 2
-// for a chain that holds two cells' membranes.
-float membraneRatio(const Amoeba& a) {
-  const auto& o = a.outline();
-  float perimeter = 0;
-  for (size_t k = 0; k < o.size(); ++k) perimeter += (o[(k + 1) % o.size()] - o[k]).Length();
-  return perimeter / (a.spec().chain.reserve * 2 * std::sqrt(b2_pi * chainArea(a)));
-}
-
 // The area target a cell holds for the amoebas it has engulfed (CellArea::Held::room). Not the
 // target less its particles' share: a daughter's cytoplasm target is its loop's, which its
 // particles need not fill alike.
 float heldRoom(const Amoeba& a) { return a.areaConstraint()->held().room; }
 
 } // namespace
-
-TEST(Division, AFusedCellShedsTheSecondMembraneToWithin5PercentOfOneCells) {
-  auto w = makeWorld(demoWith(R"({"fuseAfter":0})"));
-  const Before before = measureBefore(*w);
-  const float parent = membraneRatio(*w->player());
-  ASSERT_GT(splitUntil(*w, w->player()->centroid() + b2Vec2(30, 0), 2, 2.0), 0);
-  ASSERT_GT(fuseUntil(*w, w->player()->centroid(), 2.0), 0);
-  const float fused = membraneRatio(*w->player());
-  const size_t fusedLinks = w->player()->links().size();
-  int step = 0;
-  for (int i = 0; i < 240; ++i) ASSERT_TRUE(stepChecked(*w, w->player()->centroid(), 0, step));
-  const float settled = membraneRatio(*w->player());
-  std::printf("membrane / (reserve x circumference of the area): parent %.3f, fused %.3f (%zu links), 4 s later %.3f (%zu links)\n",
-              parent, fused, fusedLinks, settled, w->player()->links().size());
-  // Against the parent's own ratio: the cortex draws a free cell's outline in below its membrane's
-  // rest length (docs/scenes.md), so a single cell's ratio is under 1.
-  EXPECT_GT(fused / parent, 1.25f) << "the joined chain holds both membranes";
-  EXPECT_NEAR(settled / parent, 1.0f, 0.05f);
-  EXPECT_LT(w->player()->links().size(), fusedLinks * 4 / 5) << "the surplus links were shed";
-  EXPECT_EQ(w->particleCount(), before.particles);
-  EXPECT_EQ(w->particlesOutside(), 0u);
-  EXPECT_NEAR(chainArea(*w->player()) / before.chainArea, 1.0f, 0.02f);
-}
 
 TEST(Division, AnEngulfedRivalGoesWithItsRoomToTheDaughterHoldingIt) {
   // The player engulfs a small rival that cannot move (speed 0), then divides while holding it.
@@ -406,12 +254,7 @@ bool furrowEnds(World& w, const Amoeba& cell, size_t& i, size_t& j) {
 
 // The chain area of the loop i..j of `cell`'s outline, closed by the chord j-i.
 float lobeArea(const Amoeba& cell, size_t i, size_t j) {
-  const auto& o = cell.outline();
-  std::vector<b2Vec2> lobe;
-  for (size_t k = i;; k = (k + 1) % o.size()) {
-    lobe.push_back(o[k]);
-    if (k == j) break;
-  }
+  const std::vector<b2Vec2> lobe = chordLoops(cell.outline(), i, j)[0];
   return polygonArea(lobe.data(), lobe.size());
 }
 
