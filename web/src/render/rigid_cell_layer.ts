@@ -19,33 +19,16 @@ import { Container } from './pixi';
 import type { StateBuffer } from '../core/state_buffer';
 import { Section, SoftBodyKind, SoftBodyWord, Stage, VertexWord } from '../core/state_layout';
 import type { Atlas, RegionName } from './atlas';
-import {
-  beatPhase,
-  ciliaSites,
-  ciliumPose,
-  ORGANELLES,
-  outlineUV,
-  silhouette,
-  TAU,
-  textureAngle,
-  vacuoleFill,
-  type CiliumSite,
-  type EllipseUV,
-  type Orientation,
-} from './paramecium';
+import { ciliaSites, ORGANELLES, outlineUV, silhouette, TAU, textureAngle, vacuoleFill, type CiliumSite, type EllipseUV, type Orientation } from './paramecium';
 import { hash01 } from './rng';
 import { white } from './colour';
 import { TransmissionMesh } from './transmission_mesh';
+import { CILIA_ALPHA, CILIUM_LENGTH, CILIUM_MIN_PX, CILIUM_VERTICES, CILIUM_WIDTH, ciliaTopology, writeCilia } from './cilia_mesh';
 
 /** Cilia per unit of outline length. */
 const CILIA_PER_UNIT = 5.5;
 const CILIA_MIN = 24;
 const CILIA_MAX = 280;
-/** Cilium length (world units at full scale) and the thinnest it is drawn, in CSS pixels. */
-const CILIUM_LENGTH = 0.42;
-const CILIUM_WIDTH = 0.07;
-const CILIUM_MIN_PX = 1.4;
-const CILIA_ALPHA = 0.3;
 /** Seconds of the cross-fade when the front swaps ends. */
 const TURN_SECONDS = 0.55;
 /** Organelle quads per orientation: nucleus, 2 vacuoles, 2 rosettes, cyclosis food vacuoles. */
@@ -71,22 +54,6 @@ interface CellLook {
   /** Per site and orientation: where its base sits, as a fraction of the outline radius. */
   bases: [Float32Array, Float32Array];
 }
-
-/** The beat as a table over one cycle: cos and sin of the base segment's angle and of the tip's
- * (base angle plus bend), so a frame's cilia cost no trigonometry. */
-const POSE_STEPS = 128;
-const POSES = (() => {
-  const out = new Float32Array(POSE_STEPS * 4);
-  const pose = { angle: 0, bend: 0 };
-  for (let i = 0; i < POSE_STEPS; i++) {
-    ciliumPose(i / POSE_STEPS, pose);
-    out[i * 4] = Math.cos(pose.angle);
-    out[i * 4 + 1] = Math.sin(pose.angle);
-    out[i * 4 + 2] = Math.cos(pose.angle + pose.bend);
-    out[i * 4 + 3] = Math.sin(pose.angle + pose.bend);
-  }
-  return out;
-})();
 
 /** Where one cell's vertices lie in the shared mesh (set by the topology pass). */
 interface Block {
@@ -174,7 +141,7 @@ export class RigidCellLayer {
     const stage = u[r + SoftBodyWord.stage]!,
       scale = f[r + SoftBodyWord.scale]!;
     const look = b.look;
-    const setEnd = b.cilia + b.ciliaCount * 6;
+    const setEnd = b.cilia + b.ciliaCount * CILIUM_VERTICES;
 
     // Off screen: collapse the block (no fill, no cilia arithmetic).
     const margin = halfLength + 2;
@@ -312,71 +279,7 @@ export class RigidCellLayer {
       bases = look.bases[shown];
     const length = CILIUM_LENGTH * scale;
     const ca = white(ciliaAlpha * ciliaFade);
-    const beats = look.beats + look.phase;
-    let v = b.cilia;
-    for (let j = 0; j < sites.length; j++) {
-      const site = sites[j]!;
-      const kf = (site.t / TAU) * m;
-      const k0 = Math.floor(kf) % m,
-        k1 = (k0 + 1) % m,
-        fr = kf - Math.floor(kf);
-      const x0 = ring[k0 * 2]!,
-        y0 = ring[k0 * 2 + 1]!,
-        x1 = ring[k1 * 2]!,
-        y1 = ring[k1 * 2 + 1]!;
-      let tx = x1 - x0,
-        ty = y1 - y0;
-      const tl = Math.hypot(tx, ty) || 1;
-      tx /= tl;
-      ty /= tl;
-      const nx = ty,
-        ny = -tx; // outward: the counter-clockwise tangent turned clockwise
-      const rx = tx * site.rear,
-        ry = ty * site.rear;
-      const sil = bases[j]!;
-      const px = x0 + (x1 - x0) * fr,
-        py = y0 + (y1 - y0) * fr;
-      const baseX = cx + (px - cx) * sil,
-        baseY = cy + (py - cy) * sil;
-      const phase = beatPhase(site.along, beats, false);
-      const q = (((Math.floor((phase - Math.floor(phase)) * POSE_STEPS) % POSE_STEPS) + POSE_STEPS) % POSE_STEPS) * 4;
-      const len = length * site.length;
-      const c1 = POSES[q]!,
-        s1 = POSES[q + 1]!,
-        c2 = POSES[q + 2]!,
-        s2 = POSES[q + 3]!;
-      const d1x = nx * c1 + rx * s1,
-        d1y = ny * c1 + ry * s1;
-      const d2x = nx * c2 + rx * s2,
-        d2y = ny * c2 + ry * s2;
-      const midX = baseX + d1x * len * 0.55,
-        midY = baseY + d1y * len * 0.55;
-      const tipX = midX + d2x * len * 0.45,
-        tipY = midY + d2y * len * 0.45;
-      const hw = ciliumWidth / 2;
-      // Three pairs of vertices across the cilium: base, bend, tip (narrower).
-      const o = v * 2;
-      let sx = -d1y * hw,
-        sy = d1x * hw;
-      pos[o] = baseX - sx;
-      pos[o + 1] = baseY - sy;
-      pos[o + 2] = baseX + sx;
-      pos[o + 3] = baseY + sy;
-      sx = -(d1y + d2y) * 0.5 * hw;
-      sy = (d1x + d2x) * 0.5 * hw;
-      pos[o + 4] = midX - sx;
-      pos[o + 5] = midY - sy;
-      pos[o + 6] = midX + sx;
-      pos[o + 7] = midY + sy;
-      sx = -d2y * hw * 0.6;
-      sy = d2x * hw * 0.6;
-      pos[o + 8] = tipX - sx;
-      pos[o + 9] = tipY - sy;
-      pos[o + 10] = tipX + sx;
-      pos[o + 11] = tipY + sy;
-      col[v] = col[v + 1] = col[v + 2] = col[v + 3] = col[v + 4] = col[v + 5] = ca;
-      v += 6;
-    }
+    writeCilia(pos, col, b.cilia, sites, bases, ring, m, cx, cy, length, look.beats + look.phase, ciliumWidth, ca);
   }
 
   /** Writes a quad centred at (x, y) with half-axes e (image right) and f (image up). */
@@ -424,7 +327,7 @@ export class RigidCellLayer {
       const ciliaCount = look.sites[0].length;
       const block: Block = { record: i, look, n, setA: verts, setB: verts + setVertices(n), cilia: verts + 2 * setVertices(n), ciliaCount };
       blocks.push(block);
-      verts = block.cilia + ciliaCount * 6;
+      verts = block.cilia + ciliaCount * CILIUM_VERTICES;
       idx += 2 * (2 * n + QUADS * 2) * 3 + ciliaCount * 4 * 3;
     }
     for (const [id, look] of this.looks) if (look.pass !== pass) this.looks.delete(id);
@@ -466,22 +369,7 @@ export class RigidCellLayer {
         }
         for (let j = 0; j < ORGANELLES.cyclosis.count; j++, v += 4) quadUV(v, 'foodVacuole');
       }
-      for (let j = 0; j < b.ciliaCount; j++) {
-        const v = b.cilia + j * 6;
-        const us = [cil.u, cil.u + cil.w];
-        const vs = [cil.v + cil.h, cil.v + cil.h * 0.45, cil.v];
-        for (let p = 0; p < 3; p++) {
-          uvs[(v + 2 * p) * 2] = us[0]!;
-          uvs[(v + 2 * p) * 2 + 1] = vs[p]!;
-          uvs[(v + 2 * p + 1) * 2] = us[1]!;
-          uvs[(v + 2 * p + 1) * 2 + 1] = vs[p]!;
-        }
-        for (let p = 0; p < 2; p++) {
-          const a = v + 2 * p;
-          ind.set([a, a + 1, a + 3, a, a + 3, a + 2], t);
-          t += 6;
-        }
-      }
+      t = ciliaTopology(uvs, ind, t, b.cilia, b.ciliaCount, cil);
     }
     mesh.uploadUVs();
     mesh.uploadIndices();
