@@ -21,14 +21,11 @@ import { particleSizeFactor, particleTint } from './cytoplasm';
 import { applyRipples, Ripples, ripplesOn } from './membrane_ripple';
 import { LOW_PASS_PASSES, lowPassClosed, normalsClosed, offsetClosed, selfCrossings, sharpestTurn, smoothClosed } from './rim';
 import { TransmissionMesh } from './transmission_mesh';
+import { SegmentedNucleus } from './amoeba_nucleus';
+import { orient, stillValid } from './kept_triangulation';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
 const SUBDIVISIONS = 3;
-const NUCLEUS_LOBES = 4;
-/** Lobes differ in size, as in a real segmented nucleus. */
-const LOBE_SIZES = [0.85, 1.1, 1, 0.75];
-/** Nucleus lobe tint: a slightly cool grey, darker than the cytoplasm. */
-const NUCLEUS_TINT = 0xd4ced2; // bytes r, g, b = 0xd2, 0xce, 0xd4
 /** Splat radius per drawn particle radius, and its peak opacity in the body. */
 const SPLAT_SCALE = 3.2;
 const SPLAT_ALPHA = 0.3;
@@ -92,7 +89,7 @@ export class AmoebaLayer {
   private arc = new Float64Array(0);
   private lastEvents = -1;
   private blur = true;
-  private readonly lobeXY = new Float32Array(NUCLEUS_LOBES * 2);
+  private readonly nucleus = new SegmentedNucleus();
   private readonly bandU0: number;
   private readonly bandU1: number;
   private readonly bandULine: number;
@@ -304,7 +301,7 @@ export class AmoebaLayer {
       if (cyto.keyed(id)) g.scaleX = g.scaleY = (pr * (lum < 0.6 ? 0.9 : 0.7) * (0.8 + 0.4 * hash01(id * 5 + 3))) / granulePx;
       g.color = packColor(tint, (lum < 0.6 ? 0.7 : 0.45) * (1 - 0.9 * front));
     }
-    this.drawNucleus(look, batch, cx, cy, dx, dy, radius, options.reducedMotion ? 0 : time, dt);
+    this.nucleus.draw(look, batch, this.atlas.frames.lobe, cx, cy, dx, dy, radius, options.reducedMotion ? 0 : time, dt);
   }
 
   /** Band and fill of one cell's outline into the mesh at `vertex`/`index` (its centre vertex at
@@ -420,69 +417,6 @@ export class AmoebaLayer {
     while (index < end) ind[index++] = vertex;
     return m;
   }
-
-  /** A segmented nucleus: lobes on an arc behind the centre joined by thin strands, slowly writhing. */
-  private drawNucleus(look: CellLook, batch: ParticleBatch, cx: number, cy: number, dx: number, dy: number, radius: number, time: number, dt: number): void {
-    const k = 1 - Math.exp(-dt * 1.5);
-    look.nx += (cx - dx * radius * 0.18 - look.nx) * k;
-    look.ny += (cy - dy * radius * 0.18 - look.ny) * k;
-    const px = -dy,
-      py = dx; // across the heading
-    const span = radius * 0.62,
-      lobeR = radius * 0.15;
-    const pos = this.lobeXY;
-    const tex = this.atlas.frames.lobe,
-      texPx = tex.frame.width;
-    for (let i = 0; i < NUCLEUS_LOBES; i++) {
-      const t = i / (NUCLEUS_LOBES - 1) - 0.5; // -0.5..0.5 across
-      // A C-shaped arc opening toward the front, writhing slowly.
-      const bend = -(t * t) * radius * 0.9 + Math.sin(time * 0.7 + i * 1.9) * radius * 0.06;
-      const x = look.nx + px * t * span * 1.6 + dx * bend;
-      const y = look.ny + py * t * span * 1.6 + dy * bend;
-      pos[i * 2] = x;
-      pos[i * 2 + 1] = y;
-      const lobe = batch.next(tex);
-      lobe.x = x;
-      lobe.y = y;
-      const wob = 1 + 0.12 * Math.sin(time * 0.9 + i * 2.3);
-      const size = LOBE_SIZES[i % LOBE_SIZES.length]!;
-      lobe.scaleX = (lobeR * 2.2 * wob * size) / texPx;
-      lobe.scaleY = (lobeR * 2.7 * size) / wob / texPx;
-      lobe.rotation = Math.atan2(py, px) + Math.sin(time * 0.5 + i) * 0.4;
-      lobe.color = packColor(NUCLEUS_TINT, 0.9);
-    }
-    for (let i = 0; i < NUCLEUS_LOBES - 1; i++) {
-      const st = batch.next(tex);
-      st.x = (pos[i * 2]! + pos[i * 2 + 2]!) / 2;
-      st.y = (pos[i * 2 + 1]! + pos[i * 2 + 3]!) / 2;
-      st.scaleX = st.scaleY = (lobeR * 0.6) / texPx;
-      st.color = packColor(NUCLEUS_TINT, 0.6);
-    }
-  }
-}
-
-/** Twice the signed area of triangle (a, b, c) of the flat point list. */
-function cross(p: Float64Array, a: number, b: number, c: number): number {
-  return (p[b * 2]! - p[a * 2]!) * (p[c * 2 + 1]! - p[a * 2 + 1]!) - (p[b * 2 + 1]! - p[a * 2 + 1]!) * (p[c * 2]! - p[a * 2]!);
-}
-
-/** Winds every triangle counter-clockwise (ear clipping may give either orientation). */
-function orient(p: Float64Array, tris: Uint32Array, count: number): void {
-  for (let k = 0; k < count; k += 3) {
-    if (cross(p, tris[k]!, tris[k + 1]!, tris[k + 2]!) < 0) {
-      const t = tris[k + 1]!;
-      tris[k + 1] = tris[k + 2]!;
-      tris[k + 2] = t;
-    }
-  }
-}
-
-/** A triangulation of a polygon stays a cover without overlaps while no triangle turns over
- * (a locally orientation-preserving map of a disc with a simple boundary is one-to-one). */
-function stillValid(p: Float64Array, tris: Uint32Array, count: number): boolean {
-  if (count === 0) return false;
-  for (let k = 0; k < count; k += 3) if (cross(p, tris[k]!, tris[k + 1]!, tris[k + 2]!) <= 1e-9) return false;
-  return true;
 }
 
 const smooth = (e0: number, e1: number, x: number): number => {
