@@ -366,7 +366,7 @@ ${targets}
 Where wasm exceeds 1.3x native it does so by less than the spread between runs on this shared
 machine (about ±0.1 in the ratio); the largest excess is at \`low\`, whose steps are so short that
 the fixed cost of each call (writing the state buffer, entering wasm from JS) weighs most. Not yet
-tried: profile-guided flags, \`-sMALLOC=emmalloc\`, a smaller state buffer per step.
+tried: profile-guided flags, a smaller state buffer per step.
 
 ## Accuracy (demo scene, ${seconds.accuracy} s sessions)
 
