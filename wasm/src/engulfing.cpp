@@ -45,6 +45,42 @@ void scaleWithContents(Population& pop, Amoeba& prey, float scale) {
   }
 }
 
+// Where an engulfed amoeba is taken inside `cell`: its centroid if the prey fits there with a
+// link's width to spare; else up the room about the prey (how far a point is from the chain, less
+// outside it) until it fits, or to the most room near it. Pulled into a cell in two lobes, whose
+// centroid lay in the waist pinched between two red cells, the prey pressed the captor's
+// cytoplasm against its own chain there and a particle was squeezed out across it (30-minute
+// survival soak, low); climbing the room, it never passes a waist.
+b2Vec2 roomFor(const Amoeba& cell, const Amoeba& prey) {
+  const b2Vec2 from = prey.centroid();
+  float reach = 0; // the prey's outline from its centre, at its farthest
+  for (const b2Vec2& v : prey.outline()) reach = std::fmax(reach, (v - from).Length());
+  const float need = reach + prey.linkRadius() + 2 * cell.linkRadius();
+  auto room = [&](b2Vec2 p) {
+    float least = b2_maxFloat;
+    for (const b2Vec2& v : cell.outline()) least = std::fmin(least, (v - p).LengthSquared());
+    return (inside(cell, p) ? 1.0f : -1.0f) * std::sqrt(least) - cell.linkRadius();
+  };
+  if (room(cell.centroid()) >= need) return cell.centroid();
+  const float step = std::fmax(0.25f * reach, cell.linkRadius());
+  b2Vec2 at = from;
+  float here = room(at);
+  for (int k = 0; k < 256 && here < need; ++k) {
+    b2Vec2 best = at;
+    float most = here;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j) {
+        const b2Vec2 p = at + step * b2Vec2(float(i), float(j));
+        const float r = (i || j) ? room(p) : here;
+        if (r > most) most = r, best = p;
+      }
+    if (best == at) break; // the most room near the prey, and it does not fit
+    at = best;
+    here = most;
+  }
+  return at;
+}
+
 } // namespace
 
 bool Absorption::canEngulf(const Population& pop, const Amoeba& cell, const Amoeba& prey) const {
@@ -86,21 +122,22 @@ void Absorption::startEngulf(Population& pop, Amoeba& cell, uint32_t preyId, Eve
 }
 
 void Absorption::pullEngulfed(Population& pop) {
-  // An engulfed amoeba is pulled in as a whole, chain and cytoplasm, as a rigid cell is.
+  // An engulfed amoeba is pulled in as a whole, chain and cytoplasm, as a rigid cell is, toward
+  // its captor's centroid or, if it does not fit there, the nearest place it fits.
   for (const Engulf& e : engulfs_) {
     Amoeba* prey = pop.amoeba(e.prey);
     const Amoeba* cell = pop.amoeba(e.cell);
     const float left = std::fmax(rules_.rigidTime - e.elapsed, 0.25f * rules_.rigidTime);
-    b2Vec2 d = cell->centroid() - prey->centroid();
+    b2Vec2 d = roomFor(*cell, *prey) - prey->centroid();
     const float distance = d.Normalize();
     prey->pull(std::fmin(std::fmax(distance / left, 1.0f), distance * rules_.rigidPullRate) * d);
   }
-  // An amoeba held inside another rides along with it, toward its centroid.
+  // An amoeba held inside another rides along with it, toward its centroid (roomFor).
   for (auto& prey : pop.amoebas) {
     if (prey->stage < Stage::Absorbed) continue;
     const Amoeba* cell = pop.amoeba(prey->owner);
     if (!cell) continue;
-    b2Vec2 d = prey->rideToward.value_or(cell->centroid()) - prey->centroid();
+    b2Vec2 d = (prey->rideToward ? *prey->rideToward : roomFor(*cell, *prey)) - prey->centroid();
     const float distance = d.Normalize();
     // No faster than the cell crawls: pressed harder, it stretches its captor's chain from inside.
     prey->pull(std::fmin(distance * rules_.rigidPullRate, cell->spec().speed) * d);

@@ -1,5 +1,6 @@
 // Issue 17: rival amoebas hunt, and amoebas engulf amoebas (contact, timer, pulled in, shrunk),
 // on the real core with every invariant checked every step.
+#include "collision.h"
 #include "invariants.h"
 #include "polygon.h"
 #include "test_support.h"
@@ -274,4 +275,67 @@ TEST(RivalEngulfing, ACellDividingIsNotEngulfedUntilItsFurrowCloses) {
     }
   }
   EXPECT_GT(started, 0) << "the rival never engulfed: the scene no longer tests the wait";
+}
+
+TEST(RivalEngulfing, APreyIsTakenWhereItFitsNotIntoItsCaptorsWaist) {
+  // Survival soak, low: a rival in two lobes, its waist pinched between two anchored red cells,
+  // engulfed a smaller rival and pulled it toward its centroid, which lay in the waist. The prey
+  // pressed the captor's cytoplasm against its own chain there and a particle was squeezed out
+  // across it. Two discs pinch the player's waist narrower than a resting rival; the rival it then
+  // engulfs is taken into the lobe beside it, wholly inside and clear of the chain.
+  auto w = makeWorld(dish(cell(0, 0, 16, R"("player":true)", 4) + "," + cell(-23, 0, 5, R"("rival":true)", 0)));
+  Amoeba& player = *w->player();
+  const uint32_t preyId = w->amoebas()[1]->id();
+  const float discRadius = 6, waist = 4; // the waist: the chain's half-width between the discs, link centre to centre
+  const float stop = waist + player.linkRadius() + discRadius;
+  b2Body* discs[2];
+  for (int k = 0; k < 2; ++k) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position.Set(0, k ? 24.0f : -24.0f);
+    discs[k] = w->box2d().CreateBody(&def);
+    tag(discs[k], Kind::Wall, 0);
+    b2CircleShape shape;
+    shape.m_radius = discRadius;
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.filter.categoryBits = kWall;
+    discs[k]->CreateFixture(&fixture);
+  }
+  Seen seen;
+  // The discs close in while the player holds still (its goal on its centroid).
+  for (int i = 0; i < int(12 / w->timeStep()); ++i) {
+    for (int k = 0; k < 2; ++k)
+      discs[k]->SetLinearVelocity(b2Vec2(0, std::fabs(discs[k]->GetPosition().y) > stop ? (k ? -2.0f : 2.0f) : 0.0f));
+    w->setInput(player.centroid(), 0);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "pinching, step " << i << ": " << describe(*v);
+  }
+  ASSERT_EQ(byId(*w, preyId)->stage, Stage::Free);
+  float half = 1e9f; // the chain's nearest link to the centroid
+  for (const b2Vec2& v : player.outline()) half = std::fmin(half, (v - player.centroid()).Length());
+  ASSERT_LT(half, 5.0f) << "the centroid is not in a waist narrower than the prey";
+  bool clearWhenTaken = false;
+  b2Vec2 takenAt(0, 0);
+  const int steps = int(10 / w->timeStep());
+  for (int i = 0; i < steps && !seen.engulfed; ++i) {
+    const Amoeba* prey = byId(*w, preyId);
+    w->setInput(prey->centroid(), PHAGO_BUTTON_MOVE);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    for (const Event& e : w->events()) {
+      if (e.kind != ObjectKind::Amoeba || e.subject != preyId) continue;
+      seen.started += e.type == EventType::EngulfingStarted;
+      seen.engulfed += e.type == EventType::Engulfed;
+      seen.failed += e.type == EventType::EngulfingFailed;
+    }
+    if (seen.engulfed) {
+      clearWhenTaken = !prey->crossing;
+      takenAt = prey->centroid();
+    }
+  }
+  ASSERT_EQ(seen.started, 1);
+  ASSERT_EQ(seen.engulfed, 1);
+  EXPECT_TRUE(clearWhenTaken) << "taken still across its captor's chain";
+  EXPECT_LT(takenAt.x, -discRadius) << "taken into the waist or past it, not into the lobe beside it";
 }
