@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "budget.h"
+#include "cell_area.h"
 #include "greedy_player.h"
 #include "invariants.h"
 #include "phago.h"
@@ -238,6 +239,61 @@ int crawl(int argc, char** argv) {
   return 0;
 }
 
+// PHAGO_SOAK_TRACE="from,to[,every]": a line per amoeba for those steps of each round (stage,
+// owner, scale, centroid, area and target, stretch, particles outside: where, nearest link, its
+// gap); PHAGO_SOAK_DUMP="from,to,every,prefix": every outline and particle at those steps (prefix<step>.txt), for plotting.
+void traceStep(const World& w, size_t step) {
+  static const char* trace = std::getenv("PHAGO_SOAK_TRACE");
+  static const char* dump = std::getenv("PHAGO_SOAK_DUMP");
+  size_t from = 0, to = 0, every = 1;
+  if (trace) std::sscanf(trace, "%zu,%zu,%zu", &from, &to, &every);
+  if (trace && step >= from && step <= to && (step - from) % every == 0)
+    for (const auto& a : w.amoebas()) {
+      const CellArea* c = a->areaConstraint();
+      std::fprintf(stderr, "T %zu a%u st%d own%u sc%.3f c(%.2f,%.2f) area%.1f tgt%.1f room%.1f incl%.1f links%zu str%.3f out%u\n",
+                   step, a->id(), int(a->stage), a->owner, a->scale(), a->centroid().x, a->centroid().y, a->area(),
+                   c ? c->target() : 0.f, c ? c->held().room : 0.f, c ? c->held().inclusions : 0.f, a->links().size(),
+                   a->maxStretch(), a->outside());
+      const auto& o = a->outline();
+      const b2Vec2* pos = a->particles().GetPositionBuffer();
+      for (int32 i = 0; i < a->particleCount(); ++i) {
+        if (pointInPolygon(o.data(), o.size(), pos[i])) continue;
+        size_t best = 0;
+        float d = 1e9f;
+        for (size_t k = 0; k < o.size(); ++k) {
+          const b2Vec2 p = o[k], q = o[(k + 1) % o.size()], e = q - p;
+          const float t = std::fmax(0.f, std::fmin(1.f, b2Dot(pos[i] - p, e) / std::fmax(1e-9f, e.LengthSquared())));
+          const float dk = (pos[i] - (p + t * e)).Length();
+          if (dk < d) d = dk, best = k;
+        }
+        std::fprintf(stderr, "  out p%u (%.2f,%.2f) v(%.2f,%.2f) link%zu d%.2f gap%.2f\n", a->particleTag(i).id, pos[i].x,
+                     pos[i].y, a->particles().GetVelocityBuffer()[i].x, a->particles().GetVelocityBuffer()[i].y, best, d,
+                     (o[(best + 1) % o.size()] - o[best]).Length());
+      }
+    }
+  size_t first = 0, last = 0, each = 1;
+  char prefix[200] = "";
+  if (!dump || std::sscanf(dump, "%zu,%zu,%zu,%199s", &first, &last, &each, prefix) != 4 || step < first ||
+      step > last || (step - first) % each)
+    return;
+  const std::string file = std::string(prefix) + std::to_string(step) + ".txt";
+  FILE* f = std::fopen(file.c_str(), "w");
+  for (const auto& a : w.amoebas()) {
+    std::fprintf(f, "amoeba %u %d %u %.3f", a->id(), int(a->stage), a->owner, a->linkRadius());
+    for (const b2Vec2& v : a->outline()) std::fprintf(f, " %.3f %.3f", v.x, v.y);
+    std::fprintf(f, "\nparticles %u %.3f", a->id(), a->particles().GetRadius());
+    const b2Vec2* pos = a->particles().GetPositionBuffer();
+    for (int32 i = 0; i < a->particleCount(); ++i) std::fprintf(f, " %.3f %.3f", pos[i].x, pos[i].y);
+    std::fprintf(f, "\n");
+  }
+  for (const auto& p : w.platelets()) {
+    std::fprintf(f, "platelet %u %.3f", p->id(), p->satelliteRadius());
+    for (int i = 0; i < p->vertexCount(); ++i) std::fprintf(f, " %.3f %.3f", p->vertex(i).x, p->vertex(i).y);
+    std::fprintf(f, "\n");
+  }
+  std::fclose(f);
+}
+
 int soak(int argc, char** argv) {
   if (argc < 5) return 2;
   const QualitySpec q = level(argv[3]);
@@ -330,6 +386,7 @@ int soak(int argc, char** argv) {
             !recorded(p.first, EventType::Consumed) && !recorded(p.first, EventType::Fused) && !unrecorded++ && first.empty())
           first = "amoeba " + std::to_string(p.first) + " gone unrecorded at step " + std::to_string(steps);
       stages.swap(now);
+      traceStep(*w, round.inputs.size());
       if (auto v = checkInvariants(*w)) {
         if (!violations++ && first.empty()) first = describe(*v) + " at step " + std::to_string(steps);
         Kind& k = kinds[v->invariant];
