@@ -7,7 +7,9 @@
 //                                                             seeded AI play, invariants every step,
 //                                                             engulfings against events, then a replay;
 //                                                             from round `seed` (default 1) as if `steps`
-//                                                             had been played (the split timer's phase)
+//                                                             had been played (the split timer's phase);
+//                                                             PHAGO_SOAK_TRACE / PHAGO_SOAK_DUMP trace
+//                                                             steps of each round (traceStep)
 //   phago_bench replay <log.json> <scenes dir>                 an input log (docs/replay.md) natively
 //   phago_bench budget <scene.json> [level.json] [steps]      the scene's estimate (budget.h) against
 //                                                             what it really builds: heap bytes, create,
