@@ -127,11 +127,11 @@ test('a bad <phago-game> attribute shows an error in the element and sends phago
 /** A parent page on its own small server, opened as http://localhost:<port> (another origin
  * than the site's 127.0.0.1, and a real local server: Chromium blocks a page the test fulfils
  * itself from framing a local address), with the hosted page in an iframe that allows `allow`
- * (a function of the parent's origin). Returns the parent's origin. */
-async function iframeParent(page: Page, allow: (parentOrigin: string) => string): Promise<string> {
+ * (a function of the parent's origin) and the launch parameters `launch`. Returns the parent's origin. */
+async function iframeParent(page: Page, allow: (parentOrigin: string) => string, launch = 'mode=simulation&quality=low&seed=9'): Promise<string> {
   const server = http.createServer((_req, res) => {
     const origin = `http://localhost:${(server.address() as AddressInfo).port}`;
-    const src = `${site}/?embed=1&mode=simulation&quality=low&seed=9&allow=${encodeURIComponent(allow(origin))}`;
+    const src = `${site}/?embed=1&${launch}&allow=${encodeURIComponent(allow(origin))}`;
     res.writeHead(200, { 'content-type': 'text/html' });
     res.end(`<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"></head><body style="margin:0">
 <iframe id="f" src="${src}" style="width:320px;height:200px;border:0"></iframe>
@@ -381,4 +381,25 @@ test('iframe protocol: two restart commands in a row leave one canvas and the la
   expect({ error: snap.error, seed: snap.seed, scene: snap.scene, state: snap.state }).toEqual({ error: null, seed: 23, scene: 'demo', state: 'playing' });
   await expect(frame(page).locator('#fatal')).toBeHidden();
   expect(await frame(page).locator('canvas').count()).toBe(1);
+});
+
+test("iframe protocol: a restart with options keeps the lab's experiment of the frame's URL; naming another mode leaves it", async ({ page }) => {
+  test.setTimeout(150_000);
+  await iframeParent(page, (parent) => parent, 'experiment=division&quality=low&seed=9');
+  const lab = async () => {
+    const s = await frameSnap(page).catch(() => null);
+    return s && { mode: s.mode, scene: s.scene, seed: s.seed, experiment: s.lab?.experiment ?? null };
+  };
+  await expect.poll(lab, { timeout: 60_000 }).toEqual({ mode: 'lab', scene: 'pond-drop', seed: 9, experiment: 'division' });
+  const replyTo = (id: string) =>
+    page.waitForFunction((i) => (window as any).received.find((m: any) => m.data?.id === i)?.data, id, { timeout: 45_000 }).then((h) => h.jsonValue());
+
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'seed', command: 'restart', options: { seed: 12 } }));
+  expect(await replyTo('seed')).toMatchObject({ ok: true });
+  await expect.poll(lab, { timeout: 30_000 }).toEqual({ mode: 'lab', scene: 'pond-drop', seed: 12, experiment: 'division' });
+  await expect(frame(page).locator('.lab-guide-title')).toContainText(/division/i);
+
+  await page.evaluate(() => (window as any).send({ phago: 1, id: 'sim', command: 'restart', options: { mode: 'simulation' } }));
+  expect(await replyTo('sim')).toMatchObject({ ok: true });
+  await expect.poll(lab, { timeout: 30_000 }).toEqual({ mode: 'simulation', scene: 'demo', seed: 12, experiment: null });
 });

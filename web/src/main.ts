@@ -8,7 +8,7 @@ import type { Snapshot } from './app/snapshot';
 import { parseLaunchParams, type LaunchParams } from './app/url_params';
 import { PhagoApp, defaultAssetsUrl } from './embed/app';
 import { embedConfig, listenForCommands } from './embed/iframe_protocol';
-import { opticsOption, validateOptions, type PhagoOptions } from './embed/options';
+import { mergeOptions, opticsOption, validateOptions, type PhagoOptions } from './embed/options';
 import './page.css';
 // The UI's stylesheet, linked, so the start screen index.html holds is painted with it (embeds adopt
 // it instead: embed/mount.ts).
@@ -63,8 +63,8 @@ if (embed) {
     restart: async (options?: PhagoOptions) => {
       if (!options) return app.running?.restart();
       const p = current();
-      const base: PhagoOptions = { mode: p.mode, scene: p.scene, seed: p.seed, timeLimit: p.timeLimit, quality: p.quality, optics: p.optics };
-      await app.relaunch(validateOptions({ ...base, ...options }));
+      const base: PhagoOptions = { mode: p.mode, scene: p.scene, seed: p.seed, timeLimit: p.timeLimit, quality: p.quality, optics: p.optics, experiment: p.experiment };
+      await app.relaunch(validateOptions(mergeOptions(base, options)));
     },
     snapshot: () => app.snapshot(),
     mute: (muted) => app.setMuted(muted),

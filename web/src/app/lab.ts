@@ -38,6 +38,8 @@ export interface LabSnapshot {
   selected: { kind: string; id: number; name: string; x: number; y: number; sizeMicrometres: number; activity: string } | null;
   measure: { micrometres: number; from: Point; to: Point } | null;
   track: { id: number; name: string; samples: number; speedMicrometresPerMinute: number | null; csv: string } | null;
+  /** The guided experiment shown (?experiment=, the embed's experiment option), or null. */
+  experiment: string | null;
 }
 
 export class Lab {
@@ -218,7 +220,7 @@ export class Lab {
     }
   }
 
-  snapshot(): LabSnapshot {
+  snapshot(): Omit<LabSnapshot, 'experiment'> {
     const s = this.host.latest();
     const info = s && this.selected ? describe(s, this.microscope, this.selected) : null;
     const t = this.track;

@@ -109,7 +109,7 @@ export class LabMode {
   }
 
   snapshot(): LabSnapshot | null {
-    return this.tools?.snapshot() ?? null;
+    return this.tools ? { ...this.tools.snapshot(), experiment: this.host.experiment } : null;
   }
 
   /** A link to experiment `e` (or the lab's list) on this page, with the same seed. */

@@ -16,6 +16,7 @@ const ATTRS: Record<string, keyof PhagoOptions> = {
   'assets-url': 'assetsUrl',
   muted: 'muted',
   optics: 'optics',
+  experiment: 'experiment',
 };
 
 export class PhagoGameElement extends HTMLElement {

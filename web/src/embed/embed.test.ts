@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { embedConfig, normaliseOrigin, parseCommand } from './iframe_protocol';
-import { EmbedOptionError, mutedOption, opticsOption, validateOptions } from './options';
+import { EmbedOptionError, mergeOptions, mutedOption, opticsOption, validateOptions } from './options';
 
 describe('embed options', () => {
   it('accepts the documented options, as numbers or strings', () => {
@@ -37,6 +37,17 @@ describe('embed options', () => {
     expect(mutedOption({})).toBeNull();
     expect(() => validateOptions({ muted: 'loud' })).toThrow('muted="loud"');
     expect(validateOptions({ muted: true, seed: 3 })).toMatchObject({ seed: 3 });
+  });
+  it("takes the lab's experiment, which implies the lab, and names the experiments when it refuses one", () => {
+    expect(validateOptions({ experiment: 'division', seed: 4 })).toMatchObject({ mode: 'lab', experiment: 'division', seed: 4 });
+    expect(() => validateOptions({ experiment: 'alchemy' })).toThrow(/experiment="alchemy": the experiments are "phagocytosis"/);
+  });
+  it("restart(options) keeps the lab's experiment unless another mode is named", () => {
+    const lab = { mode: 'lab' as const, experiment: 'division', seed: 3 };
+    expect(validateOptions(mergeOptions(lab, { seed: 8 }))).toMatchObject({ mode: 'lab', experiment: 'division', seed: 8 });
+    expect(validateOptions(mergeOptions(lab, { mode: 'game' }))).toMatchObject({ mode: 'game', experiment: null, seed: 3 });
+    expect(validateOptions(mergeOptions(lab, { experiment: 'pond-hunt' }))).toMatchObject({ mode: 'lab', experiment: 'pond-hunt' });
+    expect(parseCommand({ phago: 1, command: 'restart', options: { experiment: 'division' } })).toMatchObject({ options: { experiment: 'division' } });
   });
   it('takes an imaging mode for setOptics() and names the modes when it refuses one', () => {
     expect(opticsOption('phase')).toBe('phase');

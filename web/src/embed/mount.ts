@@ -4,7 +4,7 @@ import type { Snapshot } from '../app/snapshot';
 import { adoptStyles } from '../ui/styles';
 import { PhagoApp, defaultAssetsUrl } from './app';
 import type { PhagoEventName, PhagoListener } from './events';
-import { mutedOption, opticsOption, validateOptions, type PhagoOptions } from './options';
+import { mergeOptions, mutedOption, opticsOption, validateOptions, type PhagoOptions } from './options';
 
 export interface PhagoHandle {
   /** Stops the physics and shows the pause menu (no-op unless playing). */
@@ -74,7 +74,7 @@ export function mount(element: HTMLElement, options: PhagoOptions = {}, extras: 
         app.running?.restart();
         return;
       }
-      const merged = { ...current, ...next };
+      const merged = mergeOptions(current, next);
       const params = validateOptions(merged);
       const m = mutedOption(next);
       await app.relaunch(params);

@@ -24,9 +24,11 @@ export interface PhagoOptions {
   /** The imaging mode: "brightfield", "phase", "darkfield" or "dic". Default: the player's saved
    * setting (bright field). */
   optics?: string | null;
+  /** A guided experiment of the lab (docs/lab.md), e.g. "division"; implies mode "lab". Default: none. */
+  experiment?: string | null;
 }
 
-export const OPTION_NAMES = ['mode', 'scene', 'quality', 'seed', 'timeLimit', 'assetsUrl', 'muted', 'optics'] as const;
+export const OPTION_NAMES = ['mode', 'scene', 'quality', 'seed', 'timeLimit', 'assetsUrl', 'muted', 'optics', 'experiment'] as const;
 
 export class EmbedOptionError extends Error {
   override name = 'EmbedOptionError';
@@ -45,6 +47,14 @@ export function mutedOption(options: { muted?: unknown } | null | undefined): bo
 export function opticsOption(v: unknown): Optics {
   if (isOptics(v)) return v;
   throw new EmbedOptionError(`invalid Phago optics ${JSON.stringify(v)}: the imaging mode is one of ${opticsChoices()}`);
+}
+
+/** The options of restart(next): `next` over the current ones. Naming another mode than the lab's
+ * leaves the lab's experiment behind (it would otherwise refuse the mode); everything else is kept. */
+export function mergeOptions(current: PhagoOptions, next: PhagoOptions): PhagoOptions {
+  const merged = { ...current, ...next };
+  if ('mode' in next && next.mode !== 'lab' && !('experiment' in next)) merged.experiment = null;
+  return merged;
 }
 
 /** Checked launch parameters from options; throws EmbedOptionError. */
