@@ -5,7 +5,7 @@
 import type { InputLogDoc } from './app/input_log';
 import type { SessionStats } from './app/session';
 import type { Snapshot } from './app/snapshot';
-import { parseLaunchParams, type LaunchParams } from './app/url_params';
+import { parseLaunchParams, parseMuted, unknownParamsNotice, type LaunchParams } from './app/url_params';
 import { PhagoApp, defaultAssetsUrl } from './embed/app';
 import { embedConfig, listenForCommands } from './embed/iframe_protocol';
 import { mergeOptions, opticsOption, validateOptions, type PhagoOptions } from './embed/options';
@@ -25,17 +25,14 @@ export interface PhagoPage {
 }
 
 let params: LaunchParams | null = null;
+let muted: boolean | null = null;
 let initialError: unknown;
 try {
   params = parseLaunchParams(location.search);
+  // ?muted=1 / ?muted=0 (the hosted page in an iframe): start muted or not, over the saved setting.
+  muted = parseMuted(location.search);
 } catch (e) {
   initialError = e;
-}
-
-// ?muted=1 / ?muted=0 (the hosted page in an iframe): start muted or not, over the saved setting.
-const mutedParam = new URLSearchParams(location.search).get('muted');
-if (mutedParam !== null && mutedParam !== '0' && mutedParam !== '1' && initialError === undefined) {
-  initialError = new Error(`invalid ?muted=${JSON.stringify(mutedParam)}: expected 1 or 0`);
 }
 
 const app = new PhagoApp(document.getElementById('view')!, {
@@ -45,7 +42,8 @@ const app = new PhagoApp(document.getElementById('view')!, {
   updateUrl: true,
   lenientQuality: true,
   initialError,
-  muted: mutedParam === '1' ? true : mutedParam === '0' ? false : null,
+  notice: unknownParamsNotice(location.search),
+  muted,
 });
 
 (window as unknown as { phago: PhagoPage }).phago = {
@@ -63,7 +61,15 @@ if (embed) {
     restart: async (options?: PhagoOptions) => {
       if (!options) return app.running?.restart();
       const p = current();
-      const base: PhagoOptions = { mode: p.mode, scene: p.scene, seed: p.seed, timeLimit: p.timeLimit, quality: p.quality, optics: p.optics, experiment: p.experiment };
+      const base: PhagoOptions = {
+        mode: p.mode,
+        scene: p.scene,
+        seed: p.seed,
+        timeLimit: p.timeLimit,
+        quality: p.quality,
+        optics: p.optics,
+        experiment: p.experiment,
+      };
       await app.relaunch(validateOptions(mergeOptions(base, options)));
     },
     snapshot: () => app.snapshot(),

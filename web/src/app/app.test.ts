@@ -1,7 +1,7 @@
 // The frame loop's fixed-step clock and the launch parameters.
 import { describe, expect, it } from 'vitest';
 import { FixedStepClock, MAX_SIM_SECONDS_PER_FRAME } from './fixed_step';
-import { parseLaunchParams, sceneFor } from './url_params';
+import { launchError, parseLaunchParams, parseMuted, sceneFor, unknownParamsNotice } from './url_params';
 
 describe('fixed-step clock', () => {
   it('turns real time into whole steps and carries the remainder', () => {
@@ -74,6 +74,29 @@ describe('URL parameters', () => {
     expect(() => parseLaunchParams('?mode=game&mode=lab')).toThrow('?mode= is given 2 times ("game", "lab"): give it once');
     expect(() => parseLaunchParams('?seed=1&seed=2&seed=1')).toThrow(/\?seed= is given 3 times/);
     expect(() => parseLaunchParams('?quality=low&quality=high')).toThrow(/\?quality= is given 2 times/);
+  });
+
+  it('names an unknown parameter and the known ones in a notice, with the one meant for a near miss', () => {
+    expect(unknownParamsNotice('?qualty=low&mode=game')).toBe(
+      'Unknown parameter ?qualty= (did you mean ?quality=?) ignored. The parameters are scene, seed, mode, experiment, timeLimit, quality, optics, muted, embed, allow.',
+    );
+    expect(unknownParamsNotice('?timelimit=30')).toContain('?timelimit= (did you mean ?timeLimit=?)');
+    expect(unknownParamsNotice('?zzzzzz=1&b=2')).toMatch(/^Unknown parameters \?zzzzzz=, \?b= ignored\./);
+    expect(unknownParamsNotice(`?${'x'.repeat(300)}=1`)!.length).toBeLessThan(200);
+    expect(unknownParamsNotice('?mode=game&seed=3&timeLimit=30&quality=low&optics=dic&muted=1&embed=1&allow=https://a.example')).toBeNull();
+    expect(unknownParamsNotice('')).toBeNull();
+    // The rest still launches: an unknown name is no error.
+    expect(launchError('?qualty=low&mode=game')).toBeNull();
+  });
+
+  it('takes ?muted=1 or 0 and refuses anything else; launchError reports what the page would stop on', () => {
+    expect(parseMuted('?muted=1')).toBe(true);
+    expect(parseMuted('?muted=0')).toBe(false);
+    expect(parseMuted('')).toBeNull();
+    expect(() => parseMuted('?muted=yes')).toThrow('invalid ?muted="yes": expected 1 or 0');
+    expect(String(launchError('?seed=x'))).toContain('invalid ?seed="x"');
+    expect(String(launchError('?muted=2'))).toContain('invalid ?muted="2"');
+    expect(launchError('?mode=game&seed=4')).toBeNull();
   });
 
   it('refuses an overlong scene name without echoing it', () => {

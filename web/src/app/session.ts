@@ -61,6 +61,8 @@ export interface SessionDeps {
   sound?: GameSound;
   /** The view's canvas and context if the page made them while loading (the first session only). */
   view?: EarlyView | null;
+  /** A problem of the page's launch that does not stop it (an unknown URL parameter), or null. */
+  notice?: string | null;
 }
 
 export type SessionStats = FrameTimings & {
@@ -113,7 +115,7 @@ export class Session implements UiActions {
     if (deps.params.optics) this.settings.optics = deps.params.optics;
     this.life = new WorldLife(deps.core, (name) => deps.fetchScene(name), deps.params.seed);
     this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
-    if (this.quality.notice) this.ui.showNotice(this.quality.notice);
+    if (this.notice) this.ui.showNotice(this.notice);
     this.touchUsed = touchFirst();
     this.labMode = new LabMode({
       ui: this.ui,
@@ -133,8 +135,9 @@ export class Session implements UiActions {
     this.lab = this.labMode.actions;
   }
 
+  /** What the notice line says of the launch: an unknown URL parameter, an unknown ?quality=. */
   get notice(): string | null {
-    return this.quality.notice;
+    return [this.d.notice, this.quality.notice].filter(Boolean).join(' ') || null;
   }
 
   // ---- start-up --------------------------------------------------------------------------------
@@ -556,7 +559,7 @@ export class Session implements UiActions {
       state: s,
       camera: this.camera,
       error,
-      notice: this.quality.notice,
+      notice: this.notice,
       mode: this.mode,
       appState: this.state,
       score: round?.score ?? 0,

@@ -11,6 +11,12 @@
 //   ?timeLimit=<seconds>    length of a game round, 1 … 3600 (default 90)
 //   ?quality=<level>|auto   a level of public/quality.json, or auto
 //   ?optics=brightfield|phase|darkfield|dic   the imaging mode (default: the remembered setting)
+//   ?muted=1|0              start muted or not, over the saved setting (the page only)
+//   ?embed=1&allow=<origins>  the iframe protocol (embed/iframe_protocol.ts)
+// A name the page does not know (a misspelling: ?timelimit=30) is ignored with a notice naming it
+// and the known ones (unknownParamsNotice), as an unknown ?quality= level is: the page starts with
+// the rest. A known name given twice or with a bad value is an error instead: what was meant is
+// known, and starting otherwise would drop it.
 
 import { isOptics, opticsChoices, type Optics } from '../render/optics';
 
@@ -57,6 +63,8 @@ export function sceneFor(params: Pick<LaunchParams, 'scene'> & Partial<Pick<Laun
 
 /** The parameters parseLaunchParams reads. */
 const NAMES = ['scene', 'seed', 'mode', 'experiment', 'timeLimit', 'quality', 'optics'] as const;
+/** The page's own parameters besides those (main.ts, embed/iframe_protocol.ts). */
+const PAGE_NAMES = ['muted', 'embed', 'allow'] as const;
 /** Longer names are refused before they are fetched or echoed in full in the error card. */
 const MAX_SCENE_NAME = 64;
 
@@ -125,4 +133,49 @@ export function parseLaunchParams(search: string): LaunchParams {
     throw new ParamError(`invalid ?optics=${JSON.stringify(opticsText)}: the imaging mode is one of ${opticsChoices()}`);
   }
   return { scene, seed, mode, timeLimit, quality, optics: opticsText, experiment };
+}
+
+/** ?muted=1 / ?muted=0: start muted or not, over the saved setting; null when absent. */
+export function parseMuted(search: string): boolean | null {
+  const v = new URLSearchParams(search).get('muted');
+  if (v === null) return null;
+  if (v !== '0' && v !== '1') throw new ParamError(`invalid ?muted=${JSON.stringify(v)}: expected 1 or 0`);
+  return v === '1';
+}
+
+/** The error the page would stop on for `search` (parseLaunchParams, parseMuted), or null. */
+export function launchError(search: string): unknown {
+  try {
+    parseLaunchParams(search);
+    parseMuted(search);
+    return null;
+  } catch (e) {
+    return e;
+  }
+}
+
+/** A notice naming the parameters of `search` the page does not read, with the known ones (and
+ * the one meant, for a near miss), or null when every name is known. */
+export function unknownParamsNotice(search: string): string | null {
+  const known: readonly string[] = [...NAMES, ...PAGE_NAMES];
+  const unknown = [...new Set(new URLSearchParams(search).keys())].filter((k) => !known.includes(k));
+  if (unknown.length === 0) return null;
+  const named = unknown.slice(0, 3).map((k) => {
+    const short = k.length > 24 ? `${k.slice(0, 24)}…` : k;
+    const meant = known.find((n) => editDistance(n.toLowerCase(), k.toLowerCase()) <= 2);
+    return `?${short}=${meant ? ` (did you mean ?${meant}=?)` : ''}`;
+  });
+  const more = unknown.length > 3 ? ` and ${unknown.length - 3} more` : '';
+  return `Unknown parameter${unknown.length > 1 ? 's' : ''} ${named.join(', ')}${more} ignored. The parameters are ${known.join(', ')}.`;
+}
+
+/** Levenshtein distance: the fewest one-letter insertions, deletions or changes from a to b. */
+function editDistance(a: string, b: string): number {
+  let row = Array.from({ length: b.length + 1 }, (_, j) => j);
+  for (let i = 1; i <= a.length; i++) {
+    const next = [i];
+    for (let j = 1; j <= b.length; j++) next[j] = Math.min(row[j]! + 1, next[j - 1]! + 1, row[j - 1]! + (a[i - 1] === b[j - 1] ? 0 : 1));
+    row = next;
+  }
+  return row[b.length]!;
 }

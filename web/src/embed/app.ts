@@ -31,6 +31,8 @@ export interface AppConfig {
   lenientQuality?: boolean;
   /** An error found before start (a bad URL parameter): shown instead of starting. */
   initialError?: unknown;
+  /** A problem found before start that does not stop it (an unknown URL parameter): a notice. */
+  notice?: string | null;
   /** Start muted (true) or unmuted (false) whatever the saved setting; null/undefined: the setting. */
   muted?: boolean | null;
 }
@@ -96,6 +98,7 @@ export class PhagoApp {
     this.resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.session?.resizeView()) : null;
     this.resize?.observe(box);
     const initial = config.initialError;
+    if (config.notice && initial === undefined) this.ui.showNotice(config.notice);
     this.ready =
       initial !== undefined ? Promise.reject(initial instanceof Error ? initial : new Error('invalid launch parameters', { cause: initial })) : this.start();
     this.ready.catch((e) => this.fail(e));
@@ -219,6 +222,7 @@ export class PhagoApp {
       sound: this.sound,
       emit: (type, detail) => this.events.emit(type, detail as never),
       view: this.earlyView,
+      notice: this.config.notice,
     });
     this.earlyView = null;
     return session;
@@ -255,6 +259,7 @@ export class PhagoApp {
     const settings = old.currentSettings;
     old.destroy();
     this.config.params = params;
+    this.config.notice = null; // the page's URL is no longer what runs
     this.error = null;
     this.ui.hideFatal();
     this.ui.dialogs.replace(null);
@@ -278,7 +283,7 @@ export class PhagoApp {
           state: null,
           camera: this.idleCamera,
           error: this.error,
-          notice: null,
+          notice: this.config.notice ?? null,
           mode: params?.mode ?? 'simulation',
           appState: 'menu',
           score: 0,
