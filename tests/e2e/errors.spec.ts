@@ -51,8 +51,8 @@ test('a misspelt parameter gets a notice naming it and the known ones, and the p
   await expect(notice).toBeVisible({ timeout: 30_000 });
   await expect(notice).toContainText('Unknown parameter ?qualty= (did you mean ?quality=?) ignored.');
   await expect(notice).toContainText('The parameters are scene, seed, mode, experiment, timeLimit, quality');
-  await expect.poll(() => page.evaluate(() => window.phago.snapshot().state), { timeout: 45_000 }).toBe('playing');
-  const s = await page.evaluate(() => window.phago.snapshot());
+  await expect.poll(() => page.evaluate(() => window.phago!.snapshot().state), { timeout: 45_000 }).toBe('playing');
+  const s = await page.evaluate(() => window.phago!.snapshot());
   expect({ mode: s.mode, seed: s.seed, error: s.error }).toEqual({ mode: 'game', seed: 3, error: null });
   expect(s.notice).toContain('?qualty=');
   await page.screenshot({ path: info.outputPath('unknown-parameter-notice.png') });

@@ -55,6 +55,25 @@ test('Chase, which has no agar, tells a new player to catch the bacteria, not to
   await page.keyboard.up('q');
 });
 
+test('Space on a cell too small to divide says so on the tip line, in the game and in the simulation', async ({ page }, info) => {
+  // The game's cell starts just short of twice the scene's division.minArea (111): it cannot divide yet.
+  const s = await openAt(page, '/?mode=game&seed=1');
+  expect(s.playerCells.map((c) => c.canDivide)).toEqual([false]);
+  const tip = page.locator('#hud-tip');
+  await page.keyboard.press('Space');
+  await expect(tip).toHaveText(/^Too small to divide: a cell splits from 222 units², yours is \d+\. Eat to grow\.$/);
+  await page.screenshot({ path: info.outputPath('split-too-small.png') });
+  expect((await page.evaluate(() => window.phago!.snapshot())).playerCells).toHaveLength(1);
+  // The hint gives the line back to the round's tips after a few seconds.
+  await expect(tip).not.toHaveText(/Too small/, { timeout: 10_000 });
+  // The simulation has no tip line but for the hint (the game's dish, the same small cell).
+  await openAt(page, '/?mode=simulation&scene=game&seed=1');
+  await expect(tip).toBeHidden();
+  await page.keyboard.press('Space');
+  await expect(tip).toHaveText(/^Too small to divide: a cell splits from 222 units²/);
+  await expect(tip).toBeHidden({ timeout: 10_000 });
+});
+
 test("the pond drop's speed button offers its own slow motion back, not a time-lapse", async ({ page }) => {
   await openAt(page, '/?mode=lab&scene=pond-drop');
   const speed = page.locator('#lab-speed');

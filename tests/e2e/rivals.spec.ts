@@ -81,3 +81,20 @@ test('a big rival is marked red, hunts the player, shows "Engulfing you!" and th
   await page.screenshot({ path: testInfo.outputPath('engulfed.png') });
   expect((await snap(page)).improper).toBe(0);
 });
+
+test("Chase's HUD counts the bacteria caught and shows the best time, not a score that stays 0", async ({ page }, testInfo) => {
+  await page.goto('/');
+  await page.evaluate(() => localStorage.setItem('phago.record.chase', '83.4'));
+  const s = await openAt(page, '/?mode=game&scene=chase&seed=1');
+  expect({ prey: s.prey, record: s.record }).toEqual({ prey: { caught: 0, total: 6 }, record: 83.4 });
+  await expect(page.locator('#hud-score-label')).toHaveText('Caught');
+  await expect(page.locator('#hud-score')).toHaveText('0/6');
+  await expect(page.locator('#hud-best')).toHaveText('best 1:23.4');
+  await expect(page.locator('#hud-time')).not.toHaveText('');
+  await page.screenshot({ path: testInfo.outputPath('chase-hud.png') });
+  // The 90 s round keeps its score.
+  const g = await openAt(page, '/?mode=game&seed=1');
+  expect({ prey: g.prey, record: g.record }).toEqual({ prey: null, record: null });
+  await expect(page.locator('#hud-score-label')).toHaveText('Score');
+  await expect(page.locator('#hud-score')).toHaveText('0');
+});

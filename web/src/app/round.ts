@@ -29,6 +29,13 @@ export interface RoundResult extends RoundSummary {
   record: number | null;
   newRecord: boolean;
   success: boolean;
+  /** A clear round's prey (Chase): how many were caught of how many, else null. */
+  prey: PreyTally | null;
+}
+
+export interface PreyTally {
+  caught: number;
+  total: number;
 }
 
 /** What the round's tip needs to know beyond the state buffer. */
@@ -48,6 +55,10 @@ export class Round {
   private moved = false;
   private readonly tips = new TipAdvisor();
   readonly challenge: Challenge;
+  /** The scene's best time when the round began (Chase, Survival), else null. */
+  readonly record: number | null;
+  /** The most prey seen at once: the round's prey (a digested one leaves the state buffer). */
+  private preyTotal = 0;
 
   constructor(
     timeLimit: number,
@@ -58,6 +69,14 @@ export class Round {
     this.challenge = challengeFor(scene);
     this.rules = new GameRound(this.challenge.goal === 'score' ? timeLimit : this.challenge.cap);
     this.bestScore = loadBest(store, scene, this.rules.timeLimit);
+    this.record = this.challenge.goal === 'score' ? null : loadRecord(store, scene);
+  }
+
+  /** In a clear round (Chase), the prey caught so far of the round's prey; else null. */
+  prey(s: StateBuffer): PreyTally | null {
+    if (this.challenge.goal !== 'clear') return null;
+    this.preyTotal = Math.max(this.preyTotal, preyPresent(s));
+    return { caught: Math.max(0, this.preyTotal - preyLeft(s)), total: this.preyTotal };
   }
 
   get score(): number {
@@ -100,14 +119,18 @@ export class Round {
 
   /** Score, clock and tip on the HUD for the state `s`, `dt` simulated seconds after the last. */
   show(s: StateBuffer, view: TipInputs, dt: number): void {
+    const prey = this.prey(s);
     if (this.challenge.goal === 'score') this.out.hud.update(this.rules.score, this.rules.timeLeft(s.time), this.bestScore);
+    else if (prey) this.out.hud.updateCaught(prey.caught, prey.total, s.time, this.record);
     else this.out.hud.update(this.rules.score, s.time, this.bestScore, true);
     this.out.hud.setTip(this.tip(s, view, dt));
   }
 
   /** The HUD at the round's start (no time has run). */
   showStart(s: StateBuffer, view: TipInputs): void {
-    this.out.hud.update(0, this.rules.timeLimit, this.bestScore);
+    const prey = this.prey(s);
+    if (prey) this.out.hud.updateCaught(prey.caught, prey.total, 0, this.record);
+    else this.out.hud.update(0, this.rules.timeLimit, this.bestScore);
     this.out.hud.setTip(this.tip(s, view, 0));
   }
 
@@ -132,7 +155,9 @@ export class Round {
     const before = this.bestScore;
     const score = this.rules.score;
     this.bestScore = recordBest(this.store, this.scene, this.rules.timeLimit, score);
-    this.out.hud.update(score, 0, this.bestScore);
+    const prey = this.prey(s);
+    if (prey) this.out.hud.updateCaught(prey.caught, prey.total, s.time, this.record);
+    else this.out.hud.update(score, 0, this.bestScore);
     this.out.hud.setTip('');
     const outcome = this.outcome(s) ?? 'time',
       goal = this.challenge.goal,
@@ -152,6 +177,7 @@ export class Round {
       record: loadRecord(this.store, this.scene),
       newRecord,
       success,
+      prey,
     };
   }
 
@@ -191,6 +217,11 @@ function bacteriaInside(s: StateBuffer, id: number): number {
   let n = 0;
   for (let i = 0; i < s.bacteriumCount; i++) n += s.bacteriumOwner(i) === id && s.bacteriumStage(i) >= Stage.Absorbed ? 1 : 0;
   return n;
+}
+
+/** Prey in the state buffer, caught or not: the bacteria of a clear scene, or its agar if it has none. */
+function preyPresent(s: StateBuffer): number {
+  return s.bacteriumCount > 0 ? s.bacteriumCount : s.agarCount;
 }
 
 /** Prey not yet caught (free, or in a gate): the bacteria of a clear scene, or its agar if it has none. */

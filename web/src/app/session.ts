@@ -7,7 +7,7 @@ import type { GameSound } from '../audio/game_sound';
 import type { AudioState } from '../audio/sound_engine';
 import type { PhagoCore } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
-import { AmoebaFlag, EventType } from '../core/state_layout';
+import { AmoebaFlag, EventType, Remodel } from '../core/state_layout';
 import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
 import { Camera } from '../render/camera';
@@ -32,6 +32,7 @@ import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type MicroscopeReport, type Snapshot } from './snapshot';
 import { markStartup } from './startup_marks';
+import { sceneMinArea, splitRefusal } from './split_hint';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 import { WorldLife, backgroundCount } from './world_life';
@@ -176,6 +177,7 @@ export class Session implements UiActions {
     const input = (this.input = new InputController(r.canvas, this.d.keyTarget ?? window));
     input.onCommand = (c) => this.command(c);
     input.onTouchSeen = () => this.sawTouch();
+    input.onSplitPress = () => this.explainSplit();
     this.loop = new FrameLoop(world, input, this.camera, r, this.hooks(), (e) => this.d.fail(e));
     this.applySettings();
     this.unlisten.push(
@@ -412,6 +414,19 @@ export class Session implements UiActions {
     }
   }
 
+  /** A split pressed that will divide nothing for want of size: says so on the tip line. */
+  private explainSplit(): void {
+    const s = this.loop?.latest;
+    if (!s || this.state !== 'playing') return;
+    const cells = F.playerCells(s).map((i) => ({
+      area: s.amoebaArea(i),
+      canDivide: (s.amoebaFlags(i) & AmoebaFlag.CanDivide) !== 0,
+      remodelling: s.amoebaRemodel(i) !== Remodel.None,
+    }));
+    const hint = splitRefusal(cells, sceneMinArea(this.life.sceneText));
+    if (hint) this.ui.hud.showHint(hint);
+  }
+
   private sawTouch(): void {
     if (this.touchUsed) return;
     this.touchUsed = true;
@@ -579,6 +594,8 @@ export class Session implements UiActions {
       optics: this.renderer?.optics ?? this.settings.optics,
       microscope: this.life.sceneText ? this.microscopeReport() : null,
       lab: this.labMode.snapshot(),
+      prey: game && round && s ? round.prey(s) : null,
+      record: game ? (round?.record ?? null) : null,
     });
   }
 

@@ -7,6 +7,7 @@ import type { Camera } from '../render/camera';
 import type { Optics } from '../render/optics';
 import type { SwallowCueReport } from '../render/swallow_layer';
 import type { LabSnapshot } from './lab';
+import type { PreyTally } from './round';
 import type { ScaleBar } from './scale_bar_length';
 import * as F from './state_fields';
 import { fnv1aWords, hashHex } from './state_hash';
@@ -122,6 +123,11 @@ export interface Snapshot {
   microscope: MicroscopeReport | null;
   /** The lab's tools, in lab mode only. */
   lab: LabSnapshot | null;
+  /** A clear round's prey (Chase, won on time, not on points): caught so far of the round's. */
+  prey: PreyTally | null;
+  /** The scene's best time in seconds when the round began (Chase: fastest clear; Survival:
+   * longest), or null (none yet, or a score round). */
+  record: number | null;
 }
 
 export interface MicroscopeReport {
@@ -155,6 +161,8 @@ export interface SnapshotContext {
   dangerMarkers?: number;
   swallowCues?: SwallowCueReport[];
   scorePopups?: number;
+  prey?: PreyTally | null;
+  record?: number | null;
 }
 
 export function takeSnapshot(c: SnapshotContext): Snapshot {
@@ -183,6 +191,8 @@ export function takeSnapshot(c: SnapshotContext): Snapshot {
     dangerMarkers: c.dangerMarkers ?? 0,
     swallowCues: c.swallowCues ?? [],
     scorePopups: c.scorePopups ?? 0,
+    prey: c.prey ?? null,
+    record: c.record ?? null,
   };
   if (!s) {
     return {

@@ -37,6 +37,8 @@ export class InputController implements HeldControls {
   lastPointerType = 'mouse';
   /** Called on one-shot keys (Esc/P, F, H), not on repeats. */
   onCommand: ((command: KeyCommand) => void) | null = null;
+  /** Called on a split press (Space, SPLIT, split()), not on repeats. */
+  onSplitPress: (() => void) | null = null;
   /** Called whenever a touch or pen first touches the view (to show touch controls). */
   onTouchSeen: (() => void) | null = null;
   /** Whether a held pointer steers the cell; off while a lab tool takes the pointer (keys still
@@ -90,7 +92,10 @@ export class InputController implements HeldControls {
 
   /** The on-screen SPLIT button (touch) or the embedding API's split(): held or released. */
   setSplitButton(held: boolean): void {
-    if (held && !this.splitButton) this.splitTap = true;
+    if (held && !this.splitButton) {
+      this.splitTap = true;
+      this.onSplitPress?.();
+    }
     this.splitButton = held;
   }
 
@@ -204,7 +209,10 @@ export class InputController implements HeldControls {
     e.preventDefault();
     if (action === 'consume') this.consumeKey = down;
     else if (action === 'split') {
-      if (down && !e.repeat) this.splitTap = true;
+      if (down && !e.repeat) {
+        this.splitTap = true;
+        this.onSplitPress?.();
+      }
       this.splitKey = down;
     } else if (action === 'up' || action === 'down' || action === 'left' || action === 'right') this.steerKeys[action] = down;
     else {

@@ -23,6 +23,7 @@ export class GameOverPanel implements Panel {
   private readonly dish: HTMLElement;
   private readonly title: HTMLElement;
   private readonly time: HTMLElement;
+  private readonly label: HTMLElement;
 
   constructor(actions: GameOverActions) {
     this.score = h('div', { class: 'final-score', id: 'final-score' });
@@ -36,7 +37,7 @@ export class GameOverPanel implements Panel {
       { id: 'game-over', class: 'panel panel-over', role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'over-title', hidden: true },
       this.title,
       this.time,
-      h('p', { class: 'final-label' }, 'Final score'),
+      (this.label = h('p', { class: 'final-label', id: 'final-label' }, 'Final score')),
       this.score,
       this.best,
       this.eaten,
@@ -61,7 +62,11 @@ export class GameOverPanel implements Panel {
       const record = summary.newRecord ? ' · new best time!' : summary.record ? ` · best ${formatSeconds(summary.record)}` : '';
       setText(this.time, line + record);
     }
-    setText(this.score, String(summary.score));
+    // A clear round (Chase) is won on time: its result is the prey caught (and the time line above), not a score.
+    const prey = summary.prey ?? null;
+    setText(this.label, prey ? 'Caught' : 'Final score');
+    setText(this.score, prey ? `${prey.caught} of ${prey.total}` : String(summary.score));
+    this.best.hidden = prey !== null;
     this.best.classList.toggle('new-best', newBest);
     setText(this.best, newBest && summary.score > 0 ? `New best score!` : `Best: ${best}`);
     const a = summary.agar,
@@ -72,7 +77,7 @@ export class GameOverPanel implements Panel {
       const areas = r.areas.map((x) => formatArea(x)).join(', ');
       items.push(h('li', {}, h('span', {}, `${r.count} paramecium${r.count === 1 ? '' : 's'} (area ${areas})`), h('span', { class: 'pts' }, `+${r.points}`)));
     }
-    if (items.length === 0)
+    if (items.length === 0 && !prey)
       items.push(h('li', { class: 'none' }, `Nothing digested this time. Swallow agar (the dark dots), then hold ${consumeKey} to digest it.`));
     const left = summary.leftInside,
       undigested = [

@@ -2,6 +2,7 @@
 // advice for newcomers (game mode), a pause button (touch users have no Esc key) and a speaker
 // button that mutes the sound (also M). With the feedback effects on (juice.ts) the score pulses
 // when points arrive and a vignette tightens over the last ten seconds of a round.
+import { formatSeconds } from '../app/challenge';
 import { formatTimeLeft } from '../app/game_rules';
 import type { Mode } from '../app/url_params';
 import { ScoreAnnouncer } from './announcer';
@@ -16,6 +17,7 @@ export class Hud {
   private readonly time: HTMLElement;
   private readonly timeBox: HTMLElement;
   private readonly timeLabel: HTMLElement;
+  private readonly scoreLabel: HTMLElement;
   private readonly best: HTMLElement;
   private readonly tip: HTMLElement;
   private readonly simLabel: HTMLElement;
@@ -31,6 +33,10 @@ export class Hud {
   private lastScore = -1;
   private lastCells = 1;
   private gainTimer = 0;
+  private mode: Mode = 'game';
+  /** The round's tip, kept while a hint stands in for it. */
+  private tipText = '';
+  private hintTimer = 0;
 
   constructor(pause: () => void, toggleMute: () => void) {
     this.score = h('span', { class: 'hud-value', id: 'hud-score', 'aria-live': 'off' }, '0');
@@ -39,7 +45,8 @@ export class Hud {
     this.best = h('span', { class: 'hud-best', id: 'hud-best' });
     this.timeLabel = h('span', { class: 'hud-label' }, 'Time left');
     this.timeBox = h('div', { class: 'hud-box hud-timebox' }, this.timeLabel, this.time);
-    this.scoreBox = h('div', { class: 'hud-box hud-scorebox' }, h('span', { class: 'hud-label' }, 'Score'), this.score, this.gain, this.best);
+    this.scoreLabel = h('span', { class: 'hud-label', id: 'hud-score-label' }, 'Score');
+    this.scoreBox = h('div', { class: 'hud-box hud-scorebox' }, this.scoreLabel, this.score, this.gain, this.best);
     this.game = h('div', { class: 'hud-game', id: 'hud-game' }, this.scoreBox, this.timeBox);
     this.vignette = h('div', { class: 'hud-vignette', id: 'hud-vignette', 'aria-hidden': 'true', hidden: true });
     this.tip = h('div', { class: 'hud-tip', id: 'hud-tip', role: 'status' });
@@ -83,6 +90,8 @@ export class Hud {
   }
 
   setMode(mode: Mode): void {
+    this.mode = mode;
+    this.endHint();
     this.game.hidden = mode !== 'game';
     this.tip.hidden = mode !== 'game';
     this.simLabel.hidden = mode !== 'simulation';
@@ -96,6 +105,7 @@ export class Hud {
 
   /** `timeLeft` counts down; with `elapsed` it is the time so far (Chase, Survival) and never low. */
   update(score: number, timeLeft: number, best: number, elapsed = false): void {
+    setText(this.scoreLabel, 'Score');
     if (score !== this.lastScore) {
       setText(this.score, String(score));
       this.lastScore = score;
@@ -108,6 +118,19 @@ export class Hud {
     setText(this.best, best > 0 ? `best ${best}` : '');
     // A clock that counts up (Chase, Survival) has no last seconds.
     this.setVignette(elapsed ? 0 : vignetteAmount(timeLeft, this.juice), elapsed ? 0 : lastSecondsBeat(timeLeft, this.juice));
+  }
+
+  /** A clear round (Chase, won on time): the score box counts the prey caught ("2/6") over the
+   * scene's best time, and the clock counts up. */
+  updateCaught(caught: number, total: number, seconds: number, record: number | null): void {
+    setText(this.scoreLabel, 'Caught');
+    setText(this.score, `${caught}/${total}`);
+    this.lastScore = -1;
+    setText(this.time, formatTimeLeft(seconds));
+    this.timeBox.classList.remove('low');
+    setText(this.timeLabel, 'Time');
+    setText(this.best, record !== null ? `best ${formatSeconds(record)}` : '');
+    this.setVignette(0, 0);
   }
 
   /** The settings the feedback effects follow (effects, reduced motion). */
@@ -136,6 +159,26 @@ export class Hud {
   }
 
   setTip(text: string): void {
+    this.tipText = text;
+    if (this.hintTimer === 0) this.showTipLine(text);
+  }
+
+  /** A short hint on the tip line for a few seconds, in every mode (why a split did nothing). */
+  showHint(text: string, ms = 3500): void {
+    clearTimeout(this.hintTimer);
+    this.hintTimer = window.setTimeout(() => this.endHint(), ms);
+    this.tip.hidden = false;
+    this.showTipLine(text);
+  }
+
+  private endHint(): void {
+    clearTimeout(this.hintTimer);
+    this.hintTimer = 0;
+    this.tip.hidden = this.mode !== 'game';
+    this.showTipLine(this.tipText);
+  }
+
+  private showTipLine(text: string): void {
     setText(this.tip, text);
     this.tip.classList.toggle('empty', text === '');
   }
