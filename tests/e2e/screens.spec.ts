@@ -1,7 +1,8 @@
 // The round and its screens (issue 11): what is still inside at the end is reported and its
 // "hold Q" marker goes; holding Q with nothing inside answers; the help panel fits 1280×800 with
 // its Back button (and focus ring) in view and nothing showing through; a touch screen sees touch
-// words, not key caps, and a dimmed EAT button while there is nothing to eat; the canvas has a name.
+// words, not key caps, and a dimmed EAT button while there is nothing to eat; the canvas has a name;
+// the start screen fits a short, wide screen (1280×640) and scrolls on a phone in landscape.
 import { expect, test } from '@playwright/test';
 import { openAt, pastNearestAgar, snap, steer, until } from './game_helpers';
 
@@ -79,5 +80,40 @@ test.describe('phone', () => {
     await expect(eat).toHaveClass(/idle/);
     await expect(eat).toHaveAttribute('aria-disabled', 'true');
     await page.screenshot({ path: info.outputPath('phone-sim-eat-idle.png') });
+  });
+});
+
+test.describe('short screens', () => {
+  for (const [width, height] of [
+    [1280, 640],
+    [960, 640],
+  ] as const) {
+    test(`the whole start screen fits ${width}×${height}, its last buttons inside the view`, async ({ page }, info) => {
+      await page.setViewportSize({ width, height });
+      await openAt(page, '/', 'menu');
+      const start = page.locator('#start');
+      const box = (await start.boundingBox())!;
+      expect(box.y).toBeGreaterThanOrEqual(0);
+      expect(box.y + box.height, 'panel bottom').toBeLessThanOrEqual(height);
+      for (const id of ['#start-game', '#start-lab', '#start-survival', '#start-brief', '#start-settings', '#start-help']) {
+        const b = (await page.locator(id).boundingBox())!;
+        expect(b.y + b.height, `${id} bottom`).toBeLessThanOrEqual(box.y + box.height);
+      }
+      expect(await start.evaluate((el) => el.scrollHeight - el.clientHeight), 'nothing hidden below').toBeLessThanOrEqual(1);
+      await page.screenshot({ path: info.outputPath(`start-${width}x${height}.png`) });
+    });
+  }
+
+  test('a phone in landscape (844×390) scrolls the start screen down to its last buttons', async ({ page }, info) => {
+    await page.setViewportSize({ width: 844, height: 390 });
+    await openAt(page, '/', 'menu');
+    const start = page.locator('#start');
+    expect(await start.evaluate((el) => getComputedStyle(el).overflowY)).toBe('auto');
+    await start.evaluate((el) => el.scrollTo(0, el.scrollHeight));
+    const box = (await start.boundingBox())!,
+      help = (await page.locator('#start-help').boundingBox())!;
+    expect(help.y + help.height).toBeLessThanOrEqual(box.y + box.height);
+    expect(help.y).toBeGreaterThanOrEqual(box.y);
+    await page.screenshot({ path: info.outputPath('start-844x390-scrolled.png') });
   });
 });
