@@ -23,6 +23,7 @@ import { LOW_PASS_PASSES, lowPassClosed, normalsClosed, offsetClosed, selfCrossi
 import { TransmissionMesh } from './transmission_mesh';
 import { SegmentedNucleus } from './amoeba_nucleus';
 import { orient, stillValid } from './kept_triangulation';
+import { smooth } from './smooth';
 
 /** Catmull-Rom points inserted per chain link, so the outline reads as a membrane, not a polygon. */
 const SUBDIVISIONS = 3;
@@ -418,8 +419,3 @@ export class AmoebaLayer {
     return m;
   }
 }
-
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};

@@ -19,11 +19,8 @@ import {
   type Ctx2D,
 } from './textures';
 import { drawCilium, drawFoodVacuole, drawNucleus, drawParameciumBody, drawRosette, drawVacuole } from './textures_paramecium';
+import { smooth } from './smooth';
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
 const bell = (x: number, c: number, w: number): number => Math.exp(-(((x - c) / w) ** 2));
 
 function drawMembrane(ctx: Ctx2D, ox: number, oy: number, w: number, h: number): void {

@@ -2,6 +2,8 @@
 // popup's rise and fade, and the point-in-outline test for ownership. Pure, tested in
 // markers.test.ts.
 
+import { smooth } from './smooth';
+
 export interface Hints {
   /** Green arrows over rigid cells absorbable now. */
   absorbableArrows: boolean;
@@ -58,8 +60,3 @@ export function clearOfLabel(x: number, y: number, w: number, h: number, label: 
   const apart = Math.abs(x - label.x) >= (w + label.w) / 2 || y <= label.y - label.h - gap || y - h >= label.y + gap;
   return apart ? y : label.y - label.h - gap;
 }
-
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};

@@ -3,10 +3,8 @@
 // the outline, a refractive bright line just inside, then the body's own transmission, so the
 // band's inner edge meets the fill polygon without a seam. Pure, tested in colour.test.ts.
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
+import { smooth } from './smooth';
+
 const bell = (x: number, c: number, w: number): number => Math.exp(-(((x - c) / w) ** 2));
 
 /** The membrane band's cross-section, in link radii from the outline (positive outside):

@@ -14,6 +14,7 @@ import { BAND_INSIDE, BAND_OUTSIDE } from './membrane';
 import { silhouette } from './paramecium';
 import { createRng, range } from './rng';
 import type { Ctx2D } from './textures';
+import { smooth } from './smooth';
 
 /** Peak OPLs, waves at 550 nm (tunable; docs/optics.md derives them). */
 export interface OplDef {
@@ -46,10 +47,6 @@ export const DEFAULT_OPL: OplDef = {
   splatGrey: 0.7,
 };
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
 const bell = (x: number, c: number, w: number): number => Math.exp(-(((x - c) / w) ** 2));
 
 /** The texel (transmission, 0 … 1) that encodes `opl` waves. */

@@ -24,6 +24,7 @@ import { hash01 } from './rng';
 import { white } from './colour';
 import { TransmissionMesh } from './transmission_mesh';
 import { CILIA_ALPHA, CILIUM_LENGTH, CILIUM_MIN_PX, CILIUM_VERTICES, CILIUM_WIDTH, ciliaTopology, writeCilia } from './cilia_mesh';
+import { smooth } from './smooth';
 
 /** Cilia per unit of outline length. */
 const CILIA_PER_UNIT = 5.5;
@@ -432,8 +433,4 @@ function collapse(pos: Float32Array, from: number, to: number, x: number, y: num
   }
 }
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
 const smoothTurn = (x: number): number => smooth(0, 1, x);

@@ -7,6 +7,7 @@
 // texture_source.ts makes the textures.
 import { BACILLUS_MARGIN, BLURRED_OBJECTS, COCCUS_DOT_FRACTION } from './atlas_layout';
 import { createRng, gauss, range, type Rng } from './rng';
+import { smooth } from './smooth';
 
 type Rgb = readonly [number, number, number];
 
@@ -24,10 +25,6 @@ export function canvas2d(w: number, h: number): [Canvas2D, Ctx2D] {
   return [c, ctx];
 }
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
 const mix = (a: number, b: number, t: number): number => a + (b - a) * t;
 const bell = (x: number, centre: number, width: number): number => Math.exp(-(((x - centre) / width) ** 2));
 

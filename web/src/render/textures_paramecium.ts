@@ -9,13 +9,10 @@ import type { BodyLayout } from './atlas_layout';
 import { GROOVE_ANGLE, silhouette } from './paramecium';
 import { createRng, gauss, range, type Rng } from './rng';
 import type { Ctx2D } from './textures';
+import { smooth } from './smooth';
 
 type Rgb = readonly [number, number, number];
 
-const smooth = (e0: number, e1: number, x: number): number => {
-  const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
-  return t * t * (3 - 2 * t);
-};
 const bell = (x: number, centre: number, width: number): number => Math.exp(-(((x - centre) / width) ** 2));
 const mix = (a: number, b: number, t: number): number => a + (b - a) * t;
 
