@@ -403,3 +403,24 @@ test("iframe protocol: a restart with options keeps the lab's experiment of the 
   expect(await replyTo('sim')).toMatchObject({ ok: true });
   await expect.poll(lab, { timeout: 30_000 }).toEqual({ mode: 'simulation', scene: 'demo', seed: 12, experiment: null });
 });
+
+test("mount() takes the lab's experiment option and restart(options) keeps it", async ({ page }) => {
+  test.setTimeout(120_000);
+  await libraryPage(page);
+  expect(await page.evaluate(() => (window as any).mountAt('a', { experiment: 'pond-hunt', quality: 'low', seed: 5 }))).toBe(true);
+  const lab = () =>
+    page.evaluate(() => {
+      const s = (window as any).games.a.snapshot();
+      return { mode: s.mode, scene: s.scene, seed: s.seed, experiment: s.lab?.experiment ?? null };
+    });
+  await expect.poll(lab, { timeout: 60_000 }).toEqual({ mode: 'lab', scene: 'pond-drop', seed: 5, experiment: 'pond-hunt' });
+  await page.evaluate(() => (window as any).games.a.restart({ seed: 6 }));
+  await expect.poll(lab, { timeout: 60_000 }).toEqual({ mode: 'lab', scene: 'pond-drop', seed: 6, experiment: 'pond-hunt' });
+  const refused = await page.evaluate(() =>
+    (window as any).games.a.restart({ experiment: 'alchemy' }).then(
+      () => 'ok',
+      (e: Error) => e.message,
+    ),
+  );
+  expect(refused).toContain('experiment="alchemy"');
+});
