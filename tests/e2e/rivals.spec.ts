@@ -3,7 +3,7 @@
 // it is marked red while it could eat the player, says "Engulfing you!" once it starts, and the
 // round ends "Engulfed!". Red pixels are counted in Node from the screenshot (tests/e2e/png.ts).
 import { expect, test } from '@playwright/test';
-import { openAt, snap, until } from './game_helpers';
+import { openAt, snap, steer, until } from './game_helpers';
 import { saturatedPixels } from './png';
 
 test.use({ viewport: { width: 640, height: 400 } });
@@ -97,4 +97,31 @@ test("Chase's HUD counts the bacteria caught and shows the best time, not a scor
   expect({ prey: g.prey, record: g.record }).toEqual({ prey: null, record: null });
   await expect(page.locator('#hud-score-label')).toHaveText('Score');
   await expect(page.locator('#hud-score')).toHaveText('0');
+});
+
+test("Chase's results panel gives the bacteria caught and the time, not a final score of 0", async ({ page }, testInfo) => {
+  test.setTimeout(150_000);
+  // Chase itself with one bacterium, just in front of the player's cell (x -50, radius 9): one catch clears it.
+  await page.route('**/scenes/chase.json', async (route) => {
+    const scene = await (await route.fetch()).json();
+    const kind = { ...scene.bacteria[0], cap: 1, at: [[-39, 0]] };
+    delete kind.count; // a scene gives either count or at
+    scene.bacteria = [kind];
+    await route.fulfill({ contentType: 'application/json', body: JSON.stringify(scene) });
+  });
+  await openAt(page, '/?mode=game&scene=chase&seed=1');
+  const over = await steer(
+    page,
+    (x) => (x.player ? { x: x.player.x + 12, y: x.player.y } : null),
+    (x) => x.state === 'over',
+    90_000,
+    'catching the one bacterium',
+  );
+  expect(over.prey).toEqual({ caught: 1, total: 1 });
+  await expect(page.locator('#over-title')).toHaveText('All caught!');
+  await expect(page.locator('#final-time')).toContainText(/^All caught in \d/);
+  await expect(page.locator('#final-label')).toHaveText('Caught');
+  await expect(page.locator('#final-score')).toHaveText('1 of 1');
+  await expect(page.locator('#final-best')).toBeHidden();
+  await page.screenshot({ path: testInfo.outputPath('chase-over.png') });
 });
