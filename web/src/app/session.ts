@@ -7,7 +7,7 @@ import type { GameSound } from '../audio/game_sound';
 import type { AudioState } from '../audio/sound_engine';
 import type { PhagoCore } from '../core/phago_core';
 import type { StateBuffer } from '../core/state_buffer';
-import { AmoebaFlag, EventType } from '../core/state_layout';
+import { AmoebaFlag, EventType, Remodel } from '../core/state_layout';
 import { InputController } from '../input/input_controller';
 import type { KeyCommand } from '../input/key_map';
 import { Camera } from '../render/camera';
@@ -32,6 +32,7 @@ import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type MicroscopeReport, type Snapshot } from './snapshot';
 import { markStartup } from './startup_marks';
+import { sceneMinArea, splitRefusal } from './split_hint';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 import { WorldLife, backgroundCount } from './world_life';
@@ -61,6 +62,8 @@ export interface SessionDeps {
   sound?: GameSound;
   /** The view's canvas and context if the page made them while loading (the first session only). */
   view?: EarlyView | null;
+  /** A problem of the page's launch that does not stop it (an unknown URL parameter), or null. */
+  notice?: string | null;
 }
 
 export type SessionStats = FrameTimings & {
@@ -113,7 +116,7 @@ export class Session implements UiActions {
     if (deps.params.optics) this.settings.optics = deps.params.optics;
     this.life = new WorldLife(deps.core, (name) => deps.fetchScene(name), deps.params.seed);
     this.quality = new QualityControl(deps.qualityDoc, deps.params.quality, this.settings.quality, (level) => this.applyLevel(level));
-    if (this.quality.notice) this.ui.showNotice(this.quality.notice);
+    if (this.notice) this.ui.showNotice(this.notice);
     this.touchUsed = touchFirst();
     this.labMode = new LabMode({
       ui: this.ui,
@@ -133,8 +136,9 @@ export class Session implements UiActions {
     this.lab = this.labMode.actions;
   }
 
+  /** What the notice line says of the launch: an unknown URL parameter, an unknown ?quality=. */
   get notice(): string | null {
-    return this.quality.notice;
+    return [this.d.notice, this.quality.notice].filter(Boolean).join(' ') || null;
   }
 
   // ---- start-up --------------------------------------------------------------------------------
@@ -173,6 +177,7 @@ export class Session implements UiActions {
     const input = (this.input = new InputController(r.canvas, this.d.keyTarget ?? window));
     input.onCommand = (c) => this.command(c);
     input.onTouchSeen = () => this.sawTouch();
+    input.onSplitPress = () => this.explainSplit();
     this.loop = new FrameLoop(world, input, this.camera, r, this.hooks(), (e) => this.d.fail(e));
     this.applySettings();
     this.unlisten.push(
@@ -409,6 +414,19 @@ export class Session implements UiActions {
     }
   }
 
+  /** A split pressed that will divide nothing for want of size: says so on the tip line. */
+  private explainSplit(): void {
+    const s = this.loop?.latest;
+    if (!s || this.state !== 'playing') return;
+    const cells = F.playerCells(s).map((i) => ({
+      area: s.amoebaArea(i),
+      canDivide: (s.amoebaFlags(i) & AmoebaFlag.CanDivide) !== 0,
+      remodelling: s.amoebaRemodel(i) !== Remodel.None,
+    }));
+    const hint = splitRefusal(cells, sceneMinArea(this.life.sceneText));
+    if (hint) this.ui.hud.showHint(hint);
+  }
+
   private sawTouch(): void {
     if (this.touchUsed) return;
     this.touchUsed = true;
@@ -556,7 +574,7 @@ export class Session implements UiActions {
       state: s,
       camera: this.camera,
       error,
-      notice: this.quality.notice,
+      notice: this.notice,
       mode: this.mode,
       appState: this.state,
       score: round?.score ?? 0,
@@ -576,6 +594,8 @@ export class Session implements UiActions {
       optics: this.renderer?.optics ?? this.settings.optics,
       microscope: this.life.sceneText ? this.microscopeReport() : null,
       lab: this.labMode.snapshot(),
+      prey: game && round && s ? round.prey(s) : null,
+      record: game ? (round?.record ?? null) : null,
     });
   }
 
