@@ -1,9 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { opticsChoices } from '../render/optics';
+import { EXPERIMENT_SCENES } from './experiment_scenes';
 import { EXPERIMENTS, findExperiment } from './experiments';
 import { parseLaunchParams } from './url_params';
 
 describe('the guided experiments', () => {
+  it('every experiment has a scene and every scene listed has its experiment, in the same order', () => {
+    expect(EXPERIMENTS.map((e) => e.id)).toEqual(Object.keys(EXPERIMENT_SCENES));
+  });
+
   it('the imaging-modes experiment names as many modes as it links, and links every mode there is', () => {
     const e = findExperiment('imaging-modes')!;
     const words = ['one', 'two', 'three', 'four', 'five', 'six'];

@@ -1,11 +1,12 @@
 // The lab's guided experiments (docs/lab.md): each is a scene and a short text a teacher can hand
 // out as a link, ?mode=lab&experiment=<id>. The text is plain strings in the page (never baked into
-// images), so it can be translated.
+// images), so it can be translated. Which scene each opens on is in experiment_scenes.ts.
+
+import { type ExperimentId } from './experiment_scenes';
 
 export interface Experiment {
-  id: string;
+  id: ExperimentId;
   title: string;
-  scene: string;
   /** What to do, one step a line. */
   steps: readonly string[];
   /** Other views of the same slide, e.g. the imaging modes. */
@@ -18,7 +19,6 @@ export const EXPERIMENTS: readonly Experiment[] = [
   {
     id: 'phagocytosis',
     title: 'Watch phagocytosis, from contact to digestion',
-    scene: 'blood-film',
     steps: [
       'Choose Steer and hold the pointer beside a bacterium: the neutrophil crawls toward it, as it would toward the chemicals bacteria release.',
       'Watch the membrane flow around the bacterium until it is inside (engulfed, in a food vacuole). Pause and use Inspect on it.',
@@ -29,7 +29,6 @@ export const EXPERIMENTS: readonly Experiment[] = [
   {
     id: 'neutrophil-speed',
     title: 'Measure how fast a neutrophil crawls',
-    scene: 'blood-film',
     steps: [
       'Choose Track and click the neutrophil (the large clear cell). Then choose Steer and hold the pointer far to one side.',
       'After a minute of the cells’ time, read its speed in µm/min under the toolbar, or download the track (CSV) and work it out from time and position.',
@@ -40,7 +39,6 @@ export const EXPERIMENTS: readonly Experiment[] = [
   {
     id: 'imaging-modes',
     title: 'Compare four imaging modes on the same cell',
-    scene: 'blood-film',
     steps: [
       'Pause, and open the same slide in bright field, phase contrast, dark field and differential interference contrast (links below).',
       'In each, find the neutrophil’s edge, a red cell’s centre and a bacterium. Which mode shows each best?',
@@ -56,7 +54,6 @@ export const EXPERIMENTS: readonly Experiment[] = [
   {
     id: 'pond-hunt',
     title: 'Sizes and speeds in a pond drop',
-    scene: 'pond-drop',
     steps: [
       'Measure an Amoeba proteus and a Paramecium: the amoeba is several hundred µm across, a paramecium 150–300 µm long.',
       'Track a paramecium for a few seconds: it swims about 1 mm (1,000 µm) a second. How many of its own lengths is that?',
@@ -67,7 +64,6 @@ export const EXPERIMENTS: readonly Experiment[] = [
   {
     id: 'division',
     title: 'Follow a division',
-    scene: 'pond-drop',
     steps: [
       'Measure the amoeba across, then point where one daughter should go and press Space (or SPLIT): a furrow pinches it in the middle and it parts into two daughter cells.',
       'Pause and measure each daughter: how do their sizes compare with the mother’s? Is anything lost?',

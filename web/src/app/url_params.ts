@@ -20,7 +20,7 @@
 
 import { isOptics, opticsChoices, type Optics } from '../render/optics';
 
-import { EXPERIMENTS, findExperiment } from './experiments';
+import { EXPERIMENT_SCENES, isExperimentId } from './experiment_scenes';
 
 export type Mode = 'simulation' | 'game' | 'lab';
 
@@ -57,7 +57,7 @@ export class ParamError extends Error {
 
 export function sceneFor(params: Pick<LaunchParams, 'scene'> & Partial<Pick<LaunchParams, 'experiment'>>, mode: Mode): string {
   if (params.scene) return params.scene;
-  if (mode === 'lab') return (params.experiment && findExperiment(params.experiment)?.scene) || LAB_SCENE;
+  if (mode === 'lab') return (params.experiment && isExperimentId(params.experiment) && EXPERIMENT_SCENES[params.experiment]) || LAB_SCENE;
   return mode === 'game' ? GAME_SCENE : DEFAULT_SCENE;
 }
 
@@ -120,8 +120,12 @@ export function parseLaunchParams(search: string): LaunchParams {
   }
   const experiment = q.get('experiment');
   if (experiment !== null) {
-    if (!findExperiment(experiment)) {
-      throw new ParamError(`invalid ?experiment=${JSON.stringify(experiment)}: the experiments are ${EXPERIMENTS.map((e) => `"${e.id}"`).join(', ')}`);
+    if (!isExperimentId(experiment)) {
+      throw new ParamError(
+        `invalid ?experiment=${JSON.stringify(experiment)}: the experiments are ${Object.keys(EXPERIMENT_SCENES)
+          .map((id) => `"${id}"`)
+          .join(', ')}`,
+      );
     }
     if (mode !== null && mode !== 'lab') throw new ParamError(`?experiment= belongs to the lab: use ?mode=lab or leave ?mode= out`);
     mode = 'lab';
