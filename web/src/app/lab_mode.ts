@@ -7,7 +7,7 @@ import type { InputController } from '../input/input_controller';
 import type { Camera } from '../render/camera';
 import type { LabActions } from '../ui/lab_panel';
 import type { Ui } from '../ui/ui';
-import { findExperiment, type Experiment } from './experiments';
+import type { Experiment } from './experiments';
 import type { FrameLoop } from './frame_loop';
 import type { Lab, LabSnapshot } from './lab';
 import { formatTimeFactor, timeFactorName, type Microscope } from './microscope';
@@ -62,7 +62,7 @@ export class LabMode {
 
   /** Loads the tools and their panel and shows them (if the lab is still wanted by then). */
   async start(): Promise<void> {
-    const [{ Lab }, panel] = await Promise.all([import('./lab'), this.host.ui.lab.get()]);
+    const [{ Lab }, { findExperiment }, panel] = await Promise.all([import('./lab'), import('./experiments'), this.host.ui.lab.get()]);
     const h = this.host,
       canvas = h.canvas(),
       input = h.input(),
