@@ -463,10 +463,13 @@ void Amoeba::measure(EventList& events) {
   updateOutline();
   const size_t n = outline_.size();
   maxStretch_ = 0;
+  float perimeter = 0;
   for (size_t i = 0; i < n; ++i) {
     const float len = (outline_[(i + 1) % n] - outline_[i]).Length();
     maxStretch_ = std::max(maxStretch_, len / restLength_);
+    perimeter += len;
   }
+  taut_ = perimeter > float(n) * restLength_;
 
   const int32 count = particles_->GetParticleCount();
   const b2Vec2* pos = particles_->GetPositionBuffer();

@@ -98,6 +98,14 @@ public:
   void growMembrane() {
     if (int(links_.size()) < linkTarget(linkScale_)) insertLink();
   }
+  // A cell pressed less round than its membrane allows (its outline longer than its ropes, a
+  // link halfway past its rope to its cap) draws on membrane as a cell under tension does: one
+  // link more at its widest clear gap. Else the area joint, on all links at once, overpowers the
+  // ropes, each on two, and the free links creep past their caps (survival soak, low: a rival
+  // pressed by the wall, red cells and another rival to roundness 0.56). Call between steps.
+  void unfoldMembrane() {
+    if (taut_ && maxStretch_ > 0.5f * (1 + spec_.chain.maxStretch)) insertLink();
+  }
   // While its chain is being cut or joined the cell holds still.
   bool remodelling = false;
   // Simulated time of the cell's last division (either side of it), or -inf: fusion waits after it.
@@ -225,6 +233,7 @@ private:
   bool moving_ = false;
   float restLength_ = 0;
   float maxStretch_ = 1;
+  bool taut_ = false; // the outline, measured, longer than its ropes
 };
 
 // A particle's drawn radius factor, derived from its id so it never changes.

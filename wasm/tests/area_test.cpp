@@ -219,3 +219,47 @@ TEST(Squeeze, TheCellPassesAGapNarrowerThanItsDiameterByElongatingNotShrinking) 
     EXPECT_EQ(s.maxOutside, 0u) << q.name;
   }
 }
+
+TEST(Squeeze, ACellPressedFlatterThanItsMembraneAllowsKeepsItsLinksWithinTheirCaps) {
+  // Survival soak, low: a rival pressed into a corner by the wall, red cells and another rival was
+  // forced less round than its membrane allows (roundness below 1 / reserve^2, 0.56); the area
+  // joint held the area against the ropes and its free links crept past their caps. Two plates
+  // pressing a resting cell to under half its diameter force the same: the cytoplasm gives, not the ropes.
+  const SceneSpec demo = parseOrFail(readScene("demo"));
+  const AmoebaSpec& spec = demo.amoebas[0];
+  for (const QualitySpec& q : levels()) {
+    float gap = 0;
+    auto w = bench::squeezeWorld(spec, q, 0.75f, gap);
+    ASSERT_TRUE(w);
+    const Amoeba& a = *w->player();
+    const float half = bench::cellDiameter(spec) * 0.5f + 1, stop = 0.22f * bench::cellDiameter(spec) + 1;
+    b2Body* plates[2];
+    for (int k = 0; k < 2; ++k) {
+      b2BodyDef def;
+      def.type = b2_kinematicBody;
+      def.position.Set(a.centroid().x, a.centroid().y + (k ? half : -half));
+      plates[k] = w->box2d().CreateBody(&def);
+      tag(plates[k], Kind::Wall, 0);
+      b2PolygonShape box;
+      box.SetAsBox(20, 1);
+      b2FixtureDef fixture;
+      fixture.shape = &box;
+      fixture.filter.categoryBits = kWall;
+      plates[k]->CreateFixture(&fixture);
+    }
+    float maxStretch = 0, roundness = 1;
+    while (w->time() < 15) {
+      for (int k = 0; k < 2; ++k) {
+        const float dy = plates[k]->GetPosition().y - a.centroid().y;
+        plates[k]->SetLinearVelocity(b2Vec2(0, std::fabs(dy) > stop ? (k ? -0.5f : 0.5f) : 0.0f));
+      }
+      w->setInput(a.centroid(), 0);
+      w->step(1);
+      maxStretch = std::fmax(maxStretch, a.maxStretch());
+      roundness = std::fmin(roundness, bench::roundness(a.outline()));
+    }
+    EXPECT_LT(roundness, 0.6f) << q.name << ": pressed flatter than the membrane allows";
+    EXPECT_LE(maxStretch, spec.chain.maxStretch + 0.02f) << q.name; // the invariant's slop
+    EXPECT_EQ(w->particlesOutside(), 0u) << q.name;
+  }
+}
