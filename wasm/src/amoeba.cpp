@@ -241,6 +241,7 @@ void Amoeba::rebuildChain(int links, float restLength) {
     points.push_back(outline_[size_t(i)] + t * (outline_[(size_t(i) + 1) % n] - outline_[size_t(i)]));
   }
   if (area_) area_->detach();
+  unfolding_.clear(); // its bodies go, and with them the ropes
   for (b2Body* b : links_) world_.DestroyBody(b);
   links_.clear();
   restLength_ = restLength;
@@ -351,7 +352,7 @@ bool Amoeba::clearForLink(b2Vec2 at) const {
   return !q.hit;
 }
 
-void Amoeba::insertLink() {
+void Amoeba::insertLink(bool unfold) {
   // Between the two most distant neighbours whose gap is clear of other objects; the old
   // joints are replaced by two of the same length. With no clear gap it waits for a later step.
   const size_t n = links_.size();
@@ -359,17 +360,24 @@ void Amoeba::insertLink() {
   for (size_t i = 0; i < n; ++i) gaps[i] = {-(links_[(i + 1) % n]->GetPosition() - links_[i]->GetPosition()).LengthSquared(), i};
   std::sort(gaps.begin(), gaps.end());
   for (const auto& gap : gaps)
-    if (insertLinkAt(gap.second)) return;
+    if (insertLinkAt(gap.second, unfold)) return;
 }
 
-bool Amoeba::insertLinkAt(size_t at) {
-  const b2Vec2 born = insertionPoint(at);
-  if (!clearForLink(born) || !foldsFree(at, born)) return false;
+bool Amoeba::insertLinkAt(size_t at, bool unfold) {
   const size_t n = links_.size();
   b2Body* a = links_[at];
   b2Body* b = links_[(at + 1) % n];
+  const b2Vec2 born = unfold ? 0.5f * (a->GetPosition() + b->GetPosition()) : insertionPoint(at);
+  if (!clearForLink(born) || !foldsFree(at, born)) return false;
   if (area_) area_->detach(); // it joins links 0 and 1 as well
-  unjoin(a, b);
+  b2RopeJoint* kept = nullptr;
+  for (b2JointEdge* e = a->GetJointList(); e;) {
+    b2JointEdge* next = e->next;
+    if (e->other == b && unfold && e->joint->GetType() == e_ropeJoint) kept = static_cast<b2RopeJoint*>(e->joint);
+    else if (e->other == b) world_.DestroyJoint(e->joint);
+    e = next;
+  }
+  if (kept) unfolding_.push_back(kept);
   b2Body* c = createLink(born);
   c->SetLinearVelocity(0.5f * (a->GetLinearVelocity() + b->GetLinearVelocity()));
   joinLinks(a, c);
@@ -379,6 +387,25 @@ bool Amoeba::insertLinkAt(size_t at) {
   if (area_) area_->attach(links_);
   updateOutline();
   return true;
+}
+
+void Amoeba::unfoldMembrane(bool canDraw, float dt) {
+  const float most = 2 * restLength_;
+  for (size_t i = 0; i < unfolding_.size();) {
+    const float length = unfolding_[i]->GetMaxLength() + restLength_ * dt / kUnfoldTime;
+    if (length < most) {
+      unfolding_[i++]->SetMaxLength(length);
+    } else {
+      world_.DestroyJoint(unfolding_[i]);
+      unfolding_.erase(unfolding_.begin() + long(i));
+    }
+  }
+  if (canDraw && taut_ && maxStretch_ > 0.5f * (1 + spec_.chain.maxStretch)) insertLink(true);
+}
+
+void Amoeba::settleUnfolding() {
+  for (b2RopeJoint* rope : unfolding_) world_.DestroyJoint(rope);
+  unfolding_.clear();
 }
 
 void Amoeba::unjoin(b2Body* a, b2Body* b) {
@@ -512,6 +539,7 @@ void Amoeba::setScale(float scale) {
 }
 
 void Amoeba::setRestLength(float rest) {
+  settleUnfolding();
   restLength_ = rest;
   for (b2Body* b : links_)
     for (b2JointEdge* e = b->GetJointList(); e; e = e->next) {

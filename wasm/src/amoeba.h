@@ -80,8 +80,9 @@ public:
   // a + 1, the other's between b - 1 and b, and the two join (a - b, b - 1 - a + 1) into one loop.
   // `other` is left empty, to be removed.
   void fuse(Amoeba& other, size_t a, size_t b);
-  // One more link between links at and at + 1, if the place is clear of other objects.
-  bool insertLinkAt(size_t at);
+  // One more link between links at and at + 1, if the place is clear of other objects; `unfold`:
+  // born on the chord, the gap's rope kept and let out (unfoldMembrane).
+  bool insertLinkAt(size_t at, bool unfold = false);
   // The links the growth law gives a cell with `share` of this one's cytoplasm.
   int linkTargetForShare(double share) const;
   // The chain's rest length as a multiple of the growth law's, kept through quality changes: a
@@ -102,10 +103,14 @@ public:
   // link halfway past its rope to its cap) draws on membrane as a cell under tension does: one
   // link more at its widest clear gap. Else the area joint, on all links at once, overpowers the
   // ropes, each on two, and the free links creep past their caps (survival soak, low: a rival
-  // pressed by the wall, red cells and another rival to roundness 0.56). Call between steps.
-  void unfoldMembrane() {
-    if (taut_ && maxStretch_ > 0.5f * (1 + spec_.chain.maxStretch)) insertLink();
-  }
+  // pressed by the wall, red cells and another rival to roundness 0.56). The link is born on the
+  // chord and the gap's old rope, which carries the chain's tension, is let out to two rest
+  // lengths over kUnfoldTime before it goes: cut at once, the tension it held yanked the
+  // neighbours apart and the new link's fresh ropes past their caps (greedy feeding, low: 1.19).
+  // At most one link more a step. `canDraw`: the cell may draw a link now (free, not remodelling);
+  // unfoldings under way go on either way. Call between steps.
+  void unfoldMembrane(bool canDraw, float dt);
+  static constexpr float kUnfoldTime = 0.5f; // seconds to let one rest length of membrane out
   // While its chain is being cut or joined the cell holds still.
   bool remodelling = false;
   // Simulated time of the cell's last division (either side of it), or -inf: fusion waits after it.
@@ -185,7 +190,8 @@ private:
   void fill(Rng& rng);
   void partition(b2Vec2 goal);
   void updateOutline();
-  void insertLink();
+  void insertLink(bool unfold = false);
+  void settleUnfolding(); // the unfolding ropes go now (before chain surgery or a new rest length)
   void unjoin(b2Body* a, b2Body* b);
   void adopt(b2Body* link); // a link handed over from another cell
   // Moves the particles for which `give(i)` holds into `to`'s system (tags and all), keeping the rest.
@@ -234,6 +240,7 @@ private:
   float restLength_ = 0;
   float maxStretch_ = 1;
   bool taut_ = false; // the outline, measured, longer than its ropes
+  std::vector<b2RopeJoint*> unfolding_; // ropes across the gaps links are unfolding into (unfoldMembrane)
 };
 
 // A particle's drawn radius factor, derived from its id so it never changes.

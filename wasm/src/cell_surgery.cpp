@@ -61,6 +61,7 @@ int32_t Amoeba::handOver(Amoeba& to, Give give) {
 }
 
 std::unique_ptr<Amoeba> Amoeba::divide(size_t i, size_t j, uint32_t id) {
+  settleUnfolding(); // its rope spans two links: it would join the daughters
   const size_t n = links_.size();
   std::vector<b2Body*> keep, give;
   for (size_t k = i;; k = (k + 1) % n) {
@@ -145,6 +146,8 @@ void Amoeba::unpinch() {
 }
 
 void Amoeba::fuse(Amoeba& other, size_t a, size_t b) {
+  settleUnfolding();
+  other.settleUnfolding();
   const size_t n = links_.size(), m = other.links_.size();
   if (area_) area_->detach();
   if (other.area_) other.area_->detach();

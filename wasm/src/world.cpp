@@ -240,10 +240,8 @@ void World::stepOnce() {
   division_.beforeStep(pop_, world_, split && !splitHeld_, goal_, time_);
   splitHeld_ = split;
   for (auto& a : pop_.amoebas) {
-    if (a->stage == Stage::Free) { // an engulfed cell only shrinks
-      a->applyGrowth();
-      if (!a->remodelling) a->unfoldMembrane();
-    }
+    if (a->stage == Stage::Free) a->applyGrowth(); // an engulfed cell only shrinks
+    a->unfoldMembrane(a->stage == Stage::Free && !a->remodelling, dt);
     a->holdInclusions(inclusions(a->id()));
     const float speed = absorption_.consuming(*a) ? scene_.absorption.consumeSlowdown : 1.0f;
     if (a->isPlayer()) {
