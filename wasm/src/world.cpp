@@ -241,6 +241,7 @@ void World::stepOnce() {
   splitHeld_ = split;
   for (auto& a : pop_.amoebas) {
     if (a->stage == Stage::Free) a->applyGrowth(); // an engulfed cell only shrinks
+    a->unfoldMembrane(a->stage == Stage::Free && !a->remodelling, dt);
     a->holdInclusions(inclusions(a->id()));
     const float speed = absorption_.consuming(*a) ? scene_.absorption.consumeSlowdown : 1.0f;
     if (a->isPlayer()) {
