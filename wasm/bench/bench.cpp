@@ -243,7 +243,7 @@ int soak(int argc, char** argv) {
   const QualitySpec q = level(argv[3]);
   const double minutes = std::atof(argv[4]);
   // To replay one round of a long soak alone: its seed, and the steps of the rounds before it,
-  // which the first line of its round's progress report names.
+  // which the line that starts its round names.
   const uint32_t firstSeed = argc > 5 ? uint32_t(std::atoi(argv[5])) : 1;
   const auto started = std::chrono::steady_clock::now();
   const uint64_t stepsBefore = argc > 6 ? std::strtoull(argv[6], nullptr, 10) : 0;
@@ -285,6 +285,8 @@ int soak(int argc, char** argv) {
     const uint64_t splitEvery = uint64_t(std::lround(15 / w->timeStep()));
     Round round{seed, {}, 0};
     const uint64_t stepsBeforeRound = stepsBefore + steps; // `soak ... <seed> <this>` replays the round alone
+    std::fprintf(stderr, "  %s: round of seed %u starts after %llu steps\n", q.name.c_str(), seed,
+                 (unsigned long long)stepsBeforeRound);
     std::vector<std::pair<uint32_t, Stage>> stages;
     while (played + w->time() < minutes * 60 && w->player()->stage < Stage::Absorbed) {
       // Crawls to random goals; every third ten seconds it holds consume as well, and every 15 s it
