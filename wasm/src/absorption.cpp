@@ -70,9 +70,10 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
     return prey && ((prey->owner == cell && (prey->stage == Stage::Absorbing || prey->crossing)) || carriedIn(cell, *prey));
   }
   case Kind::Platelet: {
-    // An amoeba being engulfed passes over red cells (engulfing.cpp, Absorption::ShouldCollide).
+    // An amoeba being engulfed passes over red cells (engulfing.cpp, Absorption::ShouldCollide),
+    // until it is clear of its captor's chain.
     const Amoeba* prey = pop_->amoeba(cell);
-    return prey && prey->stage == Stage::Absorbing;
+    return prey && (prey->stage == Stage::Absorbing || prey->crossing);
   }
   default:
     return false;

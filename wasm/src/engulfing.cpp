@@ -121,9 +121,12 @@ bool Absorption::ShouldCollide(b2Fixture* fixture, b2ParticleSystem* particles, 
   if (kindOf(b) == Kind::Platelet) {
     // An amoeba being engulfed passes over red cells, as cells in a film pass above one another:
     // pulled at several times its crawl against an anchored red cell, its chain and cytoplasm
-    // were caught between the two and a particle was squeezed out (survival soak, low).
+    // were caught between the two and a particle was squeezed out (survival soak, low). So does
+    // one taken in still across its captor's chain: a red cell it lay over when the pull ended,
+    // felt again, held its outer links while it was digested, and they were forced past their
+    // caps (survival soak, medium).
     for (const auto& a : pop_->amoebas)
-      if (&a->particles() == particles) return a->stage != Stage::Absorbing;
+      if (&a->particles() == particles) return a->stage != Stage::Absorbing && !a->crossing;
     return true;
   }
   if (kindOf(b) != Kind::Chain) return true;

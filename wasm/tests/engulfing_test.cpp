@@ -275,3 +275,34 @@ TEST(RivalEngulfing, ACellDividingIsNotEngulfedUntilItsFurrowCloses) {
   }
   EXPECT_GT(started, 0) << "the rival never engulfed: the scene no longer tests the wait";
 }
+
+TEST(RivalEngulfing, AnAmoebaTakenInAcrossItsCaptorsChainPassesOverRedCellsUntilClear) {
+  // The player crawls into a red cell and wraps round it to a rival beyond; the rival, pulled in
+  // over the red cell, is taken in when its pull times out with part of it still across the
+  // player's chain, over the red cell. Felt again there, the red cell held its outer links while
+  // it was digested and they were forced past their caps (30-minute survival soak, medium: 1.20x
+  // at scale 0.67, then 3.9x). Until it is clear of its captor's chain it passes over red cells,
+  // as it did while being pulled in. The fit is raised so it is not shrunk while it is pulled.
+  auto w = makeWorld(dish(cell(-25, 0, 16, R"("player":true,"chain":{"maxStretch":1.15})") + "," +
+                              cell(21, 0, 8, R"("rival":true,"chain":{"maxStretch":1.15})", 0),
+                          R"(,"platelets":[{"at":[[0,0]],"radius":5,"keepClear":0}],"absorption":{"fit":0.4})"));
+  const uint32_t prey = w->amoebas()[1]->id();
+  bool consume = false;
+  int crossingSteps = 0, redTouches = 0;
+  for (int i = 0; i < int(30 / w->timeStep()) && byId(*w, prey); ++i) {
+    w->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE | (consume ? PHAGO_BUTTON_CONSUME : 0));
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+    for (const Event& e : w->events()) consume = consume || (e.type == EventType::Engulfed && e.subject == prey);
+    const Amoeba* p = byId(*w, prey);
+    if (!p || !p->crossing) continue;
+    ++crossingSteps;
+    for (b2Body* link : p->links())
+      for (const b2ContactEdge* c = link->GetContactList(); c; c = c->next)
+        redTouches += c->contact->IsTouching() && c->contact->IsEnabled() && kindOf(c->other) == Kind::Platelet;
+  }
+  ASSERT_TRUE(consume) << "the rival was never engulfed";
+  EXPECT_EQ(byId(*w, prey), nullptr) << "the rival was never digested";
+  ASSERT_GT(crossingSteps, 0) << "taken in clear of the player's chain: the scene no longer tests a prey across it";
+  EXPECT_EQ(redTouches, 0) << "a red cell held the links of a prey still across its captor's chain";
+}
