@@ -32,6 +32,16 @@ bool Division::swallowing(const Population& pop, const Amoeba& cell) {
   return holdingStill(pop, cell) || passingGate(pop, cell);
 }
 
+// A swallowed rigid cell is not shrunk below its size once it fits (AbsorptionSpec::fit) and lies
+// about the centroid, where the furrow closes: pressed flat there between the closing links, a
+// paramecium's kernel left its ring and, digested so, let the cell's particles out (30-minute
+// survival soak, high). A cell divides once it has digested what it swallowed.
+bool Division::holdsRigidCell(const Population& pop, const Amoeba& cell) {
+  for (const auto& r : pop.rigidCells)
+    if (r->owner == cell.id() && r->stage != Stage::Free) return true;
+  return false;
+}
+
 Division::Pull Division::pull(b2World& world, b2Body* a, b2Body* b, float hz) {
   b2DistanceJointDef def;
   def.Initialize(a, b, a->GetPosition(), b->GetPosition());
@@ -91,11 +101,11 @@ bool Division::dueToDivide(const Population& pop, const Amoeba& cell, double tim
   if (cell.isPlayer() || cell.spec().divideAt <= 0 || cell.area() < cell.spec().divideAt) return false;
   if (cell.stage != Stage::Free || cell.remodelling || slimming(cell.id()) || cell.growing()) return false;
   if (time - cell.dividedAt < rules_.aiInterval) return false;
-  return bigEnough(cell) && roomInDish(pop) && !swallowing(pop, cell);
+  return bigEnough(cell) && roomInDish(pop) && !swallowing(pop, cell) && !holdsRigidCell(pop, cell);
 }
 
 bool Division::canDivide(const Population& pop, const Amoeba& cell) const {
-  return roomToDivide(pop, cell) && !swallowing(pop, cell) && !cell.growing();
+  return roomToDivide(pop, cell) && !swallowing(pop, cell) && !holdsRigidCell(pop, cell) && !cell.growing();
 }
 
 Remodel Division::stage(uint32_t cell) const {

@@ -88,6 +88,7 @@ private:
   static bool passingGate(const Population& pop, const Amoeba& cell);
   static bool holdingStill(const Population& pop, const Amoeba& cell);
   static bool swallowing(const Population& pop, const Amoeba& cell);
+  static bool holdsRigidCell(const Population& pop, const Amoeba& cell);
   bool slimming(uint32_t cell) const;
   bool bigEnough(const Amoeba& cell) const; // each daughter at least minArea, enough links for two loops
   bool roomInDish(const Population& pop) const; // cells plus furrows under way below maxAmoebas

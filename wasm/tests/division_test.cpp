@@ -128,6 +128,30 @@ TEST(Division, SplitPressedWhileSwallowingARigidCellDoesNothing) {
   EXPECT_EQ(w->division().stage(w->player()->id()), Remodel::None);
 }
 
+TEST(Division, ACellHoldingASwallowedParameciumDividesOnlyOnceItIsDigested) {
+  // A paramecium swallowed at full size lies about the centroid, where the furrow would close:
+  // pressed flat between the closing links its kernel left its ring (30-minute survival soak, high).
+  auto w = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":100},
+    "amoebas":[{"x":-20,"y":0,"radius":9,"player":true,"speed":4}],
+    "rigidCells":[{"at":[[-5,0]],"length":9,"speed":0}]})");
+  int step = 0;
+  const RigidCell& r = *w->rigidCells()[0];
+  while (r.stage != Stage::Absorbed && w->time() < 10) ASSERT_TRUE(stepChecked(*w, b2Vec2(30, 0), PHAGO_BUTTON_MOVE, step));
+  ASSERT_EQ(r.stage, Stage::Absorbed) << "never swallowed the paramecium";
+  ASSERT_FLOAT_EQ(r.scale(), 1.0f);
+  // Split pressed across it and held still for the furrow's time and its grace: nothing divides.
+  ASSERT_TRUE(stepChecked(*w, w->player()->centroid() + b2Vec2(0, 30), PHAGO_BUTTON_SPLIT, step));
+  EXPECT_EQ(w->division().stage(w->player()->id()), Remodel::None);
+  const double pressed = w->time();
+  while (w->time() < pressed + 3) ASSERT_TRUE(stepChecked(*w, w->player()->centroid(), 0, step));
+  EXPECT_EQ(playerCells(*w).size(), 1u);
+  // Digested, it no longer holds the cell back.
+  while (!w->rigidCells().empty() && w->time() < pressed + 20)
+    ASSERT_TRUE(stepChecked(*w, w->player()->centroid(), PHAGO_BUTTON_CONSUME, step));
+  ASSERT_TRUE(w->rigidCells().empty()) << "never digested the paramecium";
+  ASSERT_GT(splitUntil(*w, w->player()->centroid() + b2Vec2(0, 30), 2, 3.0), 0);
+}
+
 TEST(Division, SplitPressedWhileAnAgarPassesTheGateDividesOnceItIsThrough) {
   // With short gates a cell eating its way along nearly always has a pellet in its gate (the
   // merged pace: every press in a 20 s run was refused); one press must still divide it.
