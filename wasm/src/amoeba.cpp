@@ -150,17 +150,41 @@ void Amoeba::grow(float area) {
   pendingParticles_ += int(std::lround(area / (b2_pi * r * r)));
 }
 
-b2Vec2 Amoeba::spawnPoint() {
-  // The centroid, as in the thesis, unless the outline is so concave that it lies outside;
-  // then beside a particle that is inside.
-  if (pointInPolygon(outline_.data(), outline_.size(), centroid_)) return centroid_;
-  const b2Vec2* pos = particles_->GetPositionBuffer();
-  const int32 n = particles_->GetParticleCount();
-  for (int attempt = 0; attempt < 16 && n > 0; ++attempt) {
-    const b2Vec2 p = pos[rng_.next() % uint32_t(n)];
-    if (pointInPolygon(outline_.data(), outline_.size(), p)) return p;
+float Amoeba::roomAt(b2Vec2 p) const {
+  float least = b2_maxFloat;
+  const size_t n = outline_.size();
+  for (size_t k = 0; k < n; ++k) {
+    const b2Vec2 u = outline_[k], e = outline_[(k + 1) % n] - u;
+    const float t = std::fmax(0.0f, std::fmin(1.0f, b2Dot(p - u, e) / std::fmax(1e-9f, e.LengthSquared())));
+    least = std::fmin(least, (p - (u + t * e)).LengthSquared());
   }
-  return centroid_;
+  return (pointInPolygon(outline_.data(), n, p) ? 1.0f : -1.0f) * std::sqrt(least) - linkRadius();
+}
+
+b2Vec2 Amoeba::spawnPoint() const {
+  // The centroid, as in the thesis, if a batch (a particle's radius about it) fits there clear of
+  // the chain; else up the room (roomAt) from it, a link's radius a step, until it fits. Tested
+  // only for lying inside the outline, a centroid in a deep fold 0.37 from the chain got a batch
+  // across the chain and a particle outside it (30-minute survival soak, low).
+  const float need = (1 + std::sqrt(2.0f)) * particles_->GetRadius();
+  const float step = linkRadius();
+  b2Vec2 at = centroid_;
+  float here = roomAt(at);
+  for (int k = 0; k < 256 && here < need; ++k) {
+    b2Vec2 best = at;
+    float most = here;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j) {
+        if (!i && !j) continue;
+        const b2Vec2 p = at + step * b2Vec2(float(i), float(j));
+        const float r = roomAt(p);
+        if (r > most) most = r, best = p;
+      }
+    if (best == at) break; // the most room near the centroid
+    at = best;
+    here = most;
+  }
+  return at;
 }
 
 void Amoeba::applyGrowth() {

@@ -204,7 +204,10 @@ private:
   bool foldsFree(size_t at, b2Vec2 born) const; // the chain stays a simple loop with a link born there
   b2Body* createLink(b2Vec2 at);
   void joinLinks(b2Body* a, b2Body* b);
-  b2Vec2 spawnPoint();
+  // How far a point is from the chain's membrane (its links' centres joined, less a link's
+  // radius), negative outside the outline; where grown particles are born (spawnPoint).
+  float roomAt(b2Vec2 p) const;
+  b2Vec2 spawnPoint() const;
   // A tag slot for a new particle (its LiquidFun user data), reusing freed slots.
   void* newTag(uint32_t generation);
 

@@ -163,3 +163,57 @@ TEST(Amoeba, ParticlesKeepTheGenerationOfTheGrowthTheyCameFrom) {
   for (const auto& [generation, n] : byGeneration)
     EXPECT_NEAR(double(after[generation]) / a.particleCount(), double(n) / before, 0.05) << "generation " << generation;
 }
+
+// A cell pressed into a deep fold: the slot's edge runs 0.3 past the outline's centroid, which
+// is inside the outline but within a link's radius of the chain. Grown cytoplasm is born clear of
+// the chain: born at that centroid, a batch lay across the chain and a particle was outside
+// (30-minute survival soak, low, round 2 step 6659).
+TEST(Amoeba, GrownParticlesAreBornClearOfTheChainWhenTheCentroidLiesInAFold) {
+  auto world = makeWorld(lonePlayerScene());
+  Amoeba& a = *world->player();
+  const size_t n = a.links().size();
+  // A circle of radius 9 about the origin with a slot 1.6 wide cut from its right edge to x -1,
+  // its lower edge at y 0.3: the path, then n links spread along it by arc length.
+  const float R = 9, lo = 0.3f, hi = 1.9f, tip = -1;
+  std::vector<b2Vec2> path;
+  const float a0 = std::asin(hi / R), a1 = 2 * b2_pi + std::asin(lo / R);
+  for (int k = 0; k <= 200; ++k) {
+    const float t = a0 + (a1 - a0) * float(k) / 200;
+    path.push_back(R * b2Vec2(std::cos(t), std::sin(t)));
+  }
+  for (int k = 1; k <= 20; ++k) path.push_back(b2Vec2(R * std::cos(std::asin(lo / R)) + (tip - R) * float(k) / 20, lo));
+  for (int k = 1; k < 20; ++k) path.push_back(b2Vec2(tip + (R - tip) * float(k) / 20, hi));
+  std::vector<float> along{0};
+  for (size_t k = 1; k <= path.size(); ++k) along.push_back(along.back() + (path[k % path.size()] - path[k - 1]).Length());
+  for (size_t i = 0, k = 0; i < n; ++i) {
+    const float s = along.back() * float(i) / float(n);
+    while (along[k + 1] < s) ++k;
+    const float f = (s - along[k]) / (along[k + 1] - along[k]);
+    a.links()[i]->SetTransform(path[k] + f * (path[(k + 1) % path.size()] - path[k]), 0);
+  }
+  EventList events;
+  a.measure(events);
+  const auto& o = a.outline();
+  auto fromChain = [&](b2Vec2 p) {
+    float least = b2_maxFloat;
+    for (size_t k = 0; k < o.size(); ++k) {
+      const b2Vec2 u = o[k], e = o[(k + 1) % o.size()] - u;
+      const float t = std::fmax(0.f, std::fmin(1.f, b2Dot(p - u, e) / e.LengthSquared()));
+      least = std::fmin(least, (p - (u + t * e)).Length());
+    }
+    return least;
+  };
+  ASSERT_TRUE(pointInPolygon(o.data(), o.size(), a.centroid())) << "the test needs the centroid inside";
+  ASSERT_LT(fromChain(a.centroid()), a.linkRadius()) << "and in the fold, within a link's radius of the chain";
+
+  const int32_t before = a.particleCount();
+  const float r = a.spec().cytoplasm.particleRadius;
+  a.grow(float(a.spec().cytoplasm.growthPerStep) * b2_pi * r * r);
+  a.applyGrowth();
+  ASSERT_EQ(a.particleCount(), before + a.spec().cytoplasm.growthPerStep);
+  const b2Vec2* pos = a.particles().GetPositionBuffer();
+  for (int32 i = before; i < a.particleCount(); ++i) {
+    EXPECT_TRUE(pointInPolygon(o.data(), o.size(), pos[i])) << "particle " << i << " born outside";
+    EXPECT_GE(fromChain(pos[i]), a.linkRadius() + r) << "particle " << i << " born on the chain";
+  }
+}
