@@ -7,6 +7,7 @@
 #include "collision.h"
 #include "deterministic_trig.h"
 #include "polygon.h"
+#include "room_climb.h"
 
 namespace phago {
 
@@ -167,24 +168,7 @@ b2Vec2 Amoeba::spawnPoint() const {
   // only for lying inside the outline, a centroid in a deep fold 0.37 from the chain got a batch
   // across the chain and a particle outside it (30-minute survival soak, low).
   const float need = (1 + std::sqrt(2.0f)) * particles_->GetRadius();
-  const float step = linkRadius();
-  b2Vec2 at = centroid_;
-  float here = roomAt(at);
-  for (int k = 0; k < 256 && here < need; ++k) {
-    b2Vec2 best = at;
-    float most = here;
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j) {
-        if (!i && !j) continue;
-        const b2Vec2 p = at + step * b2Vec2(float(i), float(j));
-        const float r = roomAt(p);
-        if (r > most) most = r, best = p;
-      }
-    if (best == at) break; // the most room near the centroid
-    at = best;
-    here = most;
-  }
-  return at;
+  return climbToRoom(centroid_, need, linkRadius(), [this](b2Vec2 p) { return roomAt(p); });
 }
 
 void Amoeba::applyGrowth() {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cell_geometry.h"
+#include "room_climb.h"
 
 // Issue 17: amoebas engulfing amoebas (the player or rivals), Absorption's part that takes in a
 // whole cell: who can engulf whom, the start, the pull, the room held, the outcome, digestion.
@@ -62,23 +63,7 @@ b2Vec2 roomFor(const Amoeba& cell, const Amoeba& prey) {
     return (inside(cell, p) ? 1.0f : -1.0f) * std::sqrt(least) - cell.linkRadius();
   };
   if (room(cell.centroid()) >= need) return cell.centroid();
-  const float step = std::fmax(0.25f * reach, cell.linkRadius());
-  b2Vec2 at = from;
-  float here = room(at);
-  for (int k = 0; k < 256 && here < need; ++k) {
-    b2Vec2 best = at;
-    float most = here;
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j) {
-        const b2Vec2 p = at + step * b2Vec2(float(i), float(j));
-        const float r = (i || j) ? room(p) : here;
-        if (r > most) most = r, best = p;
-      }
-    if (best == at) break; // the most room near the prey, and it does not fit
-    at = best;
-    here = most;
-  }
-  return at;
+  return climbToRoom(from, need, std::fmax(0.25f * reach, cell.linkRadius()), room);
 }
 
 } // namespace
