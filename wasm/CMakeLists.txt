@@ -97,7 +97,7 @@ elseif(PHAGO_TESTS)
   # The checkout's paths go to one file only, so the other test objects are cacheable across worktrees.
   set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/tests/test_paths.cpp" PROPERTIES COMPILE_DEFINITIONS
     "PHAGO_SCENES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../public/scenes\";PHAGO_TEST_SCENES_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../tests/scenes\";PHAGO_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../tests/golden\";PHAGO_QUALITY_FILE=\"${CMAKE_CURRENT_SOURCE_DIR}/../public/quality.json\"")
-  add_executable(phago_bench bench/bench.cpp)
+  add_executable(phago_bench bench/bench.cpp bench/bench_world.cpp bench/soak.cpp)
   target_include_directories(phago_bench PRIVATE src bench)
   target_include_directories(phago_bench SYSTEM PRIVATE "${NLOHMANN_JSON_INCLUDE}")
   target_compile_options(phago_bench PRIVATE ${PHAGO_WARNINGS})
