@@ -126,5 +126,28 @@ for (const [width, height] of [
       await page.screenshot({ path: info.outputPath('phone-tip.png') });
       expect(await overlap(tip, bar)).toBe(false);
     });
+
+    test('SPLIT is dimmed like EAT while a tap would divide nothing, and lit once it would', async ({ page }, info) => {
+      const look = (sel: string) =>
+        page.locator(sel).evaluate((el) => {
+          const c = getComputedStyle(el);
+          return { background: c.backgroundColor, border: c.borderColor };
+        });
+      // The game's cell starts too small to divide, with nothing inside: both buttons dimmed.
+      const s = await openAt(page, '/?mode=game&scene=game&seed=1');
+      expect(s.playerCells.map((c) => c.canDivide)).toEqual([false]);
+      await page.touchscreen.tap(width / 2, height / 3);
+      const split = page.locator('#touch-split');
+      await expect(split).toBeVisible();
+      await expect(split).toHaveClass(/idle/);
+      await page.screenshot({ path: info.outputPath('phone-split-dimmed.png') });
+      expect(await look('#touch-split')).toEqual(await look('#touch-eat'));
+      // The simulation's cell can divide at once: SPLIT is lit, in its own colour.
+      await openAt(page, '/?mode=simulation&seed=1');
+      await page.touchscreen.tap(width / 2, height / 3);
+      await expect(split).toBeVisible();
+      await expect(split).not.toHaveClass(/idle/);
+      expect((await look('#touch-split')).background).not.toEqual((await look('#touch-eat')).background);
+    });
   });
 }
