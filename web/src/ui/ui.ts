@@ -219,6 +219,7 @@ export class Ui {
   /** The bottom line of keys in simulation mode (the game has its HUD tips instead). */
   set simulationHelp(v: boolean) {
     this.simHelp.hidden = !v;
+    this.root.classList.toggle('help-line-shown', v); // the tip line (a split hint) moves up, off it
   }
 
   /** A problem that does not stop the page (e.g. an unknown ?quality=). */
