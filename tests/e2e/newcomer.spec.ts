@@ -2,7 +2,11 @@
 // does, and nothing may cover what a player needs to read (the score, the scale bar, the lab's
 // toolbar), on a desktop and on a phone.
 import { expect, test, type Locator } from '@playwright/test';
-import { openAt } from './game_helpers';
+import { holdKey, openAt, pastNearestParamecium, snap, steer, until } from './game_helpers';
+
+type Box = { x: number; y: number; width: number; height: number };
+/** Whether two boxes are apart on screen. */
+const apart = (p: Box, q: Box) => !(p.x < q.x + q.width && q.x < p.x + p.width && p.y < q.y + q.height && q.y < p.y + p.height);
 
 /** Whether two elements' boxes overlap on screen. */
 async function overlap(a: Locator, b: Locator): Promise<boolean> {
@@ -72,6 +76,46 @@ test('Space on a cell too small to divide says so on the tip line, in the game a
   await page.keyboard.press('Space');
   await expect(tip).toHaveText(/^Too small to divide: a cell splits from 222 units²/);
   await expect(tip).toBeHidden({ timeout: 10_000 });
+});
+
+test("the simulation's split hint stands clear of its line of keys, whole and readable", async ({ page }, info) => {
+  await openAt(page, '/?mode=simulation&scene=game&seed=1');
+  await expect(page.locator('#help-line')).toBeVisible();
+  await expect(page.locator('.scale-bar')).toBeVisible();
+  await page.keyboard.press('Space');
+  // The boxes are read in the page the moment the hint shows: it stays 3.5 s, a few slow round trips.
+  const boxes = await page.waitForFunction(() => {
+    const tipEl = document.getElementById('hud-tip')!;
+    if (!/^Too small to divide/.test(tipEl.textContent ?? '') || tipEl.hidden) return null;
+    const box = (el: Element) => {
+      const r = el.getBoundingClientRect();
+      return { x: r.x, y: r.y, width: r.width, height: r.height };
+    };
+    return { tip: box(tipEl), keys: box(document.getElementById('help-line')!), bar: box(document.querySelector('.scale-bar')!) };
+  });
+  await page.screenshot({ path: info.outputPath('sim-split-hint.png') }); // the hint may be gone by now
+  const { tip: t, keys: k, bar: b } = (await boxes.jsonValue())!;
+  expect(apart(t, k), 'the hint over the line of keys').toBe(true);
+  expect(apart(t, b), 'the hint over the scale bar').toBe(true);
+});
+
+test('Space on a cell holding a swallowed paramecium says to digest it first; digested, the cell divides', async ({ page }, info) => {
+  // test-swallow's cell (radius 9) is big enough to divide at once, with a small paramecium in front.
+  const s0 = await openAt(page, '/?mode=simulation&scene=test-swallow');
+  expect(s0.playerCells.map((c) => c.canDivide)).toEqual([true]);
+  await steer(page, pastNearestParamecium, (s) => s.absorbed.rigidCells >= 1, 90_000, 'swallowing the paramecium');
+  const held = await snap(page);
+  expect(held.playerCells.map((c) => c.canDivide)).toEqual([false]);
+  const tip = page.locator('#hud-tip');
+  await page.keyboard.press('Space');
+  await expect(tip).toHaveText('Digest the paramecium first: a cell holding one divides once it is digested.');
+  await page.screenshot({ path: info.outputPath('split-digest-first.png') });
+  expect((await snap(page)).playerCells).toHaveLength(1);
+  // Digested, the same press divides it.
+  await holdKey(page, 'q', (s) => s.consumed.rigidCells >= 1, 60_000, 'digesting the paramecium');
+  await until(page, (s) => s.playerCells[0]!.canDivide, null, 30_000, 'the digested cell may divide');
+  await page.keyboard.press('Space');
+  await until(page, (s) => s.playerCells.length === 2 || s.playerCells.some((c) => c.remodel === 'dividing'), null, 20_000, 'the split');
 });
 
 test("the pond drop's speed button offers its own slow motion back, not a time-lapse", async ({ page }) => {

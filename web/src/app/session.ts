@@ -32,7 +32,7 @@ import { Round, type TipInputs } from './round';
 import { saveSettings, type KeyValueStore, type Settings } from './settings';
 import { takeSnapshot, type AppState, type MicroscopeReport, type Snapshot } from './snapshot';
 import { markStartup } from './startup_marks';
-import { sceneMinArea, splitRefusal } from './split_hint';
+import { sceneSplitRules, splitRefusal } from './split_hint';
 import * as F from './state_fields';
 import { sceneFor, type LaunchParams, type Mode } from './url_params';
 import { WorldLife, backgroundCount } from './world_life';
@@ -414,16 +414,23 @@ export class Session implements UiActions {
     }
   }
 
-  /** A split pressed that will divide nothing for want of size: says so on the tip line. */
+  /** A split pressed that will divide nothing (too small, a paramecium inside, swallowing, the
+   * cell cap, a full dish): says why on the tip line. */
   private explainSplit(): void {
     const s = this.loop?.latest;
     if (!s || this.state !== 'playing') return;
-    const cells = F.playerCells(s).map((i) => ({
-      area: s.amoebaArea(i),
-      canDivide: (s.amoebaFlags(i) & AmoebaFlag.CanDivide) !== 0,
-      remodelling: s.amoebaRemodel(i) !== Remodel.None,
-    }));
-    const hint = splitRefusal(cells, sceneMinArea(this.life.sceneText));
+    const taken = AmoebaFlag.BeingEngulfed | AmoebaFlag.Engulfed;
+    const cells = F.playerCells(s).map((i) => {
+      const flags = s.amoebaFlags(i);
+      return {
+        area: s.amoebaArea(i),
+        canDivide: (flags & AmoebaFlag.CanDivide) !== 0,
+        remodelling: s.amoebaRemodel(i) !== Remodel.None,
+        holdsParamecium: s.amoebaRigidInside(i) > 0,
+        frozen: (flags & AmoebaFlag.Frozen) !== 0 && (flags & taken) === 0,
+      };
+    });
+    const hint = splitRefusal(cells, s.amoebaCount, sceneSplitRules(this.life.sceneText));
     if (hint) this.ui.hud.showHint(hint);
   }
 
