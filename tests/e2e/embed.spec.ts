@@ -196,7 +196,9 @@ test.afterEach(() => {
 const frame = (page: Page) => page.frame({ url: (u) => u.searchParams.get('embed') === '1' })!;
 const frameSnap = (page: Page) => frame(page).evaluate(() => (window as any).phago.snapshot());
 
-test('iframe protocol: commands from an allow-listed origin work and events arrive; other origins and malformed messages are ignored', async ({ page }) => {
+test('iframe protocol: commands from an allow-listed origin work and events arrive; bad fields are answered with the fault; other messages are ignored', async ({
+  page,
+}) => {
   test.setTimeout(150_000);
   // The parent is at localhost, the frame at 127.0.0.1: two origins on the one server.
   await iframeParent(page, (parent) => parent);
@@ -208,7 +210,8 @@ test('iframe protocol: commands from an allow-listed origin work and events arri
   });
   await expect.poll(async () => (await frameSnap(page)).frame, { timeout: 60_000 }).toBeGreaterThan(2);
 
-  // Malformed and unknown messages: ignored, no reply.
+  // Messages that are not version-1 commands: ignored, no reply. Version-1 commands with a bad
+  // value or a bad field: an error reply naming it, and the frame plays on.
   await page.evaluate(() => {
     const w = window as any;
     w.send('pause');
@@ -216,13 +219,15 @@ test('iframe protocol: commands from an allow-listed origin work and events arri
     w.send({ phago: 1, id: 2, command: 'eval', options: 'alert(1)' });
     w.send({ phago: 1, id: 3, command: 'restart', options: { seed: 'x' } });
     w.send({ phago: 1, id: 4, command: 'pause', options: { seed: 1 } });
+    w.send({ phago: 1, id: 5, command: 'restart', options: { timelimit: 30 } });
   });
   await page.evaluate(() => (window as any).send({ phago: 1, id: 'snap', command: 'snapshot' }));
   await page.waitForFunction(() => (window as any).received.some((m: any) => m.data?.id === 'snap'), null, { timeout: 20_000 });
   let replies = await page.evaluate(() => (window as any).received.filter((m: any) => 'reply' in (m.data ?? {})).map((m: any) => m.data));
-  // id 3 is well-formed (a restart with a bad seed): it gets an error reply; the others none.
-  expect(replies.map((r: any) => r.id).sort()).toEqual([3, 'snap']);
+  expect(replies.map((r: any) => String(r.id)).sort()).toEqual(['3', '4', '5', 'snap']);
   expect(replies.find((r: any) => r.id === 3)).toMatchObject({ phago: 1, reply: 'restart', ok: false, error: expect.stringContaining('seed') });
+  expect(replies.find((r: any) => r.id === 4)).toEqual({ phago: 1, reply: 'pause', id: 4, ok: false, error: '"pause" takes no options (only "restart" does)' });
+  expect(replies.find((r: any) => r.id === 5)).toMatchObject({ reply: 'restart', ok: false, error: expect.stringContaining('(did you mean "timeLimit"?)') });
   const snap = replies.find((r: any) => r.id === 'snap');
   expect(snap).toMatchObject({ phago: 1, reply: 'snapshot', ok: true, result: { seed: 9, mode: 'simulation', state: 'playing' } });
   expect((await frameSnap(page)).state).toBe('playing');

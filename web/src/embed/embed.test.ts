@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { commandFault } from './command_fault';
 import { embedConfig, normaliseOrigin, parseCommand } from './iframe_protocol';
 import { EmbedOptionError, mergeOptions, mutedOption, opticsOption, validateOptions } from './options';
 
@@ -96,5 +97,28 @@ describe('iframe protocol', () => {
       { phago: 1, command: 'snapshot', id: {} },
     ])
       expect(parseCommand(bad)).toBeNull();
+  });
+  it('names the fault of a version-1 command it refuses, so the frame can answer it', () => {
+    expect(commandFault({ phago: 1, id: 5, command: 'restart', options: { timelimit: 30 } })).toEqual({
+      id: 5,
+      command: 'restart',
+      error: 'unknown Phago option "timelimit" (did you mean "timeLimit"?): the options are mode, scene, quality, seed, timeLimit, optics, experiment',
+    });
+    const said = (data: unknown) => commandFault(data)?.error;
+    expect(said({ phago: 1, command: 'restart', options: { colour: 'red' } })).toMatch(/^unknown Phago option "colour": the options are mode, /);
+    expect(said({ phago: 1, command: 'restart', options: { seed: true } })).toBe('invalid Phago option seed: expected a string or a number');
+    expect(said({ phago: 1, command: 'restart', options: 'seed=2' })).toMatch(/must be an object/);
+    expect(said({ phago: 1, command: 'restart', options: { muted: true } })).toMatch(/send \{ command: "mute"/);
+    expect(said({ phago: 1, command: 'restart', options: { assetsUrl: 'https://evil' } })).toMatch(/not accepted from outside/);
+    expect(said({ phago: 1, command: 'pause', options: {} })).toBe('"pause" takes no options (only "restart" does)');
+    expect(said({ phago: 1, command: 'mute', muted: 'no' })).toBe('"muted" must be true or false');
+    expect(said({ phago: 1, command: 'pause', muted: true })).toBe('"muted" goes with the "mute" command, not "pause"');
+    expect(said({ phago: 1, command: 'optics' })).toMatch(/needs optics: "brightfield", "phase", "darkfield" or "dic"/);
+    expect(said({ phago: 1, command: 'pause', optics: 'dic' })).toBe('"optics" goes with the "optics" command, not "pause"');
+    // Not a version-1 command with a usable id: nothing to answer (another protocol's message, or no id to echo).
+    for (const other of ['pause', null, { phago: 2, command: 'pause' }, { phago: 1, command: 'eval' }, { phago: 1, command: 'snapshot', id: {} }])
+      expect(commandFault(other)).toBeNull();
+    // A command it takes has no fault.
+    expect(commandFault({ phago: 1, command: 'restart', options: { seed: 3 } })).toBeNull();
   });
 });

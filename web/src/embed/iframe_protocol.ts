@@ -4,14 +4,16 @@
 //   frame → parent  { phago: 1, reply: <command>, id, ok: true, result? } | { …, ok: false, error }
 //                   { phago: 1, event: 'ready'|'score'|'consume'|'gameover'|'error', detail }
 // Commands are taken only from the parent window and only from an allow-listed origin; anything
-// else, and any message not of this exact shape, is ignored. Nothing received is evaluated: the
-// command is looked up in a fixed table. Replies and events go to allow-listed origins only.
+// else is ignored, and so is a message that is not a version-1 command with a usable id; one that
+// is, but with a bad field (a misspelt option, a value of the wrong type), is answered ok: false.
+// Nothing received is evaluated: the command is looked up in a fixed table. Replies and events go
+// to allow-listed origins only.
 import { EVENT_NAMES, type PhagoEventName } from './events';
 import { OPTION_NAMES, type PhagoOptions } from './options';
 
 export const PROTOCOL_VERSION = 1;
 export const COMMANDS = ['pause', 'resume', 'restart', 'snapshot', 'mute', 'optics'] as const;
-type Command = (typeof COMMANDS)[number];
+export type Command = (typeof COMMANDS)[number];
 
 export interface CommandMessage {
   phago: 1;
@@ -101,7 +103,12 @@ export function listenForCommands(win: Window, allow: readonly string[], target:
   const onMessage = async (e: MessageEvent) => {
     if (e.source !== parent || !allow.includes(e.origin)) return;
     const cmd = parseCommand(e.data);
-    if (!cmd) return;
+    if (!cmd) {
+      // Loaded only for a refused message: the page's first script stays small.
+      const fault = (await import('./command_fault')).commandFault(e.data);
+      if (fault) post({ phago: PROTOCOL_VERSION, reply: fault.command, id: fault.id, ok: false, error: fault.error }, e.origin);
+      return;
+    }
     const reply = { phago: PROTOCOL_VERSION, reply: cmd.command, id: cmd.id };
     try {
       let result: unknown;
