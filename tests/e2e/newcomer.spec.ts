@@ -118,6 +118,29 @@ test('Space on a cell holding a swallowed paramecium says to digest it first; di
   await until(page, (s) => s.playerCells.length === 2 || s.playerCells.some((c) => c.remodel === 'dividing'), null, 20_000, 'the split');
 });
 
+test('C on a slide without a chemical field says the overlay has nothing to show there; on one with a field it just shows', async ({ page }, info) => {
+  // The lab's blood film has bacteria but no chemistry: C used to turn on an overlay that drew nothing.
+  // The lab says it in its hint line under the toolbar: the tip line would run over the guide.
+  const s = await openAt(page, '/?mode=lab&seed=1');
+  expect(s.chemistry).toBeNull();
+  const labHint = page.locator('#lab-hint');
+  await expect(labHint).toHaveText(/^Steer:/);
+  await page.keyboard.press('c');
+  await expect(labHint).toHaveText(/^Chemistry overlay on, but this slide has no chemical field/);
+  await page.screenshot({ path: info.outputPath('lab-no-chemistry.png') });
+  expect(await overlap(labHint, page.locator('.lab-guide'))).toBe(false);
+  await page.keyboard.press('c'); // off again: nothing to explain, and the tool's hint comes back
+  await expect(labHint).toHaveText(/^Steer:/, { timeout: 10_000 });
+  const tip = page.locator('#hud-tip');
+  await expect(tip).toBeHidden();
+  // The bacteria scene has one: the overlay shows and the tip line stays out of it.
+  const b = await openAt(page, '/?mode=simulation&scene=bacteria&seed=2');
+  expect(b.chemistry).not.toBeNull();
+  await page.keyboard.press('c');
+  await page.waitForTimeout(500);
+  await expect(tip).toBeHidden();
+});
+
 test("the pond drop's speed button offers its own slow motion back, not a time-lapse", async ({ page }) => {
   await openAt(page, '/?mode=lab&scene=pond-drop');
   const speed = page.locator('#lab-speed');

@@ -405,6 +405,12 @@ export class Session implements UiActions {
       this.changeSettings({ optics: nextOptics(this.settings.optics) });
     } else if (c === 'chemistry') {
       this.changeSettings({ chemistry: !this.settings.chemistry });
+      // On a slide without a chemical field the overlay draws nothing: say so, not a dead key.
+      const s = this.loop?.latest;
+      if (this.settings.chemistry && s && s.chemistryColumns === 0)
+        this.showHint(
+          'Chemistry overlay on, but this slide has no chemical field: it shows where bacteria release an attractant (Chase, Survival, ?scene=bacteria).',
+        );
     } else if (c === 'help') {
       if (this.ui.helpShown) dialogs.pop();
       else {
@@ -431,7 +437,15 @@ export class Session implements UiActions {
       };
     });
     const hint = splitRefusal(cells, s.amoebaCount, sceneSplitRules(this.life.sceneText));
-    if (hint) this.ui.hud.showHint(hint);
+    if (hint) this.showHint(hint);
+  }
+
+  /** A hint for a key that did nothing: on the tip line, or in the lab in its own hint line under
+   * the toolbar (the tip line's place there is the guide's). */
+  private showHint(text: string): void {
+    const lab = this.ui.lab.current;
+    if (this.ui.root.dataset.mode === 'lab' && lab) lab.flashHint(text);
+    else this.ui.hud.showHint(text);
   }
 
   private sawTouch(): void {

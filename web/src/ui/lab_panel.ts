@@ -51,6 +51,8 @@ export class LabPanel {
   private readonly trackText: HTMLElement;
   private readonly guide: HTMLElement;
   private readonly hint: HTMLElement;
+  private toolHint = '';
+  private flashTimer = 0;
   private realTime = false;
 
   constructor(actions: LabActions) {
@@ -132,7 +134,19 @@ export class LabPanel {
   setTool(tool: LabTool): void {
     for (const [t, b] of this.toolButtons) b.setAttribute('aria-pressed', String(t === tool));
     const t = TOOLS.find((x) => x.tool === tool)!;
-    setText(this.hint, `${t.label}: ${t.title.charAt(0).toLowerCase()}${t.title.slice(1)}.`);
+    this.toolHint = `${t.label}: ${t.title.charAt(0).toLowerCase()}${t.title.slice(1)}.`;
+    if (!this.flashTimer) setText(this.hint, this.toolHint);
+  }
+
+  /** Why a key did nothing (a refused split, an overlay with nothing to show), in the hint line
+   * under the toolbar for a few seconds: the game's tip line would run over the guide here. */
+  flashHint(text: string, ms = 3500): void {
+    clearTimeout(this.flashTimer);
+    setText(this.hint, text);
+    this.flashTimer = window.setTimeout(() => {
+      this.flashTimer = 0;
+      setText(this.hint, this.toolHint);
+    }, ms);
   }
 
   setPaused(paused: boolean): void {
