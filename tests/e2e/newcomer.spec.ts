@@ -26,6 +26,14 @@ test('the pause panel names the zoom keys that zoom (- +), not A D, which steer'
   expect(text).toMatch(/WASD[^·]*crawl/);
 });
 
+test('the pause panel names Space for splitting, as the help does', async ({ page }) => {
+  await openAt(page, '/?mode=game&scene=test-feed');
+  await page.keyboard.press('Escape');
+  const brief = page.locator('#pause .keys-brief');
+  await expect(brief).toBeVisible();
+  expect((await brief.innerText()).replace(/\s+/g, ' ')).toMatch(/· Space split ·/);
+});
+
 test("the help's rule for any paramecium gives the points of the example rows above it", async ({ page }) => {
   await openAt(page, '/?mode=game&scene=test-feed');
   await page.keyboard.press('h');

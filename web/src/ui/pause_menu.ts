@@ -47,6 +47,8 @@ export class PauseMenu implements Panel {
         ': crawl · ',
         kbd('Q'),
         ' digest · ',
+        kbd('Space'),
+        ' split · ',
         kbd('-'),
         ' ',
         kbd('+'),
