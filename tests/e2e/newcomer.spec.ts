@@ -2,7 +2,11 @@
 // does, and nothing may cover what a player needs to read (the score, the scale bar, the lab's
 // toolbar), on a desktop and on a phone.
 import { expect, test, type Locator } from '@playwright/test';
-import { openAt } from './game_helpers';
+import { holdKey, openAt, pastNearestParamecium, snap, steer, until } from './game_helpers';
+
+type Box = { x: number; y: number; width: number; height: number };
+/** Whether two boxes are apart on screen. */
+const apart = (p: Box, q: Box) => !(p.x < q.x + q.width && q.x < p.x + p.width && p.y < q.y + q.height && q.y < p.y + p.height);
 
 /** Whether two elements' boxes overlap on screen. */
 async function overlap(a: Locator, b: Locator): Promise<boolean> {
@@ -20,6 +24,14 @@ test('the pause panel names the zoom keys that zoom (- +), not A D, which steer'
   const zoomKeys = /·\s*([^·]*?)\s*zoom/.exec(text)?.[1] ?? '';
   expect(zoomKeys.split(/\s+/), text).toEqual(['-', '+']);
   expect(text).toMatch(/WASD[^·]*crawl/);
+});
+
+test('the pause panel names Space for splitting, as the help does', async ({ page }) => {
+  await openAt(page, '/?mode=game&scene=test-feed');
+  await page.keyboard.press('Escape');
+  const brief = page.locator('#pause .keys-brief');
+  await expect(brief).toBeVisible();
+  expect((await brief.innerText()).replace(/\s+/g, ' ')).toMatch(/· Space split ·/);
 });
 
 test("the help's rule for any paramecium gives the points of the example rows above it", async ({ page }) => {
@@ -74,6 +86,69 @@ test('Space on a cell too small to divide says so on the tip line, in the game a
   await expect(tip).toBeHidden({ timeout: 10_000 });
 });
 
+test("the simulation's split hint stands clear of its line of keys, whole and readable", async ({ page }, info) => {
+  await openAt(page, '/?mode=simulation&scene=game&seed=1');
+  await expect(page.locator('#help-line')).toBeVisible();
+  await expect(page.locator('.scale-bar')).toBeVisible();
+  await page.keyboard.press('Space');
+  // The boxes are read in the page the moment the hint shows: it stays 3.5 s, a few slow round trips.
+  const boxes = await page.waitForFunction(() => {
+    const tipEl = document.getElementById('hud-tip')!;
+    if (!/^Too small to divide/.test(tipEl.textContent ?? '') || tipEl.hidden) return null;
+    const box = (el: Element) => {
+      const r = el.getBoundingClientRect();
+      return { x: r.x, y: r.y, width: r.width, height: r.height };
+    };
+    return { tip: box(tipEl), keys: box(document.getElementById('help-line')!), bar: box(document.querySelector('.scale-bar')!) };
+  });
+  await page.screenshot({ path: info.outputPath('sim-split-hint.png') }); // the hint may be gone by now
+  const { tip: t, keys: k, bar: b } = (await boxes.jsonValue())!;
+  expect(apart(t, k), 'the hint over the line of keys').toBe(true);
+  expect(apart(t, b), 'the hint over the scale bar').toBe(true);
+});
+
+test('Space on a cell holding a swallowed paramecium says to digest it first; digested, the cell divides', async ({ page }, info) => {
+  // test-swallow's cell (radius 9) is big enough to divide at once, with a small paramecium in front.
+  const s0 = await openAt(page, '/?mode=simulation&scene=test-swallow');
+  expect(s0.playerCells.map((c) => c.canDivide)).toEqual([true]);
+  await steer(page, pastNearestParamecium, (s) => s.absorbed.rigidCells >= 1, 90_000, 'swallowing the paramecium');
+  const held = await snap(page);
+  expect(held.playerCells.map((c) => c.canDivide)).toEqual([false]);
+  const tip = page.locator('#hud-tip');
+  await page.keyboard.press('Space');
+  await expect(tip).toHaveText('Digest the paramecium first: a cell holding one divides once it is digested.');
+  await page.screenshot({ path: info.outputPath('split-digest-first.png') });
+  expect((await snap(page)).playerCells).toHaveLength(1);
+  // Digested, the same press divides it.
+  await holdKey(page, 'q', (s) => s.consumed.rigidCells >= 1, 60_000, 'digesting the paramecium');
+  await until(page, (s) => s.playerCells[0]!.canDivide, null, 30_000, 'the digested cell may divide');
+  await page.keyboard.press('Space');
+  await until(page, (s) => s.playerCells.length === 2 || s.playerCells.some((c) => c.remodel === 'dividing'), null, 20_000, 'the split');
+});
+
+test('C on a slide without a chemical field says the overlay has nothing to show there; on one with a field it just shows', async ({ page }, info) => {
+  // The lab's blood film has bacteria but no chemistry: C used to turn on an overlay that drew nothing.
+  // The lab says it in its hint line under the toolbar: the tip line would run over the guide.
+  const s = await openAt(page, '/?mode=lab&seed=1');
+  expect(s.chemistry).toBeNull();
+  const labHint = page.locator('#lab-hint');
+  await expect(labHint).toHaveText(/^Steer:/);
+  await page.keyboard.press('c');
+  await expect(labHint).toHaveText(/^Chemistry overlay on, but this slide has no chemical field/);
+  await page.screenshot({ path: info.outputPath('lab-no-chemistry.png') });
+  expect(await overlap(labHint, page.locator('.lab-guide'))).toBe(false);
+  await page.keyboard.press('c'); // off again: nothing to explain, and the tool's hint comes back
+  await expect(labHint).toHaveText(/^Steer:/, { timeout: 10_000 });
+  const tip = page.locator('#hud-tip');
+  await expect(tip).toBeHidden();
+  // The bacteria scene has one: the overlay shows and the tip line stays out of it.
+  const b = await openAt(page, '/?mode=simulation&scene=bacteria&seed=2');
+  expect(b.chemistry).not.toBeNull();
+  await page.keyboard.press('c');
+  await page.waitForTimeout(500);
+  await expect(tip).toBeHidden();
+});
+
 test("the pond drop's speed button offers its own slow motion back, not a time-lapse", async ({ page }) => {
   await openAt(page, '/?mode=lab&scene=pond-drop');
   const speed = page.locator('#lab-speed');
@@ -125,6 +200,29 @@ for (const [width, height] of [
       await expect(bar).toBeVisible();
       await page.screenshot({ path: info.outputPath('phone-tip.png') });
       expect(await overlap(tip, bar)).toBe(false);
+    });
+
+    test('SPLIT is dimmed like EAT while a tap would divide nothing, and lit once it would', async ({ page }, info) => {
+      const look = (sel: string) =>
+        page.locator(sel).evaluate((el) => {
+          const c = getComputedStyle(el);
+          return { background: c.backgroundColor, border: c.borderColor };
+        });
+      // The game's cell starts too small to divide, with nothing inside: both buttons dimmed.
+      const s = await openAt(page, '/?mode=game&scene=game&seed=1');
+      expect(s.playerCells.map((c) => c.canDivide)).toEqual([false]);
+      await page.touchscreen.tap(width / 2, height / 3);
+      const split = page.locator('#touch-split');
+      await expect(split).toBeVisible();
+      await expect(split).toHaveClass(/idle/);
+      await page.screenshot({ path: info.outputPath('phone-split-dimmed.png') });
+      expect(await look('#touch-split')).toEqual(await look('#touch-eat'));
+      // The simulation's cell can divide at once: SPLIT is lit, in its own colour.
+      await openAt(page, '/?mode=simulation&seed=1');
+      await page.touchscreen.tap(width / 2, height / 3);
+      await expect(split).toBeVisible();
+      await expect(split).not.toHaveClass(/idle/);
+      expect((await look('#touch-split')).background).not.toEqual((await look('#touch-eat')).background);
     });
   });
 }
