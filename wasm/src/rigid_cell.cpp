@@ -103,6 +103,11 @@ void RigidCell::setScale(float scale) {
   forEachBody([&](b2Body* b) {
     b2CircleShape* shape = static_cast<b2CircleShape*>(b->GetFixtureList()->GetShape());
     shape->m_radius = (b == kernel_ ? kernelRadius_ : spec_.satelliteRadius) * scale;
+    // It keeps its mass as it shrinks (what is digested goes to its digester when it is consumed).
+    // Made lighter every step, its bodies were struck by the impulses Box2D warm-starts from the
+    // step before: at scale 0.28 a step of digestion lightens them by a tenth, and their own
+    // contacts shook them at up to 120 units/s until the kernel left its ring (survival soak, low).
+    b->GetFixtureList()->SetDensity((b == kernel_ ? spec_.kernelDensity : spec_.density) / (scale * scale));
     b->ResetMassData();
     if (b != kernel_) b->SetTransform(c + ratio * (b->GetPosition() - c), 0);
   });

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "greedy_player.h"
+#include "invariants.h"
 #include "polygon.h"
 #include "test_support.h"
 
@@ -287,4 +288,43 @@ TEST(AgarAbsorption, PelletPressedIntoAPlateletIsAbsorbedWhileTheCellTurnsToTheN
   EXPECT_GT(secondsToAbsorb(*world, next, 30), 0);
   EXPECT_EQ(world->absorption().improperEntries(), 0u);
   EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+// A paramecium being digested shrinks to a fifth of its size in about a second. Made lighter every
+// step, its bodies were struck by the impulses Box2D warm-starts from the step before and shaken by
+// their own contacts (on main at up to 80 units/s in this test, 120 in the survival soak at low,
+// where the kernel left its ring). Held inside a crawling cell it rides with its digester: no body
+// of it moves at more than twice the cell's crawl (4 units/s; the shrink itself moves no body by its
+// velocity), and its kernel stays inside its ring every step, at every level.
+TEST(Consumption, AParameciumBeingDigestedRidesWithItsDigesterAndKeepsItsKernelInItsRing) {
+  const std::string json = R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":100},
+    "physics":{"linearDamping":2.5},
+    "amoebas":[{"x":-20,"y":0,"radius":9,"player":true,"speed":4,
+      "chain":{"linkRadius":0.78,"linkSpacing":1.2,"maxStretch":1.15,"density":1.0},
+      "cytoplasm":{"particleRadius":0.35,"fill":0.78,"damping":0.5,"viscosity":0.25}}],
+    "rigidCells":[{"at":[[-3,0]],"length":8,"speed":0}]})";
+  for (const QualitySpec& q : levels()) {
+    for (uint32_t seed : {1u, 2u, 3u, 4u}) {
+      auto world = makeWorld(json, seed);
+      std::string error;
+      ASSERT_TRUE(world->setQuality(q, error)) << error;
+      const RigidCell* r = world->rigidCells()[0].get();
+      ASSERT_TRUE(driveUntil(*world, b2Vec2(10, 0), 10, [&] { return r->stage == Stage::Absorbed; }));
+      const float bound = 2 * world->player()->spec().speed;
+      const b2Vec2 heading(std::cos(1.3f * float(seed)), std::sin(1.3f * float(seed)));
+      float fastest = 0, at = 1;
+      for (int i = 0; i < 600 && !world->rigidCells().empty(); ++i) {
+        world->setInput(world->player()->centroid() + 30 * heading, PHAGO_BUTTON_MOVE | PHAGO_BUTTON_CONSUME);
+        world->step(1);
+        if (auto v = checkInvariants(*world))
+          FAIL() << q.name << " seed " << seed << " step " << i << ": " << describe(*v);
+        if (world->rigidCells().empty()) break;
+        r->forEachBody([&](b2Body* b) {
+          if (b->GetLinearVelocity().Length() > fastest) fastest = b->GetLinearVelocity().Length(), at = r->scale();
+        });
+      }
+      EXPECT_TRUE(world->rigidCells().empty()) << q.name << " seed " << seed << ": never digested";
+      EXPECT_LT(fastest, bound) << q.name << " seed " << seed << ": a body at " << fastest << " units/s at scale " << at;
+    }
+  }
 }
