@@ -292,10 +292,10 @@ TEST(AgarAbsorption, PelletPressedIntoAPlateletIsAbsorbedWhileTheCellTurnsToTheN
 
 // A paramecium being digested shrinks to a fifth of its size in about a second. Made lighter every
 // step, its bodies were struck by the impulses Box2D warm-starts from the step before and shaken by
-// their own contacts (on main at up to 80 units/s in this test, 120 in the survival soak at low,
-// where the kernel left its ring). Held inside a crawling cell it rides with its digester: no body
-// of it moves at more than twice the cell's crawl (4 units/s; the shrink itself moves no body by its
-// velocity), and its kernel stays inside its ring every step, at every level.
+// their own contacts (before the fix at up to 80 units/s in this test, 120 in the survival soak at
+// low, where the kernel left its ring). Held inside a crawling cell it rides with its digester: no
+// body of it moves at more than twice the cell's crawl (4 units/s; the shrink places its bodies, it
+// gives them no velocity), and its kernel stays inside its ring every step, at every level.
 TEST(Consumption, AParameciumBeingDigestedRidesWithItsDigesterAndKeepsItsKernelInItsRing) {
   const std::string json = R"({"format":"phago-scene","version":1,"dish":{"width":160,"height":100},
     "physics":{"linearDamping":2.5},
