@@ -5,7 +5,8 @@
 // and when the pairs meet the chain is cut into two loops (Amoeba::divide). Two of the player's
 // cells that touch, both past the cooldown, draw the two touching pairs of links together and join
 // into one loop (Amoeba::fuse); over slimTime the joined chain's two membranes are then drawn in to
-// one cell's and the surplus links shed (Amoeba::settleMembrane). The chain surgery happens between steps (cell_surgery.cpp);
+// one cell's and the surplus links shed (Amoeba::settleMembrane), as a furrow that lets go without
+// closing gives back the membrane it grew. The chain surgery happens between steps (cell_surgery.cpp);
 // the furrow is in furrow.cpp, the zipper and the drawing in in fusion.cpp.
 // AI amoeboid cells (rivals and the others) divide the same way, on their own, once they grow past
 // their spec's divideAt; they never fuse. No division takes the dish past division.maxAmoebas cells.
@@ -109,7 +110,7 @@ private:
   DivisionSpec rules_;
   std::vector<Furrow> furrows_;
   std::vector<Zipper> zippers_;
-  std::vector<Slim> slims_; // fused cells whose membrane is drawn in
+  std::vector<Slim> slims_; // fused cells, and cells whose furrow let go, whose membrane is drawn in
   std::vector<uint32_t> waiting_; // cells whose split press waits for a pellet to pass their gate
 };
 

@@ -176,7 +176,12 @@ void Division::closeFurrows(Population& pop, b2World& world, uint32_t& nextId, f
     free(world, f.pulls);
     furrows_.erase(furrows_.begin() + long(k));
     if (!done) {
+      // Let go, the cell still has the membrane it grew for two daughters (sqrt 2 times its
+      // growth law's): it draws it in and sheds the surplus links as a fused cell does. Kept, the
+      // slack chain of a cell that then grew let particles out (30-minute survival soak, high).
       cell.unpinch();
+      slims_.push_back({cell.id(), cell.restLength()});
+      cell.remodelling = true;
       continue;
     }
     holdRooms(pop, cell, -1);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body_tag.h"
+#include "collision.h"
 #include "division_support.h"
 #include "wanderer.h"
 
@@ -150,6 +152,57 @@ TEST(Division, ACellHoldingASwallowedParameciumDividesOnlyOnceItIsDigested) {
     ASSERT_TRUE(stepChecked(*w, w->player()->centroid(), PHAGO_BUTTON_CONSUME, step));
   ASSERT_TRUE(w->rigidCells().empty()) << "never digested the paramecium";
   ASSERT_GT(splitUntil(*w, w->player()->centroid() + b2Vec2(0, 30), 2, 3.0), 0);
+}
+
+TEST(Division, AFurrowThatLetsGoGivesBackItsExtraMembrane) {
+  // Survival soak, high: a furrow that could not close across a swallowed paramecium let go after
+  // its two furrow times and grace, and the cell kept the membrane it had grown for two daughters
+  // (85 links where its area's growth law gives 59); slack, it later let particles out. A
+  // kinematic bar through the centre of the demo cell, along the goal, holds its furrow open the same way.
+  for (const QualitySpec& q : levels()) {
+    SCOPED_TRACE("quality " + q.name);
+    auto w = makeWorld(readScene("demo"));
+    std::string error;
+    ASSERT_TRUE(w->setQuality(q, error)) << error;
+    const Amoeba& cell = *w->player();
+    const int law = cell.linkTargetForShare(1);
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position = cell.centroid();
+    b2Body* bar = w->box2d().CreateBody(&def);
+    tag(bar, Kind::Wall, 0);
+    b2PolygonShape shape;
+    shape.SetAsBox(3, 0.3f); // along the goal: the closing links cannot meet across it nor slip past it
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.filter.categoryBits = kWall;
+    bar->CreateFixture(&fixture);
+    int step = 0;
+    for (int i = 0; i < 60 * q.substeps; ++i) ASSERT_TRUE(stepChecked(*w, cell.centroid(), 0, step)); // the cytoplasm flows round it
+    ASSERT_TRUE(stepChecked(*w, cell.centroid() + b2Vec2(30, 0), PHAGO_BUTTON_SPLIT, step));
+    ASSERT_EQ(w->division().stage(cell.id()), Remodel::Dividing);
+    const double pressed = w->time();
+    size_t grown = 0;
+    while (w->division().stage(cell.id()) == Remodel::Dividing && w->time() < pressed + 4) {
+      grown = std::max(grown, cell.links().size());
+      ASSERT_TRUE(stepChecked(*w, cell.centroid(), 0, step));
+    }
+    ASSERT_EQ(w->division().stage(cell.id()), Remodel::None);
+    ASSERT_EQ(playerCells(*w).size(), 1u) << "the bar should have held the furrow open";
+    ASSERT_GT(double(grown), 1.25 * law) << "the furrow grew the two daughters' membrane";
+    // Let go, the cell draws the extra membrane in, as a fused cell does, and sheds the surplus links.
+    const double letGo = w->time();
+    while (w->time() < letGo + 3) ASSERT_TRUE(stepChecked(*w, cell.centroid(), 0, step));
+    std::printf("%s: %d links at the growth law, %zu grown by the furrow, %zu 3 s after it let go\n", q.name.c_str(), law, grown, cell.links().size());
+    EXPECT_LE(double(cell.links().size()), 1.05 * law);
+    const float membrane = float(cell.links().size()) * cell.restLength();
+    const float circle = cell.spec().chain.reserve * 2 * std::sqrt(b2_pi * chainArea(cell));
+    EXPECT_LE(membrane / circle, 1.1f) << "membrane " << membrane << " for " << circle << " at the growth law";
+    // And it can divide again, once the bar is out of the way.
+    w->box2d().DestroyBody(bar);
+    for (int i = 0; i < 60 * q.substeps; ++i) ASSERT_TRUE(stepChecked(*w, cell.centroid(), 0, step));
+    EXPECT_GT(splitUntil(*w, cell.centroid() + b2Vec2(30, 0), 2, 3.0), 0);
+  }
 }
 
 TEST(Division, SplitPressedWhileAnAgarPassesTheGateDividesOnceItIsThrough) {
