@@ -63,7 +63,7 @@ bool Absorption::gated(b2Body* link, b2Body* other) const {
   }
   case Kind::RigidCell: {
     const RigidCell* r = pop_->rigidCell(idOf(other));
-    return r && ((r->stage == Stage::Absorbing && r->owner == cell) || carriedIn(cell, *r));
+    return r && (((r->stage == Stage::Absorbing || r->crossing) && r->owner == cell) || carriedIn(cell, *r));
   }
   case Kind::Chain: {
     const Amoeba* prey = pop_->amoeba(idOf(other));
@@ -119,6 +119,11 @@ void Absorption::beforeStep(Population& pop) {
     const float left = std::fmax(rules_.rigidTime - s.elapsed, 0.25f * rules_.rigidTime);
     const float distance = (cell->centroid() - r->kernel()->GetPosition()).Length();
     r->pull(cell->centroid(), std::fmax(distance / left, 1.0f), rules_.rigidPullRate);
+  }
+  // One taken in across its owner's chain goes on in, no faster than the cell crawls.
+  for (auto& r : pop.rigidCells) {
+    const Amoeba* cell = r->crossing ? pop.amoeba(r->owner) : nullptr;
+    if (cell) r->pull(cell->centroid(), cell->spec().speed, rules_.rigidPullRate);
   }
   pullEngulfed(pop);
 }
@@ -262,6 +267,20 @@ void Absorption::settleGate(Population& pop, Pellet& a, ObjectKind kind, EventLi
 }
 
 void Absorption::settleRigid(Population& pop, EventList& events) {
+  // Every body inside the cell's outline, and every one clear of its chain.
+  auto placed = [](const Amoeba& cell, const RigidCell& r, bool& allIn, bool& clear) {
+    allIn = clear = true;
+    r.forEachBody([&](b2Body* b) {
+      allIn = allIn && inside(cell, b->GetPosition());
+      clear = clear && !touchesChain(cell, b->GetPosition(), r.satelliteRadius());
+    });
+  };
+  for (auto& r : pop.rigidCells) {
+    const Amoeba* cell = r->crossing && r->stage >= Stage::Absorbed ? pop.amoeba(r->owner) : nullptr;
+    bool allIn = false, clear = false;
+    if (cell) placed(*cell, *r, allIn, clear);
+    r->crossing = cell && !(allIn && clear);
+  }
   for (size_t i = 0; i < swallows_.size();) {
     Swallow& s = swallows_[i];
     RigidCell* r = pop.rigidCell(s.rigid);
@@ -273,18 +292,17 @@ void Absorption::settleRigid(Population& pop, EventList& events) {
       ++i;
       continue;
     }
-    bool allIn = true, clear = true;
-    r->forEachBody([&](b2Body* b) {
-      allIn = allIn && inside(*cell, b->GetPosition());
-      clear = clear && !touchesChain(*cell, b->GetPosition(), r->satelliteRadius());
-    });
+    bool allIn, clear;
+    placed(*cell, *r, allIn, clear);
     const bool timedOut = s.elapsed >= 2 * rules_.rigidTime;
     if (!(allIn && clear) && !timedOut) {
       ++i;
       continue;
     }
-    const bool in = inside(*cell, r->kernel()->GetPosition()) && allIn;
+    // Timed out with its kernel inside, it is in, and passes the chain until it is clear (crossing).
+    const bool in = inside(*cell, r->kernel()->GetPosition()) && (allIn || timedOut);
     r->stage = in ? Stage::Absorbed : Stage::Free;
+    r->crossing = in && !(allIn && clear);
     const b2Vec2 p = r->kernel()->GetPosition();
     events.push_back({in ? EventType::Absorbed : EventType::AbsorptionFailed, r->id(), p.x, p.y,
                       ObjectKind::RigidCell, r->area(), cell->id()});

@@ -26,6 +26,11 @@ public:
   // Far from the view it sleeps and its AI rests (level of detail); woken before it is seen.
   void setDormant(bool dormant);
   bool dormant = false;
+  // Taken in when its pull timed out with its kernel inside but part of it still across its
+  // owner's chain (absorption.cpp): it passes that chain and is drawn in until it is clear. Let go
+  // there instead, a small cell's links lay between its kernel and its ring and, felt again,
+  // pressed them together until the kernel left its ring (survival soak, ultra).
+  bool crossing = false;
   // Scales every shape and joint length about the kernel (absorption and consumption shrink).
   void setScale(float scale);
   // Moves the whole cell toward `target` at `speed` as one piece (absorption pull), slowing to

@@ -2,6 +2,8 @@
 #include <cmath>
 
 #include "greedy_player.h"
+#include "collision.h"
+#include "invariants.h"
 #include "polygon.h"
 #include "test_support.h"
 
@@ -287,4 +289,63 @@ TEST(AgarAbsorption, PelletPressedIntoAPlateletIsAbsorbedWhileTheCellTurnsToTheN
   EXPECT_GT(secondsToAbsorb(*world, next, 30), 0);
   EXPECT_EQ(world->absorption().improperEntries(), 0u);
   EXPECT_EQ(world->particlesOutside(), 0u);
+}
+
+TEST(RigidAbsorption, AParameciumWhosePullTimesOutWithItsKernelInsideIsTakenInNotLetGoAcrossTheChain) {
+  // Survival soak, ultra: a small daughter of the player swallowed a paramecium it had no room
+  // for; pressed ahead of it, the cell slid on and the pull timed out with the kernel inside and
+  // part of the rings outside. Let go there (free, shrunk), the cell's links lay between its
+  // kernel and its rings; the paramecium stayed tangled in the chain (improper entries) and
+  // minutes later its kernel was out of its ring. Here a kinematic disc pushes the cell aside
+  // while it swallows a paramecium too big to lie clear inside it: timed out with its kernel
+  // inside, it is taken in, passes the chain until clear, and its kernel stays in its ring.
+  auto w = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":120,"height":120},
+    "amoebas":[{"x":-10,"y":0,"radius":6,"player":true,"speed":4}],
+    "rigidCells":[{"at":[[5,0]],"length":10,"speed":0}],
+    "absorption":{"ratio":2,"fit":0.5}})");
+  std::string error;
+  ASSERT_TRUE(w->setQuality(levels()[3], error)) << error; // ultra
+  const RigidCell& r = *w->rigidCells()[0];
+  b2BodyDef def;
+  def.type = b2_kinematicBody;
+  def.position.Set(-10, -9.5);
+  b2Body* disc = w->box2d().CreateBody(&def);
+  tag(disc, Kind::Wall, 0);
+  b2CircleShape shape;
+  shape.m_radius = 2.5;
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.filter.categoryBits = kWall;
+  disc->CreateFixture(&fixture);
+  int started = 0, failed = 0, taken = 0;
+  bool timedOutAcross = false; // at its outcome, part of it outside the cell or on its chain
+  for (int i = 0; i < int(14 / w->timeStep()); ++i) {
+    disc->SetLinearVelocity(b2Vec2(0, started && !failed && !taken ? 4.0f : 0.0f));
+    w->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE);
+    w->step(1);
+    for (const Event& e : w->events()) {
+      const bool outcome = e.type == EventType::Absorbed || e.type == EventType::AbsorptionFailed;
+      if (outcome && !failed && !taken)
+        r.forEachBody([&](b2Body* b) {
+          timedOutAcross = timedOutAcross || !inside(*w->player(), b->GetPosition()) ||
+                           clearanceToChain(*w->player(), b->GetPosition(), r.satelliteRadius()) < 0;
+        });
+      started += e.type == EventType::AbsorptionStarted;
+      failed += e.type == EventType::AbsorptionFailed;
+      taken += e.type == EventType::Absorbed;
+    }
+    if (auto v = checkInvariants(*w)) FAIL() << "step " << i << ": " << describe(*v);
+  }
+  ASSERT_EQ(started, 1);
+  EXPECT_TRUE(timedOutAcross) << "the push no longer leaves it across the chain: the scene no longer tests the timeout";
+  EXPECT_EQ(failed, 0) << "let go with its kernel inside the cell";
+  EXPECT_EQ(taken, 1);
+  EXPECT_EQ(w->absorption().improperEntries(), 0u);
+  // Too long to lie clear in so small a cell, it is digested across the chain, the kernel in its ring.
+  for (int i = 0; i < int(30 / w->timeStep()) && !w->rigidCells().empty(); ++i) {
+    w->setInput(b2Vec2(40, 0), PHAGO_BUTTON_MOVE | PHAGO_BUTTON_CONSUME);
+    w->step(1);
+    if (auto v = checkInvariants(*w)) FAIL() << "digesting, step " << i << ": " << describe(*v);
+  }
+  EXPECT_TRUE(w->rigidCells().empty()) << "not digested";
 }
