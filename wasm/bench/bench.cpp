@@ -273,6 +273,25 @@ void traceStep(const World& w, size_t step) {
                      (o[(best + 1) % o.size()] - o[best]).Length());
       }
     }
+  // Rigid cells (issue 17, ultra's free shrunk paramecium): every absorption event of one, and in
+  // the trace's steps a line each: stage, owner, scale, kernel, its least distance to its rings'
+  // satellites, and what its kernel touches (kind:id).
+  if (trace)
+    for (const Event& e : w.events())
+      if (e.kind == ObjectKind::RigidCell)
+        std::fprintf(stderr, "E %zu type%d r%u by%u at(%.2f,%.2f)\n", step, int(e.type), e.subject, e.cell, e.x, e.y);
+  if (trace && step >= from && step <= to && (step - from) % every == 0)
+    for (const auto& r : w.rigidCells()) {
+      const b2Vec2 k = r->position(), v = r->kernel()->GetLinearVelocity();
+      float outer = 1e9f, inner = 1e9f;
+      for (const b2Body* b : r->outer()) outer = std::fmin(outer, (b->GetPosition() - k).Length());
+      for (const b2Body* b : r->inner()) inner = std::fmin(inner, (b->GetPosition() - k).Length());
+      std::fprintf(stderr, "R %zu r%u st%d own%u sc%.3f k(%.2f,%.2f) v(%.2f,%.2f) outer%.2f inner%.2f touches", step,
+                   r->id(), int(r->stage), r->owner, r->scale(), k.x, k.y, v.x, v.y, outer, inner);
+      for (const b2ContactEdge* c = r->kernel()->GetContactList(); c; c = c->next)
+        if (c->contact->IsTouching()) std::fprintf(stderr, " %u:%u", uint32_t(kindOf(c->other)), idOf(c->other));
+      std::fprintf(stderr, "\n");
+    }
   size_t first = 0, last = 0, each = 1;
   char prefix[200] = "";
   if (!dump || std::sscanf(dump, "%zu,%zu,%zu,%199s", &first, &last, &each, prefix) != 4 || step < first ||
@@ -291,6 +310,12 @@ void traceStep(const World& w, size_t step) {
   for (const auto& p : w.platelets()) {
     std::fprintf(f, "platelet %u %.3f", p->id(), p->satelliteRadius());
     for (int i = 0; i < p->vertexCount(); ++i) std::fprintf(f, " %.3f %.3f", p->vertex(i).x, p->vertex(i).y);
+    std::fprintf(f, "\n");
+  }
+  for (const auto& r : w.rigidCells()) {
+    std::fprintf(f, "rigid %u %.3f %.3f %.3f", r->id(), r->satelliteRadius(), r->position().x, r->position().y);
+    for (const auto* ring : {&r->outer(), &r->inner()})
+      for (const b2Body* b : *ring) std::fprintf(f, " %.3f %.3f", b->GetPosition().x, b->GetPosition().y);
     std::fprintf(f, "\n");
   }
   std::fclose(f);
