@@ -53,13 +53,15 @@ void traceStep(const World& w, size_t step) {
                      (o[(best + 1) % o.size()] - o[best]).Length());
       }
     }
-  // Rigid cells (issue 17, ultra's free shrunk paramecium): every absorption event of one, and in
-  // the trace's steps a line each: stage, owner, scale, kernel, its least distance to its rings'
-  // satellites, and what its kernel touches (kind:id).
+  // Every event of the round about a rigid cell or an amoeba (absorptions, engulfings, digestions,
+  // divisions, fusions: kind 2 or 5, type as events.h numbers it), and in the trace's steps a line
+  // per rigid cell: stage, owner, scale, kernel, its least distance to its rings' satellites, and
+  // what its kernel touches (kind:id).
   if (trace)
     for (const Event& e : w.events())
-      if (e.kind == ObjectKind::RigidCell)
-        std::fprintf(stderr, "E %zu type%d r%u by%u at(%.2f,%.2f)\n", step, int(e.type), e.subject, e.cell, e.x, e.y);
+      if (e.kind == ObjectKind::RigidCell || e.kind == ObjectKind::Amoeba)
+        std::fprintf(stderr, "E %zu kind%d type%d s%u by%u at(%.2f,%.2f)\n", step, int(e.kind), int(e.type), e.subject,
+                     e.cell, e.x, e.y);
   if (trace && step >= from && step <= to && (step - from) % every == 0)
     for (const auto& r : w.rigidCells()) {
       const b2Vec2 k = r->position(), v = r->kernel()->GetLinearVelocity();

@@ -159,13 +159,29 @@ void Platelet::setModel(Model model) {
   model_ = model;
 }
 
-bool Platelet::pressedByACell() const {
-  for (const b2Body* s : satellites_)
-    for (const b2ContactEdge* e = s->GetContactList(); e; e = e->next) {
-      const Kind k = kindOf(e->other);
-      if ((k == Kind::Chain || k == Kind::RigidCell) && e->contact->IsTouching()) return true;
+bool Platelet::discWouldTouchACell() const {
+  // The disc is built about the kernel at the rest shape: a cell's body within its radius would be
+  // overlapped at once, whether the ring touches it now or, dented, has just let go of it.
+  struct Query : b2QueryCallback {
+    b2Vec2 centre;
+    float radius;
+    bool found = false;
+    bool ReportFixture(b2Fixture* f) override {
+      const Kind k = kindOf(f->GetBody());
+      if (k != Kind::Chain && k != Kind::RigidCell) return true;
+      const float reach = radius + f->GetShape()->m_radius + b2_linearSlop;
+      found = (f->GetBody()->GetPosition() - centre).LengthSquared() < reach * reach;
+      return !found;
     }
-  return false;
+  } query;
+  query.centre = kernel_->GetPosition();
+  query.radius = radius();
+  b2AABB box; // a fixture's box holds its circle, so one within reach overlaps this one
+  const b2Vec2 half(radius() + b2_linearSlop, radius() + b2_linearSlop);
+  box.lowerBound = query.centre - half;
+  box.upperBound = query.centre + half;
+  world_.QueryAABB(&query, box);
+  return query.found;
 }
 
 b2Vec2 Platelet::vertex(int i) const {

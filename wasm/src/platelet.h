@@ -28,9 +28,10 @@ public:
   // Before the physics step: the anchor's pull toward its rest point.
   void pull();
   void setModel(Model model);
-  // The ring touches a cell (an amoeba's chain or a rigid cell). It is dented there, and the disc,
-  // built at the rest shape, would overlap that cell and push its links past their caps at once.
-  bool pressedByACell() const;
+  // The disc, built at the rest shape, would overlap a cell's body (an amoeba's chain link or a
+  // rigid cell's): the ring is dented there, or was until a moment ago, and the disc would push
+  // that cell's links past their caps at once.
+  bool discWouldTouchACell() const;
 
   Model model() const { return model_; }
   uint32_t id() const { return id_; }

@@ -201,8 +201,10 @@ void World::updateDetail() {
   for (auto& p : pop_.platelets) {
     const float d = distance(p->kernel()->GetPosition()) - p->radius();
     const Platelet::Model model = d > far ? Platelet::Model::Disc : d < near ? nearModel : p->model();
-    // A ring a cell presses on keeps its detail until the cell lets go (platelet.h).
-    if (model == Platelet::Model::Disc && p->model() == Platelet::Model::Ring && p->pressedByACell()) continue;
+    // A ring keeps its detail while its disc would overlap a cell (platelet.h). Kept only while a
+    // cell touched it, a ring dented by a rival that had just drawn back became its disc there, and
+    // the rival's links were pushed to 1.27x (30-minute survival soak, medium).
+    if (model == Platelet::Model::Disc && p->model() == Platelet::Model::Ring && p->discWouldTouchACell()) continue;
     p->setModel(model);
   }
   for (auto& r : pop_.rigidCells) {

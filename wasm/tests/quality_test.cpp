@@ -4,6 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "invariants.h"
+#include "phago.h"
+#include "platelet.h"
 #include "polygon.h"
 #include "quality.h"
 #include "test_support.h"
@@ -187,4 +190,39 @@ TEST(LevelOfDetail, FarRigidCellsSleepAndWake) {
   world->step(60);
   EXPECT_FALSE(world->rigidCells()[1]->dormant);
   EXPECT_GT((world->rigidCells()[1]->position() - at).Length(), 0.1f) << "awake again, its AI moves it";
+}
+
+// 30-minute survival soak, medium: a rival that had dented an anchored red cell drew back a little
+// (it gave back a digested prey's room), the ring no longer touched it, and, far from the view, it
+// became its disc there at the rest shape, overlapping the rival's chain (links to 1.27x). A ring
+// is simplified only where its disc would touch no cell.
+TEST(LevelOfDetail, ARedCellBecomesItsDiscOnlyWhereTheDiscTouchesNoCell) {
+  for (const QualitySpec& q : levels()) {
+    if (!q.plateletRings || q.detailDistance > 100) continue; // rings everywhere, or discs everywhere
+    auto world = makeWorld(R"({"format":"phago-scene","version":1,"dish":{"width":400,"height":80},
+      "amoebas":[{"x":-12,"y":0,"radius":9,"player":true,"speed":4,
+        "chain":{"linkRadius":0.78,"linkSpacing":1.2,"maxStretch":1.15,"density":1.0}}],
+      "platelets":[{"at":[[3,0]],"radius":5}]})");
+    apply(*world, q);
+    const Platelet& red = *world->platelets()[0];
+    const Amoeba& cell = *world->player();
+    int overlapped = 0, asDisc = 0;
+    const int steps = int(12 / world->timeStep());
+    for (int i = 0; i < steps; ++i) {
+      const float t = float(i) * world->timeStep();
+      // In view it is a ring and the cell crawls into it; then the view leaves (the ring may be
+      // simplified), the cell presses on and draws back, slowly, as a rival does.
+      world->setView(t < 4 ? b2Vec2(0, 0) : world->dish().max, t < 4 ? b2Vec2(100, 100) : b2Vec2(1, 1));
+      world->setInput(t < 6 ? b2Vec2(40, 0) : b2Vec2(-40, 0), t < 6 || t > 7 ? PHAGO_BUTTON_MOVE : 0u);
+      world->step(1);
+      if (auto v = checkInvariants(*world)) FAIL() << q.name << " step " << i << ": " << describe(*v);
+      if (red.model() != Platelet::Model::Disc) continue;
+      ++asDisc;
+      for (const b2Body* link : cell.links())
+        if ((link->GetPosition() - red.kernel()->GetPosition()).Length() < red.radius() + cell.linkRadius() - 0.05f)
+          ++overlapped;
+    }
+    EXPECT_GT(asDisc, 0) << q.name << ": once the cell has gone, far from the view, it is simplified";
+    EXPECT_EQ(overlapped, 0) << q.name << ": links inside the disc";
+  }
 }
