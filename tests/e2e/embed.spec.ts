@@ -222,7 +222,14 @@ test('iframe protocol: commands from an allow-listed origin work and events arri
     w.send({ phago: 1, id: 5, command: 'restart', options: { timelimit: 30 } });
   });
   await page.evaluate(() => (window as any).send({ phago: 1, id: 'snap', command: 'snapshot' }));
-  await page.waitForFunction(() => (window as any).received.some((m: any) => m.data?.id === 'snap'), null, { timeout: 20_000 });
+  // Replies carry their command's id and may come out of order: a refused message's fault is worded
+  // by a chunk loaded when the first one is refused. The ignored messages went through the same
+  // load before id 5, so once 5 is answered they would have been too.
+  await page.waitForFunction(
+    () => ['3', '4', '5', 'snap'].every((id) => (window as any).received.some((m: any) => 'reply' in (m.data ?? {}) && String(m.data.id) === id)),
+    null,
+    { timeout: 20_000 },
+  );
   let replies = await page.evaluate(() => (window as any).received.filter((m: any) => 'reply' in (m.data ?? {})).map((m: any) => m.data));
   expect(replies.map((r: any) => String(r.id)).sort()).toEqual(['3', '4', '5', 'snap']);
   expect(replies.find((r: any) => r.id === 3)).toMatchObject({ phago: 1, reply: 'restart', ok: false, error: expect.stringContaining('seed') });
