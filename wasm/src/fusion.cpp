@@ -44,10 +44,11 @@ void Division::closeZippers(Population& pop, b2World& world, float dt, EventList
 }
 
 void Division::slimFused(Population& pop, float dt) {
-  // A fused cell's links (or those of a cell whose furrow let go) are drawn in at a steady rate (all of it over slimTime), a step at a time
-  // while none is stretched past a quarter of its play: the two lobes must round up as the
-  // membrane tightens, and a chain drawn in faster than the cytoplasm flows is torn at its caps.
-  // Drawn in, it sheds its surplus links. A fused cell engulfed since keeps what it has.
+  // A fused cell's links (or those of a cell whose furrow let go) are drawn in at a steady rate
+  // (all of it over slimTime), a step at a time while none is stretched past a quarter of its
+  // play: the two lobes must round up as the membrane tightens, and a chain drawn in faster than
+  // the cytoplasm flows is torn at its caps. Drawn in, it sheds its surplus links. A fused cell
+  // engulfed since keeps what it has.
   for (size_t k = 0; k < slims_.size();) {
     Slim& s = slims_[k];
     Amoeba* cell = pop.amoeba(s.cell);
